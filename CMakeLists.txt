@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(crawlsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CRAWLSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(CRAWLSIM_BUILD_BENCH "Build the benchmarks (needs libbenchmark-dev)" OFF)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The default robot is embedded in the binary from the shipped config file.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/configs/robots/dresscher2014.json CRAWLSIM_DEFAULT_ROBOT_JSON)
+configure_file(src/io/embedded_robot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS configs/robots/dresscher2014.json)
+configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
+
+add_library(crawlsim_core STATIC
+  src/core/leg_id.cpp
+  src/core/angle.cpp
+  src/geometry/exact.cpp
+  src/geometry/convex_region.cpp
+  src/geometry/inscribed_disk.cpp
+  src/geometry/support_pattern.cpp
+  src/robot/reachable_area.cpp
+  src/robot/three_dof_leg.cpp
+  src/robot/robot_model.cpp
+  src/motion/motion_profile.cpp
+  src/gait/gait_params.cpp
+  src/gait/path_frame.cpp
+  src/gait/foothold_areas.cpp
+  src/gait/foothold_selector.cpp
+  src/gait/gait_generator.cpp
+  src/sim/simulator.cpp
+  src/sim/run_writer.cpp
+  src/io/config_error.cpp
+  src/io/json_reader.cpp
+  src/io/robot_config.cpp
+  src/io/motion_config.cpp
+  src/io/gait_config.cpp
+  src/io/atomic_file.cpp
+  src/theory/vmax.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
+)
+target_include_directories(crawlsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crawlsim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+                                    PRIVATE CGAL::CGAL)
+target_compile_options(crawlsim_core PRIVATE -Wall -Wextra)
+
+add_executable(crawlsim
+  src/cli/main.cpp
+  src/cli/cli_common.cpp
+  src/cli/cmd_vmax.cpp
+  src/cli/cmd_simulate.cpp
+)
+target_link_libraries(crawlsim PRIVATE crawlsim_core Boost::program_options)
+target_compile_options(crawlsim PRIVATE -Wall -Wextra)
+
+if(CRAWLSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CRAWLSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

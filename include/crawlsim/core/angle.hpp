@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace crawlsim {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// @brief Parses an angle written in radians ("0.785") or degrees with a suffix ("45deg").
+/// @return the angle [rad], or nothing when the text is not an angle.
+std::optional<double> parse_angle(std::string_view text);
+
+/// Parses a plain finite number; nothing when the text is not one.
+std::optional<double> parse_number(std::string_view text);
+
+}  // namespace crawlsim

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crawlsim/gait/gait_params.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/robot/robot_model.hpp"
+
+namespace crawlsim {
+
+/// One NLT candidate tried in S1 and what became of it.
+struct NltAttempt {
+  LegId nlt = LegId::LF;
+  int lift_samples = 0;   ///< sampled lift instants s_L in range
+  int pieces = 0;         ///< non-empty pieces of A ∩ B ∩ C ∩ O ∩ D
+  int vertices = 0;       ///< their vertices in total
+  std::string rejected;   ///< empty when accepted
+};
+
+/// @brief The result of one S1 ("calculate") attempt for leg LT (paper Sec. 3.1, Figs. 7–8).
+struct FootholdDecision {
+  double t = 0.0;                 ///< [s]
+  LegId lt = LegId::LF;
+  bool found = false;
+  std::string reason;             ///< why no foothold was found (T10)
+  std::optional<LegId> nlt;       ///< accepted next leg (becomes the priority leg)
+  Vec2 foothold_W{0.0, 0.0};
+  double km_lt = 0.0;             ///< KM of LT at the foothold [m]
+  double km_min = 0.0;            ///< KM_min over S [m]
+  double td_min = 0.0, td_d = 0.0, exit_sp = 0.0;  ///< [m]
+  int o_vertices = 0, d_vertices = 0, od_vertices = 0;
+  std::vector<NltAttempt> attempts;
+};
+
+/// @brief The free crab gait generator of Estremera & de Santos as summarised in paper
+/// Sec. 3.1: S0 (wait: leg preference, T01 liftability), S1 (calculate: areas O, D, A, B, C,
+/// NLT loop, maximum-KM selection), T12/T10. S2 (transfer) is carried out by the simulator.
+class GaitGenerator {
+ public:
+  GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params);
+
+  /// One control tick in S0 with all feet on the ground at time t [s]: tries legs in order of
+  /// preference; returns the S1 attempts made (the last one found a foothold when T12 fires).
+  std::vector<FootholdDecision> tick(double t, const std::array<Vec2, kLegCount>& feet_W);
+  /// S1 for one leg (exposed for tests, `explain` and benchmarks).
+  FootholdDecision calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const;
+  /// T01: the CoM is inside SP of the three other feet (exact, eroded by the safety margin).
+  bool can_lift(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const;
+  /// Crawl sequence FL–RR–FR–RL relabelled for the crab-angle sector at path length s
+  /// (DESIGN.md §4; sectors centred on 0, π/2, π, 3π/2; a border angle belongs to the sector
+  /// counter-clockwise of it).
+  std::array<LegId, kLegCount> wave_sequence(double s) const;
+  std::optional<LegId> priority() const { return priority_; }
+
+ private:
+  std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const;
+
+  const RobotModel& robot_;
+  const MotionProfile& motion_;
+  GaitParams params_;
+  std::optional<LegId> priority_;
+};
+
+/// Crab-angle sector 0..3 of an angle [rad] (border angles go counter-clockwise).
+int crab_sector(double angle);
+
+}  // namespace crawlsim

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+namespace crawlsim {
+
+/// Gait modes: the paper's wave and random readings of the free crab gait (Sec. 3.1, Fig. 13).
+enum class GaitMode { Wave, Random };
+std::string gait_mode_name(GaitMode m);
+
+/// Exact tie-break among footholds of equal (maximum) KM (DESIGN.md §4, "Selection").
+enum class TieBreak { NearestNominal, Lexicographic };
+std::string tie_break_name(TieBreak t);
+
+/// Which transfer distance area O adds to KM_min (DESIGN.md §4, area O).
+enum class AreaOTransfer { Largest, Minimal };
+
+/// @brief Gait-generator settings (docs/configs.md, gait file); every default lives here.
+struct GaitParams {
+  GaitMode mode = GaitMode::Wave;
+  double control_period = 0.005;  ///< period of the S0/S1 state machine [s]
+  TieBreak tie_break = TieBreak::NearestNominal;
+  int disk_vertices = 16;          ///< vertices of inscribed disks (D, landed-by pieces)
+  int lift_samples = 7;            ///< sampled NLT lift instants s_L for A ∩ B ∩ C
+  int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)
+  AreaOTransfer area_o_transfer = AreaOTransfer::Largest;
+  double arc_sample_step = 0.02;   ///< curved paths: pose sampling step for "in reach over [s1, s2]" [m]
+};
+
+}  // namespace crawlsim

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <functional>
+
+#include "crawlsim/geometry/convex_region.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/robot/robot_model.hpp"
+
+namespace crawlsim {
+
+/// @brief The body's path seen from one decision instant (path length s0): exact reachable
+/// areas, CoM positions, kinematic margins (paper Sec. 3.1, Fig. 5) and exit distances as
+/// functions of σ, the CoM path length travelled from now [m].
+///
+/// Straight paths are exact: areas are exact translates by σ·u. On arcs the pose is sampled
+/// every `arc_step` metres and each sampled area is eroded by the largest displacement of a
+/// body point between samples, so "in reach over [σ1, σ2]" stays an inner approximation;
+/// margins on arcs are bracketed by bisection in double and the conservative end is used.
+class PathFrame {
+ public:
+  PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step = 0.02);
+
+  bool straight() const { return straight_; }
+  const RobotModel& robot() const { return robot_; }
+  const MotionProfile& motion() const { return motion_; }
+  double s0() const { return s0_; }
+
+  exact::Point com_at(const exact::FT& sigma) const;
+  Vec2 com_at_double(double sigma) const;
+  /// Leg j's reachable area in W when the CoM has travelled σ.
+  ConvexRegion area_at(LegId leg, const exact::FT& sigma) const;
+  /// Points in leg j's reach for every σ in [σ1, σ2] (inner approximation; exact on lines).
+  ConvexRegion area_over(LegId leg, const exact::FT& sigma1, const exact::FT& sigma2) const;
+
+  /// KM_j(p): σ at which a foot fixed at p (inside from σ_from on) leaves leg j's area.
+  /// Exact on straight paths; on arcs the lower (`upper == false`) or upper end of a bracket.
+  exact::FT km(LegId leg, const exact::Point& p, const exact::FT& sigma_from = 0, bool upper = false) const;
+  double km_double(LegId leg, const Vec2& p, double sigma_from = 0.0) const;
+  /// σ at which the CoM leaves a convex region it is in now (0 if outside). Conservative end.
+  exact::FT exit_distance(const ConvexRegion& region, bool upper = false) const;
+
+ private:
+  double bracket_exit(const std::function<double(double)>& inside_distance, double from, bool upper) const;
+
+  const RobotModel& robot_;
+  const MotionProfile& motion_;
+  double s0_;
+  double arc_step_;
+  bool straight_;
+  exact::Point com0_;
+  exact::Vector u_;
+  std::array<ConvexRegion, kLegCount> area0_;
+  std::array<double, kLegCount> reach_radius_{};
+};
+
+}  // namespace crawlsim

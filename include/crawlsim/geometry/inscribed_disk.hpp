@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "crawlsim/geometry/convex_region.hpp"
+
+namespace crawlsim {
+
+/// @brief A regular n-gon inscribed in the closed disk |P − centre| ≤ radius, with rational
+/// vertices proven (exactly) to lie inside the circle: an inner approximation of the disk
+/// (DESIGN.md §4, soundness rule). Used for area D and the "landed by s_L" pieces.
+/// `radius_squared` is the exact square of the radius; a negative radius gives the empty region.
+ConvexRegion inscribed_disk(const exact::Point& centre, const exact::FT& radius_squared, int vertex_count);
+
+/// The area ratio of an inscribed regular n-gon to its circle: n sin(2π/n) / (2π).
+double inscribed_polygon_area_ratio(int vertex_count);
+
+}  // namespace crawlsim

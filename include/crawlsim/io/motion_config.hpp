@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/motion/motion_profile.hpp"
+
+namespace crawlsim {
+
+/// Parses a motion document (docs/configs.md); ConfigError on bad input.
+MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file);
+MotionSpec load_motion_file(const std::string& path);
+nlohmann::json motion_to_json(const MotionSpec& m);
+
+}  // namespace crawlsim

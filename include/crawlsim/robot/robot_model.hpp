@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/robot/reachable_area.hpp"
+
+namespace crawlsim {
+
+/// @brief The leg transfer of paper Sec. 2 / Fig. 3: a rectangular profile (lift, move,
+/// land) at one foot speed, so a transfer over a horizontal distance x [m] takes
+/// (x + 2·clearance) / foot_speed [s].
+struct TransferProfile {
+  double foot_speed = 5.0;  ///< V1 = V2 = V3 [m/s]
+  double clearance = 0.1;   ///< ground clearance [m]
+  /// t_step [s] for the eq. (1)–(5) theory when given (the paper rounds (0.51 + 0.2)/5 to 0.14);
+  /// otherwise vmax derives it from the profile and the stroke.
+  std::optional<double> theory_t_step;
+
+  double duration(double distance) const { return (distance + 2.0 * clearance) / foot_speed; }
+};
+
+/// @brief One leg: its pivot on the body and its reachable area, both in frame B [m].
+struct LegModel {
+  LegId id = LegId::LF;
+  Vec2 pivot_B{0.0, 0.0};
+  ReachableArea area;
+  Vec2 initial_foot_B{0.0, 0.0};  ///< initial stance (Fig. 14)
+};
+
+/// @brief The robot of paper Sec. 2: a rigid body plate with four massless legs.
+/// The body frame B has x forward, y left; com_B is the CoM in B, which the motions move.
+struct RobotModel {
+  std::string name;
+  std::array<LegModel, kLegCount> legs;
+  Vec2 com_B{0.0, 0.0};
+  TransferProfile transfer;
+  double safety_margin = 0.0;  ///< erodes every support polygon [m]
+
+  const LegModel& leg(LegId id) const { return legs[static_cast<std::size_t>(index(id))]; }
+  /// Stroke: the reachable area's extent along body x [m] (l_step of eq. 2–5; same for all legs
+  /// of the default robot, the minimum over legs otherwise).
+  double stroke_x() const;
+  /// d of eq. (4): front legs' rearmost minus rear legs' foremost x [m] (the worse side).
+  double gap_d() const;
+};
+
+}  // namespace crawlsim

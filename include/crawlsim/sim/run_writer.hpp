@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/sim/simulator.hpp"
+
+namespace crawlsim {
+
+/// @brief The summary of a run as written to summary.json (docs/outputs.md); `config` is
+/// echoed verbatim.
+nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config);
+
+/// @brief Writes DIR/timeline.csv, DIR/events.jsonl and DIR/summary.json, each atomically
+/// (temporary file + rename), so an interrupted write leaves no partial file.
+void write_run(const std::string& dir, const RunResult& r, const nlohmann::json& config);
+
+}  // namespace crawlsim

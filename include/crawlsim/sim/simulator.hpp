@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/gait/gait_generator.hpp"
+
+namespace crawlsim {
+
+/// @brief Output options of one run.
+struct SimOptions {
+  double sample_period = 0.01;  ///< timeline sampling [s]
+  bool record = true;           ///< build timeline and events (off in sweeps)
+  bool time_decisions = false;  ///< measure each S1 attempt's wall time (benchmarks)
+};
+
+/// @brief How a run ended and what happened in it.
+struct RunResult {
+  bool success = false;
+  double end_time = 0.0;            ///< [s]
+  std::string failure_reason;       ///< "stance foot left its reachable area", "CoM left the support pattern", ...
+  std::optional<LegId> failure_leg;
+  double distance = 0.0;            ///< CoM path length [m]
+  int transfers = 0;
+  std::vector<LegId> sequence;      ///< legs in lift order
+  double min_margin = 0.0;          ///< minimum signed distance CoM–support boundary [m]
+  int decisions = 0;                ///< S1 attempts
+  std::string timeline_csv;
+  std::vector<nlohmann::json> events;
+  std::vector<double> decision_us;  ///< per S1 attempt, when timed
+};
+
+/// @brief The simulator of paper Sec. 5 / Fig. 11: the body follows its motion exactly, feet
+/// move on the Fig. 3 profile in (|P − f0| + 2h)/v_f, the gait generator runs every control
+/// period. A run fails at the instant (bisection to 1e-12 s) a stance foot leaves its reachable
+/// area or the CoM leaves the support pattern, tested with exact predicates.
+class Simulator {
+ public:
+  Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options = {});
+  RunResult run();
+
+ private:
+  struct Violation {
+    std::string reason;
+    std::optional<LegId> leg;
+  };
+  std::optional<Violation> violation(double t) const;
+  double margin(double t) const;
+  std::array<Vec2, kLegCount> feet_at(double t) const;
+  void sample(double t, RunResult& out) const;
+
+  const RobotModel& robot_;
+  MotionSpec spec_;
+  GaitParams gait_;
+  SimOptions options_;
+  std::unique_ptr<MotionProfile> motion_;
+  std::array<Vec2, kLegCount> feet_W_{};
+  std::array<bool, kLegCount> contact_{};
+  struct Transfer {
+    LegId leg;
+    Vec2 from_W, to_W;
+    double t_lift, t_touchdown;
+  };
+  std::optional<Transfer> transfer_;
+};
+
+}  // namespace crawlsim

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/theory/vmax.hpp"
+
+namespace crawlsim::cli {
+
+int cmd_vmax(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim vmax options");
+  desc.add_options()("help,h", "show this help")
+      ("robot", po::value<std::string>(), "derive l_step, d and t_step from a robot config")
+      ("l-step", po::value<double>(), "stroke l_step [m] (default 0.51, or from --robot)")
+      ("t-step", po::value<double>(), "step time t_step [s] (default 0.14, or from --robot)")
+      ("a", po::value<double>(), "CoM travel a while two legs move [m] (eq. 4; default 0.08)")
+      ("d", po::value<double>(), "gap d between rear foremost and front rearmost foot [m] (solves eqs. 2+4)")
+      ("format", po::value<std::string>()->default_value("text"), "text | json");
+  const auto vm = parse_options("vmax", desc, args);
+  if (vm.count("help")) {
+    print_help("crawlsim vmax [--robot R.json] [--l-step m] [--t-step s] [--a m | --d m] [--format text|json]", desc,
+               "  crawlsim vmax                                  # paper eq. (5): 1.0238 m/s\n"
+               "  crawlsim vmax --robot configs/robots/dresscher2014.json --format json\n"
+               "  crawlsim vmax --l-step 0.4 --t-step 0.12 --d 0.3\n");
+    return kExitOk;
+  }
+  const std::string format = vm["format"].as<std::string>();
+  if (format != "text" && format != "json") throw UsageError("--format: expected text or json, got '" + format + "'");
+  if (vm.count("a") && vm.count("d")) throw UsageError("--a and --d are alternatives: give one");
+  VmaxInputs in;
+  if (vm.count("robot")) {
+    const RobotConfig robot = load_robot_option(vm);
+    in = vmax_inputs_from_robot(robot.model, robot.file);
+  }
+  auto positive = [&](const char* name, double& target) {
+    if (!vm.count(name)) return;
+    const double v = vm[name].as<double>();
+    if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(std::string("--") + name + " must be a positive number");
+    target = v;
+  };
+  positive("l-step", in.l_step);
+  if (vm.count("t-step")) {
+    positive("t-step", in.t_step);
+    in.t_step_source = "given";
+  }
+  if (vm.count("a")) {
+    double a = 0.0;
+    positive("a", a);
+    in.a = a;
+    in.d.reset();
+  }
+  if (vm.count("d")) {
+    const double d = vm["d"].as<double>();
+    if (!std::isfinite(d) || d < 0.0) throw UsageError("--d must be a non-negative number");
+    in.d = d;
+    in.a.reset();
+  }
+  if (vm.count("l-step") || vm.count("a") || vm.count("d") || vm.count("t-step"))
+    in.source = vm.count("robot") ? in.source + " with overrides" : "command line";
+  const VmaxResult r = compute_vmax(in);
+  if (format == "json") std::cout << vmax_to_json(r).dump(2) << "\n";
+  else std::cout << format_vmax_text(r);
+  return kExitOk;
+}
+
+}  // namespace crawlsim::cli

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "crawlsim/core/version.hpp"
+#include "crawlsim/io/config_error.hpp"
+
+namespace {
+
+void print_usage() {
+  std::cout << "crawlsim " << crawlsim::version()
+            << " — free crab gait of a crawling quadruped (Dresscher et al., SIMPAR 2014)\n\n"
+               "usage: crawlsim <command> [options]     crawlsim <command> --help\n\n"
+               "commands:\n"
+               "  vmax       theoretical maximum crawl velocity, paper eqs. (1)-(5)\n"
+               "  simulate   one run of the gait generator: timeline, events, summary\n"
+               "  sweep      maximum stable speed per crab angle / turn radius (Fig. 13)\n"
+               "  reproduce  the paper's Fig. 13 and eq. (5) on the default robot, into a report folder\n\n"
+               "options: --help, --version\n"
+               "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace crawlsim;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    print_usage();
+    return args.empty() ? cli::kExitBadInput : cli::kExitOk;
+  }
+  if (args[0] == "--version" || args[0] == "-V") {
+    std::cout << "crawlsim " << version() << "\n";
+    return cli::kExitOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "vmax") return cli::cmd_vmax(args);
+    if (command == "simulate") return cli::cmd_simulate(args);
+    std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
+    return cli::kExitBadInput;
+  } catch (const ConfigError& e) {
+    std::cerr << "crawlsim: error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << "crawlsim: error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "crawlsim: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

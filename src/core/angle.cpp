@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/core/angle.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace crawlsim {
+
+std::optional<double> parse_number(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  std::string s(text);
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(s, &used);
+  } catch (...) {
+    return std::nullopt;
+  }
+  if (used != s.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<double> parse_angle(std::string_view text) {
+  constexpr std::string_view suffix = "deg";
+  if (text.size() > suffix.size() && text.substr(text.size() - suffix.size()) == suffix) {
+    auto deg = parse_number(text.substr(0, text.size() - suffix.size()));
+    if (!deg) return std::nullopt;
+    return *deg * kPi / 180.0;
+  }
+  return parse_number(text);
+}
+
+}  // namespace crawlsim

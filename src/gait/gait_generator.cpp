@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/gait/gait_generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/gait/foothold_selector.hpp"
+#include "crawlsim/geometry/support_pattern.hpp"
+
+namespace crawlsim {
+
+using exact::FT;
+
+int crab_sector(double angle) {
+  const double quarter = angle / (0.5 * kPi) + 0.5;
+  const long k = static_cast<long>(std::floor(quarter + 1e-9));
+  return static_cast<int>(((k % 4) + 4) % 4);
+}
+
+GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
+    : robot_(robot), motion_(motion), params_(params) {}
+
+std::array<LegId, kLegCount> GaitGenerator::wave_sequence(double s) const {
+  static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
+  const auto k = static_cast<std::size_t>(crab_sector(motion_.crab_angle_B(s)));
+  const LegId front_left = ccw[k], rear_left = ccw[(k + 1) % 4], rear_right = ccw[(k + 2) % 4],
+              front_right = ccw[(k + 3) % 4];
+  return {front_left, rear_right, front_right, rear_left};
+}
+
+bool GaitGenerator::can_lift(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const {
+  std::vector<Vec2> others;
+  for (LegId leg : kAllLegs)
+    if (leg != lt) others.push_back(feet_W[static_cast<std::size_t>(index(leg))]);
+  return support_pattern(others, robot_.safety_margin).contains(exact::to_exact(motion_.com_W(motion_.path_length(t))));
+}
+
+std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const {
+  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step);
+  const auto seq = wave_sequence(s);
+  std::vector<std::pair<FT, int>> ranked;
+  for (int pos = 0; pos < kLegCount; ++pos) {
+    const LegId leg = seq[static_cast<std::size_t>(pos)];
+    ranked.emplace_back(frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])), pos);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<LegId> order;
+  if (priority_) order.push_back(*priority_);
+  for (const auto& [km, pos] : ranked) {
+    const LegId leg = seq[static_cast<std::size_t>(pos)];
+    if (std::find(order.begin(), order.end(), leg) == order.end()) order.push_back(leg);
+  }
+  return order;
+}
+
+std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec2, kLegCount>& feet_W) {
+  const double s = motion_.path_length(t);
+  std::vector<FootholdDecision> out;
+  const std::vector<LegId> order = leg_preference(s, feet_W);
+  const std::size_t tries = params_.mode == GaitMode::Wave ? 1 : order.size();
+  for (std::size_t i = 0; i < tries; ++i) {
+    const LegId lt = order[i];
+    if (!can_lift(t, lt, feet_W)) continue;
+    out.push_back(calculate(t, lt, feet_W));
+    if (out.back().found) {
+      priority_ = out.back().nlt;
+      break;
+    }
+  }
+  return out;
+}
+
+FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const {
+  const double s = motion_.path_length(t);
+  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step);
+  const StepContext c = StepContext::make(frame, lt, feet_W);
+  FootholdDecision d;
+  d.t = t;
+  d.lt = lt;
+  d.km_min = exact::to_double(c.km_min);
+  d.td_min = exact::to_double(c.td_min);
+  FT td_d, exit_sp;
+  const ConvexRegion D = area_D(c, params_.disk_vertices, td_d, exit_sp);
+  d.td_d = exact::to_double(td_d);
+  d.exit_sp = exact::to_double(exit_sp);
+  d.d_vertices = static_cast<int>(D.vertices().size());
+  if (D.empty()) {
+    d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
+    return d;
+  }
+  const ConvexRegion O = area_O(c, params_.area_o_transfer == AreaOTransfer::Largest ? td_d : c.td_min);
+  d.o_vertices = static_cast<int>(O.vertices().size());
+  if (O.empty()) {
+    d.reason = "O empty: no foothold stays in reach until KM_min + TD";
+    return d;
+  }
+  const ConvexRegion OD = O.intersected(D);
+  d.od_vertices = static_cast<int>(OD.vertices().size());
+  if (OD.empty()) {
+    d.reason = "O ∩ D empty";
+    return d;
+  }
+  const auto seq = wave_sequence(s);
+  const auto pos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), lt) - seq.begin());
+  std::vector<LegId> nlts{seq[(pos + 1) % 4]};
+  std::vector<std::pair<FT, int>> ranked;
+  for (LegId leg : kAllLegs)
+    if (leg != lt) ranked.emplace_back(c.km[static_cast<std::size_t>(index(leg))], index(leg));
+  std::sort(ranked.begin(), ranked.end());
+  for (const auto& [km, i] : ranked)
+    if (static_cast<LegId>(i) != nlts.front()) nlts.push_back(static_cast<LegId>(i));
+
+  const int lookahead = params_.mode == GaitMode::Wave ? params_.wave_lookahead : 1;
+  const Vec2 nominal_W = motion_.body_pose(s).to_world(robot_.leg(lt).area.centroid_B());
+  for (LegId nlt : nlts) {
+    NltAttempt a;
+    a.nlt = nlt;
+    const auto instants = lift_instants(c, nlt, params_.lift_samples);
+    a.lift_samples = static_cast<int>(instants.size());
+    std::vector<ConvexRegion> pieces;
+    for (const FT& sl : instants) {
+      ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step);
+      if (p.empty()) continue;
+      a.vertices += static_cast<int>(p.vertices().size());
+      pieces.push_back(std::move(p));
+    }
+    a.pieces = static_cast<int>(pieces.size());
+    if (instants.empty()) {
+      a.rejected = "no lift instant: NLT or the remaining pair reach their limit within 2 TD_min";
+    } else if (pieces.empty()) {
+      a.rejected = "A ∩ B ∩ C ∩ O ∩ D empty";
+    } else {
+      const auto sel = select_foothold(c, pieces, nominal_W, params_.tie_break);
+      if (!sel) {
+        a.rejected = "no representable foothold";
+      } else {
+        d.attempts.push_back(a);
+        d.found = true;
+        d.nlt = nlt;
+        d.foothold_W = sel->point_W;
+        d.km_lt = exact::to_double(sel->km);
+        return d;
+      }
+    }
+    d.attempts.push_back(a);
+  }
+  d.reason = "no NLT admits a foothold (A ∩ B ∩ C empty for every NLT)";
+  return d;
+}
+
+}  // namespace crawlsim

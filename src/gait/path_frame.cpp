@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/gait/path_frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "crawlsim/geometry/support_pattern.hpp"
+
+namespace crawlsim {
+
+using exact::FT;
+using exact::Point;
+
+namespace {
+constexpr double kHorizon = 4.0;
+constexpr double kMarchStep = 0.004;
+constexpr double kRotationSlack = 1e-12;
+
+ConvexRegion exact_polygon(const std::vector<Vec2>& pts) {
+  std::vector<Point> p;
+  p.reserve(pts.size());
+  for (const Vec2& v : pts) p.push_back(exact::to_exact(v));
+  return ConvexRegion::from_ccw_points(p);
+}
+}  // namespace
+
+PathFrame::PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step)
+    : robot_(robot), motion_(motion), s0_(s0), arc_step_(arc_step), straight_(motion.straight()) {
+  com0_ = exact::to_exact(motion.com_W(s0));
+  u_ = exact::to_exact_vector(motion.tangent_W(s0));
+  for (LegId leg : kAllLegs) {
+    const auto& area = robot.leg(leg).area;
+    double rho = 0.0;
+    for (const Vec2& v : area.vertices_B()) rho = std::max(rho, (v - robot.com_B).norm());
+    reach_radius_[static_cast<std::size_t>(index(leg))] = rho;
+    if (straight_) {
+      ConvexRegion body = exact_polygon(area.vertices_B());
+      area0_[static_cast<std::size_t>(index(leg))] = body.translated(com0_ - exact::to_exact(robot.com_B));
+    }
+  }
+}
+
+Point PathFrame::com_at(const FT& sigma) const {
+  if (straight_) return com0_ + u_ * sigma;
+  return exact::to_exact(motion_.com_W(s0_ + exact::to_double(sigma)));
+}
+
+Vec2 PathFrame::com_at_double(double sigma) const { return motion_.com_W(s0_ + sigma); }
+
+ConvexRegion PathFrame::area_at(LegId leg, const FT& sigma) const {
+  if (straight_) return area0_[static_cast<std::size_t>(index(leg))].translated(u_ * sigma);
+  const Pose2 pose = motion_.body_pose(s0_ + exact::to_double(sigma));
+  const FT c(std::cos(pose.yaw)), s(std::sin(pose.yaw));
+  const Point o = exact::to_exact(pose.origin_W);
+  std::vector<Point> pts;
+  for (const Vec2& v : robot_.leg(leg).area.vertices_B()) {
+    const FT x(v.x()), y(v.y());
+    pts.emplace_back(o.x() + c * x - s * y, o.y() + s * x + c * y);
+  }
+  return ConvexRegion::from_ccw_points(pts).eroded(kRotationSlack);
+}
+
+ConvexRegion PathFrame::area_over(LegId leg, const FT& sigma1, const FT& sigma2) const {
+  if (straight_) {
+    ConvexRegion r = area_at(leg, sigma1);
+    return sigma2 == sigma1 ? r : r.intersected(area_at(leg, sigma2));
+  }
+  const double a = exact::to_double(sigma1), b = exact::to_double(sigma2);
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a) / arc_step_)));
+  const double delta = (b - a) / n;
+  const double slack = 0.5 * delta * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] *
+                                                std::abs(motion_.yaw_rate_per_length()));
+  ConvexRegion r;
+  for (int k = 0; k <= n; ++k) {
+    ConvexRegion piece = area_at(leg, FT(a + delta * k)).eroded(slack);
+    r = k == 0 ? piece : r.intersected(piece);
+    if (r.empty()) break;
+  }
+  return r;
+}
+
+double PathFrame::bracket_exit(const std::function<double(double)>& inside, double from, bool upper) const {
+  if (inside(from) < 0.0) return from;
+  double lo = from, hi = from;
+  bool found = false;
+  for (double s = from + kMarchStep; s <= from + kHorizon; s += kMarchStep) {
+    if (inside(s) < 0.0) {
+      hi = s;
+      found = true;
+      break;
+    }
+    lo = s;
+  }
+  if (!found) return from + kHorizon;
+  for (int i = 0; i < 45; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (inside(mid) < 0.0 ? hi : lo) = mid;
+  }
+  return upper ? hi + 1e-9 : std::max(from, lo - 1e-9);
+}
+
+FT PathFrame::km(LegId leg, const Point& p, const FT& sigma_from, bool upper) const {
+  if (straight_) {
+    const ConvexRegion& a0 = area0_[static_cast<std::size_t>(index(leg))];
+    bool any = false;
+    FT best = 0;
+    for (const exact::Line& l : a0.edge_lines()) {
+      const FT k = l.a() * u_.x() + l.b() * u_.y();
+      if (!(k > 0)) continue;
+      const FT v = (l.a() * p.x() + l.b() * p.y() + l.c()) / k;
+      if (!any || v < best) best = v;
+      any = true;
+    }
+    return any ? best : FT(kHorizon);
+  }
+  return FT(km_double(leg, exact::to_double(p), exact::to_double(sigma_from)) + (upper ? 2e-9 : 0.0));
+}
+
+double PathFrame::km_double(LegId leg, const Vec2& p, double sigma_from) const {
+  if (straight_) return exact::to_double(km(leg, exact::to_exact(p), FT(sigma_from)));
+  const auto& area = robot_.leg(leg).area;
+  return bracket_exit([&](double s) { return area.inner_distance_B(motion_.body_pose(s0_ + s).to_body(p)); },
+                      sigma_from, false);
+}
+
+FT PathFrame::exit_distance(const ConvexRegion& region, bool upper) const {
+  if (!region.contains(com0_)) return 0;
+  if (straight_) {
+    bool any = false;
+    FT best = 0;
+    for (const exact::Line& l : region.edge_lines()) {
+      const FT k = l.a() * u_.x() + l.b() * u_.y();
+      if (!(k < 0)) continue;
+      const FT v = (l.a() * com0_.x() + l.b() * com0_.y() + l.c()) / (-k);
+      if (!any || v < best) best = v;
+      any = true;
+    }
+    return any ? best : FT(kHorizon);
+  }
+  return FT(bracket_exit([&](double s) { return signed_inner_distance(region, com_at_double(s)); }, 0.0, upper));
+}
+
+}  // namespace crawlsim

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/io/gait_config.hpp"
+
+#include "crawlsim/io/json_reader.hpp"
+
+namespace crawlsim {
+
+namespace {
+int read_count(const JsonNode& root, const std::string& key, int fallback, int minimum) {
+  if (!root.has(key)) return fallback;
+  const JsonNode n = root.at(key);
+  const double v = n.as_number();
+  if (v != static_cast<double>(static_cast<int>(v)) || v < minimum || v > 1000)
+    n.fail("expected an integer from " + std::to_string(minimum) + " to 1000");
+  return static_cast<int>(v);
+}
+}  // namespace
+
+GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
+  const JsonNode root(doc, file, "");
+  root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
+                   "wave_lookahead", "area_o_transfer", "arc_sample_step"});
+  GaitParams g;
+  g.mode = root.one_of("mode", {"wave", "random"}, std::string("wave")) == "wave" ? GaitMode::Wave : GaitMode::Random;
+  g.control_period = root.number_or("control_period", g.control_period, NumberRule::Positive);
+  g.tie_break = root.one_of("tie_break", {"nearest-nominal", "lexicographic"}, std::string("nearest-nominal")) ==
+                        "nearest-nominal"
+                    ? TieBreak::NearestNominal
+                    : TieBreak::Lexicographic;
+  g.disk_vertices = read_count(root, "disk_vertices", g.disk_vertices, 3);
+  g.lift_samples = read_count(root, "lift_samples", g.lift_samples, 1);
+  g.wave_lookahead = read_count(root, "wave_lookahead", g.wave_lookahead, 1);
+  g.area_o_transfer =
+      root.one_of("area_o_transfer", {"largest", "minimal"}, std::string("largest")) == "largest"
+          ? AreaOTransfer::Largest
+          : AreaOTransfer::Minimal;
+  g.arc_sample_step = root.number_or("arc_sample_step", g.arc_sample_step, NumberRule::Positive);
+  return g;
+}
+
+GaitParams load_gait_file(const std::string& path) { return parse_gait(load_json_file(path), path); }
+
+nlohmann::json gait_to_json(const GaitParams& g) {
+  return {{"mode", gait_mode_name(g.mode)},
+          {"control_period", g.control_period},
+          {"tie_break", tie_break_name(g.tie_break)},
+          {"disk_vertices", g.disk_vertices},
+          {"lift_samples", g.lift_samples},
+          {"wave_lookahead", g.wave_lookahead},
+          {"area_o_transfer", g.area_o_transfer == AreaOTransfer::Largest ? "largest" : "minimal"},
+          {"arc_sample_step", g.arc_sample_step}};
+}
+
+}  // namespace crawlsim

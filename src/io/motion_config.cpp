@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/io/motion_config.hpp"
+
+#include "crawlsim/io/json_reader.hpp"
+
+namespace crawlsim {
+
+MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file) {
+  const JsonNode root(doc, file, "");
+  root.allow_only({"$schema", "type", "speed", "crab_angle", "radius", "direction", "duration"});
+  MotionSpec m;
+  const std::string type = root.one_of("type", {"crab", "turn", "crab-turn"});
+  m.type = type == "crab" ? MotionType::Crab : type == "turn" ? MotionType::Turn : MotionType::CrabTurn;
+  m.speed = root.number_or("speed", m.speed, NumberRule::Positive);
+  m.crab_angle = root.angle_or("crab_angle", m.crab_angle);
+  m.radius = root.number_or("radius", m.radius, NumberRule::Positive);
+  m.direction = root.one_of("direction", {"left", "right"}, std::string("left")) == "left" ? 1 : -1;
+  m.duration = root.number_or("duration", m.duration, NumberRule::Positive);
+  return m;
+}
+
+MotionSpec load_motion_file(const std::string& path) { return parse_motion(load_json_file(path), path); }
+
+nlohmann::json motion_to_json(const MotionSpec& m) {
+  nlohmann::json j;
+  j["type"] = motion_type_name(m.type);
+  j["speed"] = m.speed;
+  j["crab_angle"] = m.crab_angle;
+  if (m.type != MotionType::Crab) {
+    j["radius"] = m.radius;
+    j["direction"] = m.direction > 0 ? "left" : "right";
+  }
+  j["duration"] = m.duration;
+  return j;
+}
+
+}  // namespace crawlsim

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/io/robot_config.hpp"
+
+#include <CGAL/Polygon_2.h>
+
+#include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/robot/three_dof_leg.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+Eigen::Vector2d read_limits(const JsonNode& n, const std::string& key, const Eigen::Vector2d& fallback) {
+  if (!n.has(key)) return fallback;
+  const JsonNode l = n.at(key);
+  if (l.array_size() != 2) l.fail("expected [min, max]");
+  const Eigen::Vector2d v(l.at(std::size_t{0}).as_number(), l.at(std::size_t{1}).as_number());
+  if (!(v.x() < v.y())) l.fail("min must be smaller than max");
+  return v;
+}
+
+std::vector<Vec2> read_polygon(const JsonNode& area) {
+  const JsonNode verts = area.at("vertices");
+  const std::size_t n = verts.array_size();
+  if (n < 3) verts.fail("a polygon needs at least 3 vertices, found " + std::to_string(n));
+  std::vector<Vec2> pts;
+  for (std::size_t i = 0; i < n; ++i) pts.push_back(verts.at(i).as_vec2());
+  CGAL::Polygon_2<exact::Kernel> poly;
+  for (const Vec2& p : pts) poly.push_back(exact::to_exact(p));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (pts[i] == pts[j]) verts.at(j).fail("repeats vertex " + std::to_string(i));
+  if (!poly.is_simple()) verts.fail("polygon is self-intersecting (not simple)");
+  if (poly.area() == 0) verts.fail("polygon has zero area");
+  if (!poly.is_convex()) verts.fail("reachable area must be convex (the foothold search relies on it)");
+  return pts;
+}
+
+std::vector<Vec2> read_rectangle(const JsonNode& area) {
+  area.allow_only({"type", "x", "y"});
+  const Eigen::Vector2d x = read_limits(area, "x", {0, 0});
+  const Eigen::Vector2d y = read_limits(area, "y", {0, 0});
+  if (!area.has("x")) area.at("x");
+  if (!area.has("y")) area.at("y");
+  return {Vec2(x[0], y[0]), Vec2(x[1], y[0]), Vec2(x[1], y[1]), Vec2(x[0], y[1])};
+}
+
+std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B) {
+  area.allow_only({"type", "coxa", "femur", "tibia", "height", "mount_yaw", "hip_yaw_limits", "hip_pitch_limits",
+                   "knee_limits", "arc_segments"});
+  ThreeDofLegParams p;
+  p.coxa = area.number_or("coxa", p.coxa, NumberRule::NonNegative);
+  p.femur = area.number("femur", NumberRule::Positive);
+  p.tibia = area.number("tibia", NumberRule::Positive);
+  p.height = area.number("height", NumberRule::Positive);
+  p.mount_yaw = area.angle_or("mount_yaw", 0.0);
+  p.hip_yaw_limits = read_limits(area, "hip_yaw_limits", p.hip_yaw_limits);
+  p.hip_pitch_limits = read_limits(area, "hip_pitch_limits", p.hip_pitch_limits);
+  p.knee_limits = read_limits(area, "knee_limits", p.knee_limits);
+  p.arc_segments = static_cast<int>(area.number_or("arc_segments", p.arc_segments, NumberRule::Positive));
+  std::vector<Vec2> rel = ThreeDofLeg(p).inner_polygon_relative_B();
+  if (rel.empty()) area.fail("the leg cannot reach the ground at this height within its joint limits");
+  for (Vec2& v : rel) v += pivot_B;
+  return rel;
+}
+
+LegModel read_leg(const JsonNode& leg) {
+  leg.allow_only({"name", "pivot", "reachable_area"});
+  LegModel m;
+  const JsonNode name = leg.at("name");
+  const auto id = parse_leg(name.as_string());
+  if (!id) name.fail("unknown leg name \"" + name.as_string() + "\" (expected LF, RF, RR or LR)");
+  m.id = *id;
+  m.pivot_B = leg.vec2("pivot");
+  const JsonNode area = leg.at("reachable_area");
+  const std::string type = area.one_of("type", {"polygon", "rectangle", "three-dof"});
+  std::vector<Vec2> pts;
+  if (type == "polygon") {
+    area.allow_only({"type", "vertices"});
+    pts = read_polygon(area);
+  } else if (type == "rectangle") {
+    pts = read_rectangle(area);
+  } else {
+    pts = read_three_dof(area, m.pivot_B);
+  }
+  m.area = ReachableArea(pts);
+  return m;
+}
+
+}  // namespace
+
+RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
+  const JsonNode root(doc, file, "");
+  root.require_object();
+  root.allow_only({"$schema", "name", "description", "legs", "transfer", "safety_margin", "initial_stance"});
+  RobotConfig cfg;
+  cfg.source = doc;
+  cfg.file = file;
+  RobotModel& r = cfg.model;
+  r.name = root.string_or("name", "robot");
+  const JsonNode legs = root.at("legs");
+  if (legs.array_size() != 4) legs.fail("expected exactly 4 legs (LF, RF, RR, LR), found " + std::to_string(legs.array_size()));
+  std::array<bool, kLegCount> seen{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    LegModel m = read_leg(legs.at(i));
+    if (seen[static_cast<std::size_t>(index(m.id))]) legs.at(i).at("name").fail("leg listed twice");
+    seen[static_cast<std::size_t>(index(m.id))] = true;
+    r.legs[static_cast<std::size_t>(index(m.id))] = m;
+  }
+  if (root.has("transfer")) {
+    const JsonNode t = root.at("transfer");
+    t.allow_only({"foot_speed", "clearance", "theory_t_step"});
+    r.transfer.foot_speed = t.number_or("foot_speed", r.transfer.foot_speed, NumberRule::Positive);
+    r.transfer.clearance = t.number_or("clearance", r.transfer.clearance, NumberRule::NonNegative);
+    if (t.has("theory_t_step")) r.transfer.theory_t_step = t.number("theory_t_step", NumberRule::Positive);
+  }
+  r.safety_margin = root.number_or("safety_margin", 0.0, NumberRule::NonNegative);
+
+  Vec2 com_offset(0.0, 0.0);
+  std::string feet_mode = "centre";
+  std::optional<JsonNode> feet_node;
+  if (root.has("initial_stance")) {
+    const JsonNode s = root.at("initial_stance");
+    s.allow_only({"feet", "com_offset"});
+    if (s.has("com_offset")) com_offset = s.vec2("com_offset");
+    if (s.has("feet")) {
+      feet_node = s.at("feet");
+      if (feet_node->raw().is_string()) {
+        feet_mode = feet_node->as_string();
+        if (feet_mode != "centre") feet_node->fail("expected \"centre\" or an object {\"LF\": [x, y], ...}");
+      } else {
+        feet_mode = "given";
+        feet_node->allow_only({"LF", "RF", "RR", "LR"});
+      }
+    }
+  }
+  Vec2 centroid(0.0, 0.0);
+  for (LegModel& m : r.legs) {
+    if (feet_mode == "centre") {
+      m.initial_foot_B = m.area.centroid_B();
+    } else {
+      const JsonNode f = feet_node->at(std::string(leg_name(m.id)));
+      m.initial_foot_B = f.as_vec2();
+      if (!m.area.contains_B(m.initial_foot_B)) f.fail("initial foot is outside the leg's reachable area");
+    }
+    centroid += m.initial_foot_B / 4.0;
+  }
+  r.com_B = centroid + com_offset;
+  std::vector<Vec2> feet;
+  for (const LegModel& m : r.legs) feet.push_back(m.initial_foot_B);
+  const ConvexRegion sp = support_pattern(feet, r.safety_margin);
+  if (!sp.contains(exact::to_exact(r.com_B))) {
+    const std::string where = root.has("initial_stance") ? "/initial_stance" : "";
+    throw ConfigError(file, where.empty() ? "/safety_margin" : where + "/com_offset",
+                      "initial CoM is outside the support pattern of the initial feet (eroded by the safety margin)");
+  }
+  return cfg;
+}
+
+RobotConfig load_robot_file(const std::string& path) { return parse_robot(load_json_file(path), path); }
+
+RobotConfig default_robot() {
+  return parse_robot(parse_json_text(embedded_default_robot_json(), "<embedded dresscher2014>"),
+                     "<embedded dresscher2014>");
+}
+
+}  // namespace crawlsim

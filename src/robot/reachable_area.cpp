@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/robot/reachable_area.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "crawlsim/geometry/convex_region.hpp"
+
+namespace crawlsim {
+
+namespace {
+double signed_area(const std::vector<Vec2>& v) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2& p = v[i];
+    const Vec2& q = v[(i + 1) % v.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+}  // namespace
+
+ReachableArea::ReachableArea(std::vector<Vec2> vertices_B) : vertices_B_(std::move(vertices_B)) {
+  if (signed_area(vertices_B_) < 0.0) std::reverse(vertices_B_.begin(), vertices_B_.end());
+}
+
+Vec2 ReachableArea::centroid_B() const {
+  const double a = signed_area(vertices_B_);
+  Vec2 c(0.0, 0.0);
+  for (std::size_t i = 0; i < vertices_B_.size(); ++i) {
+    const Vec2& p = vertices_B_[i];
+    const Vec2& q = vertices_B_[(i + 1) % vertices_B_.size()];
+    const double cross = p.x() * q.y() - q.x() * p.y();
+    c += (p + q) * cross;
+  }
+  return c / (6.0 * a);
+}
+
+double ReachableArea::area() const { return signed_area(vertices_B_); }
+
+double ReachableArea::max_along(const Vec2& d) const {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const Vec2& v : vertices_B_) m = std::max(m, v.dot(d));
+  return m;
+}
+
+double ReachableArea::min_along(const Vec2& d) const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Vec2& v : vertices_B_) m = std::min(m, v.dot(d));
+  return m;
+}
+
+double ReachableArea::extent_along(const Vec2& d) const { return max_along(d) - min_along(d); }
+
+bool ReachableArea::contains_B(const Vec2& p_B) const {
+  std::vector<exact::Point> pts;
+  for (const Vec2& v : vertices_B_) pts.push_back(exact::to_exact(v));
+  return ConvexRegion::from_ccw_points(pts).contains(exact::to_exact(p_B));
+}
+
+double ReachableArea::inner_distance_B(const Vec2& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < vertices_B_.size(); ++i) {
+    const Vec2& a = vertices_B_[i];
+    const Vec2& b = vertices_B_[(i + 1) % vertices_B_.size()];
+    const Vec2 e = b - a;
+    best = std::min(best, (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x())) / e.norm());
+  }
+  return best;
+}
+
+}  // namespace crawlsim

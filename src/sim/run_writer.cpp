@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/run_writer.hpp"
+
+#include "crawlsim/io/atomic_file.hpp"
+
+namespace crawlsim {
+
+nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
+  nlohmann::json j;
+  j["success"] = r.success;
+  if (r.success) {
+    j["failure"] = nullptr;
+  } else {
+    j["failure"] = {{"time", r.end_time}, {"reason", r.failure_reason},
+                    {"leg", r.failure_leg ? nlohmann::json(std::string(leg_name(*r.failure_leg))) : nlohmann::json(nullptr)}};
+  }
+  j["end_time"] = r.end_time;
+  j["distance"] = r.distance;
+  j["mean_speed"] = r.end_time > 0.0 ? r.distance / r.end_time : 0.0;
+  j["transfers"] = r.transfers;
+  j["decisions"] = r.decisions;
+  std::string seq;
+  for (LegId leg : r.sequence) seq += (seq.empty() ? "" : " ") + std::string(leg_name(leg));
+  j["leg_sequence"] = seq;
+  j["min_stability_margin"] = r.min_margin;
+  j["config"] = config;
+  return j;
+}
+
+void write_run(const std::string& dir, const RunResult& r, const nlohmann::json& config) {
+  ensure_directory(dir);
+  std::string events;
+  for (const auto& e : r.events) events += e.dump() + "\n";
+  write_file_atomic(dir + "/timeline.csv", r.timeline_csv);
+  write_file_atomic(dir + "/events.jsonl", events);
+  write_file_atomic(dir + "/summary.json", run_summary(r, config).dump(2) + "\n");
+}
+
+}  // namespace crawlsim

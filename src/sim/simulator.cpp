@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/simulator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/geometry/support_pattern.hpp"
+
+namespace crawlsim {
+
+namespace {
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+}  // namespace
+
+Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
+    : robot_(robot), spec_(motion), gait_(gait), options_(options), motion_(make_motion(motion, robot.com_B)) {
+  for (LegId leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    feet_W_[i] = robot.leg(leg).initial_foot_B;
+    contact_[i] = true;
+  }
+}
+
+std::array<Vec2, kLegCount> Simulator::feet_at(double t) const {
+  std::array<Vec2, kLegCount> f = feet_W_;
+  if (transfer_) {
+    const double up = robot_.transfer.clearance / robot_.transfer.foot_speed;
+    const double move = (transfer_->to_W - transfer_->from_W).norm() / robot_.transfer.foot_speed;
+    double lambda = move > 0.0 ? (t - transfer_->t_lift - up) / move : 1.0;
+    lambda = std::clamp(lambda, 0.0, 1.0);
+    f[static_cast<std::size_t>(index(transfer_->leg))] = transfer_->from_W + lambda * (transfer_->to_W - transfer_->from_W);
+  }
+  return f;
+}
+
+std::optional<Simulator::Violation> Simulator::violation(double t) const {
+  const double s = motion_->path_length(t);
+  const Pose2 pose = motion_->body_pose(s);
+  std::vector<Vec2> stance;
+  for (LegId leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    if (!contact_[i]) continue;
+    stance.push_back(feet_W_[i]);
+    if (!robot_.leg(leg).area.contains_B(pose.to_body(feet_W_[i])))
+      return Violation{"stance foot left its reachable area", leg};
+  }
+  if (!support_pattern(stance, robot_.safety_margin).contains(exact::to_exact(motion_->com_W(s))))
+    return Violation{"CoM left the support pattern", std::nullopt};
+  return std::nullopt;
+}
+
+double Simulator::margin(double t) const {
+  std::vector<Vec2> stance;
+  for (LegId leg : kAllLegs)
+    if (contact_[static_cast<std::size_t>(index(leg))]) stance.push_back(feet_W_[static_cast<std::size_t>(index(leg))]);
+  return signed_inner_distance(support_pattern(stance, robot_.safety_margin), motion_->com_W(motion_->path_length(t)));
+}
+
+void Simulator::sample(double t, RunResult& out) const {
+  const double s = motion_->path_length(t);
+  const Vec2 com = motion_->com_W(s);
+  const auto feet = feet_at(t);
+  std::string row = num(t) + "," + (transfer_ ? "S2" : "S0") + "," +
+                    (transfer_ ? std::string(leg_name(transfer_->leg)) : std::string()) + "," + num(com.x()) + "," +
+                    num(com.y()) + "," + num(motion_->yaw(s));
+  for (LegId leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    row += "," + num(feet[i].x()) + "," + num(feet[i].y()) + "," + (contact_[i] ? "1" : "0");
+  }
+  row += "," + num(margin(t));
+  const PathFrame frame(robot_, *motion_, s, gait_.arc_sample_step);
+  for (LegId leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    row += "," + (contact_[i] ? num(frame.km_double(leg, feet_W_[i])) : std::string());
+  }
+  out.timeline_csv += row + "\n";
+}
+
+RunResult Simulator::run() {
+  RunResult out;
+  GaitGenerator gen(robot_, *motion_, gait_);
+  if (options_.record) {
+    out.timeline_csv = "t,state,transfer_leg,com_x,com_y,yaw";
+    for (LegId leg : kAllLegs) {
+      const std::string n(leg_name(leg));
+      out.timeline_csv += "," + n + "_x," + n + "_y," + n + "_contact";
+    }
+    out.timeline_csv += ",stability_margin,KM_LF,KM_RF,KM_RR,KM_LR\n";
+  }
+  const double dt = gait_.control_period;
+  const double duration = spec_.duration;
+  out.min_margin = std::numeric_limits<double>::infinity();
+  long tick = 0;
+  long sample_index = 0;
+  double t = 0.0;
+  auto next_sample = [&]() { return static_cast<double>(sample_index) * options_.sample_period; };
+  auto record_until = [&](double t_end) {
+    if (!options_.record) return;
+    while (next_sample() <= t_end + 1e-12 && next_sample() <= duration + 1e-12) {
+      sample(next_sample(), out);
+      ++sample_index;
+    }
+  };
+  auto finish_failure = [&](double tf, const Violation& v) {
+    record_until(tf);
+    out.success = false;
+    out.end_time = tf;
+    out.failure_reason = v.reason;
+    out.failure_leg = v.leg;
+    if (options_.record)
+      out.events.push_back({{"t", tf}, {"event", "failure"}, {"reason", v.reason},
+                            {"leg", v.leg ? nlohmann::json(std::string(leg_name(*v.leg))) : nlohmann::json(nullptr)}});
+  };
+  if (auto v = violation(0.0)) {
+    finish_failure(0.0, *v);
+    return out;
+  }
+  bool run_tick = true;
+  for (;;) {
+    if (run_tick && !transfer_) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<FootholdDecision> decisions = gen.tick(t, feet_W_);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (options_.time_decisions && !decisions.empty()) {
+        const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() / decisions.size();
+        for (std::size_t i = 0; i < decisions.size(); ++i) out.decision_us.push_back(us);
+      }
+      out.decisions += static_cast<int>(decisions.size());
+      for (const FootholdDecision& d : decisions) {
+        if (options_.record) {
+          nlohmann::json e{{"t", d.t}, {"event", "decision"}, {"LT", std::string(leg_name(d.lt))}, {"found", d.found},
+                           {"km_min", d.km_min}, {"td_min", d.td_min}, {"td_d", d.td_d}, {"exit_sp", d.exit_sp},
+                           {"vertices", {{"O", d.o_vertices}, {"D", d.d_vertices}, {"OD", d.od_vertices}}}};
+          nlohmann::json tried = nlohmann::json::array();
+          for (const NltAttempt& a : d.attempts)
+            tried.push_back({{"NLT", std::string(leg_name(a.nlt))}, {"lift_samples", a.lift_samples},
+                             {"pieces", a.pieces}, {"vertices", a.vertices}, {"rejected", a.rejected}});
+          e["NLT_tried"] = tried;
+          if (d.found) {
+            e["P"] = point_json(d.foothold_W);
+            e["NLT"] = std::string(leg_name(*d.nlt));
+            e["km_lt"] = d.km_lt;
+          } else {
+            e["reason"] = d.reason;
+          }
+          out.events.push_back(e);
+        }
+        if (!d.found) continue;
+        const auto i = static_cast<std::size_t>(index(d.lt));
+        const double travel = (d.foothold_W - feet_W_[i]).norm();
+        transfer_ = Transfer{d.lt, feet_W_[i], d.foothold_W, t, t + robot_.transfer.duration(travel)};
+        contact_[i] = false;
+        out.transfers += 1;
+        out.sequence.push_back(d.lt);
+        if (options_.record)
+          out.events.push_back({{"t", t}, {"event", "lift"}, {"leg", std::string(leg_name(d.lt))},
+                                {"from", point_json(feet_W_[i])}, {"to", point_json(d.foothold_W)},
+                                {"touchdown_t", transfer_->t_touchdown}});
+      }
+    }
+    out.min_margin = std::min(out.min_margin, margin(t));
+    const double t_tick = static_cast<double>(tick + 1) * dt;
+    double t_end = std::min(t_tick, duration);
+    const bool touchdown = transfer_ && transfer_->t_touchdown <= t_end;
+    if (touchdown) t_end = transfer_->t_touchdown;
+    if (violation(t_end)) {
+      double lo = t, hi = t_end;
+      for (int k = 0; k < 60 && hi - lo > 1e-12; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (violation(mid) ? hi : lo) = mid;
+      }
+      finish_failure(hi, *violation(hi));
+      out.distance = motion_->path_length(hi);
+      return out;
+    }
+    record_until(t_end - 1e-12);
+    t = t_end;
+    run_tick = false;
+    if (touchdown) {
+      const Transfer tr = *transfer_;
+      const auto i = static_cast<std::size_t>(index(tr.leg));
+      const Pose2 pose = motion_->body_pose(motion_->path_length(t));
+      transfer_.reset();
+      feet_W_[i] = tr.to_W;
+      if (!robot_.leg(tr.leg).area.contains_B(pose.to_body(tr.to_W))) {
+        finish_failure(t, Violation{"foot landed outside its reachable area", tr.leg});
+        out.distance = motion_->path_length(t);
+        return out;
+      }
+      contact_[i] = true;
+      if (options_.record)
+        out.events.push_back({{"t", t}, {"event", "touchdown"}, {"leg", std::string(leg_name(tr.leg))},
+                              {"at", point_json(tr.to_W)}});
+    }
+    if (t >= duration) break;
+    if (t >= t_tick) {
+      ++tick;
+      run_tick = true;
+    }
+  }
+  record_until(duration);
+  out.success = true;
+  out.end_time = duration;
+  out.distance = motion_->path_length(duration);
+  if (options_.record) out.events.push_back({{"t", duration}, {"event", "success"}});
+  return out;
+}
+
+}  // namespace crawlsim

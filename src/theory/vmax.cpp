@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/theory/vmax.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "crawlsim/robot/robot_model.hpp"
+
+namespace crawlsim {
+
+VmaxResult compute_vmax(const VmaxInputs& in) {
+  VmaxResult r;
+  r.inputs = in;
+  const double ls = in.l_step, t = in.t_step;
+  r.equations.push_back({"(1)", "V = l / (4 t_step), l = l_step", ls / (4.0 * t),
+                         "support patterns of Fig. 9, body motion during the step ignored"});
+  r.equations.push_back({"(3)", "V = l_step / (3 t_step)", ls / (3.0 * t), "eqs. (1)+(2): rear foot reaches front foot (d = 0)"});
+  if (in.d && !in.a) {
+    r.vmax = (ls + *in.d) / (7.0 * t);
+    r.l_actual = ls + t * r.vmax;
+    r.a_used = 0.5 * (r.l_actual - *in.d);
+    r.equations.push_back({"(2)+(4)", "V = (l_step + d) / (7 t_step)", r.vmax,
+                           "a = (l - d)/2 solved with l = l_step + t_step V"});
+  } else {
+    r.a_used = in.a.value_or(0.08);
+    r.vmax = (ls - r.a_used) / (3.0 * t);
+    r.l_actual = ls + t * r.vmax;
+    r.equations.push_back({"(4)", "V = (l_step - a) / (3 t_step)", r.vmax, "a given"});
+  }
+  return r;
+}
+
+VmaxInputs vmax_inputs_from_robot(const RobotModel& robot, const std::string& robot_file) {
+  VmaxInputs in;
+  in.l_step = robot.stroke_x();
+  in.d = robot.gap_d();
+  in.source = "robot " + robot_file;
+  if (robot.transfer.theory_t_step) {
+    in.t_step = *robot.transfer.theory_t_step;
+    in.t_step_source = "robot transfer.theory_t_step";
+  } else {
+    in.t_step = robot.transfer.duration(in.l_step);
+    in.t_step_source = "transfer profile (l_step + 2 clearance) / foot_speed";
+  }
+  return in;
+}
+
+std::string format_vmax_text(const VmaxResult& r) {
+  std::ostringstream os;
+  char buf[256];
+  os << "crawlsim vmax — theoretical maximum crawl velocity (Dresscher et al. 2014, Sec. 4)\n";
+  os << "inputs (" << r.inputs.source << "):\n";
+  std::snprintf(buf, sizeof buf, "  l_step = %.4f m\n  t_step = %.4f s   (%s)\n", r.inputs.l_step, r.inputs.t_step,
+                r.inputs.t_step_source.c_str());
+  os << buf;
+  if (r.inputs.d) {
+    std::snprintf(buf, sizeof buf, "  d      = %.4f m\n", *r.inputs.d);
+    os << buf;
+  }
+  std::snprintf(buf, sizeof buf, "  a      = %.4f m   (%s)\n\n", r.a_used, r.inputs.a ? "given" : (r.inputs.d ? "solved" : "paper"));
+  os << buf;
+  std::snprintf(buf, sizeof buf, "  %-8s %-34s %10s\n", "eq.", "formula", "V [m/s]");
+  os << buf;
+  for (const auto& e : r.equations) {
+    std::snprintf(buf, sizeof buf, "  %-8s %-34s %10.4f\n", e.label.c_str(), e.formula.c_str(), e.value);
+    os << buf;
+  }
+  std::snprintf(buf, sizeof buf, "\nV_max = %.4f m/s (l = l_step + t_step V = %.4f m)\n", r.vmax, r.l_actual);
+  os << buf;
+  return os.str();
+}
+
+nlohmann::json vmax_to_json(const VmaxResult& r) {
+  nlohmann::json j;
+  j["inputs"] = {{"l_step", r.inputs.l_step}, {"t_step", r.inputs.t_step}, {"source", r.inputs.source},
+                 {"t_step_source", r.inputs.t_step_source}};
+  if (r.inputs.a) j["inputs"]["a"] = *r.inputs.a;
+  if (r.inputs.d) j["inputs"]["d"] = *r.inputs.d;
+  j["l_step"] = r.inputs.l_step;
+  j["t_step"] = r.inputs.t_step;
+  if (r.inputs.d) j["d"] = *r.inputs.d;
+  j["a"] = r.a_used;
+  j["l"] = r.l_actual;
+  j["V"] = r.vmax;
+  nlohmann::json eqs = nlohmann::json::array();
+  for (const auto& e : r.equations) eqs.push_back({{"equation", e.label}, {"formula", e.formula}, {"V", e.value}, {"note", e.note}});
+  j["equations"] = eqs;
+  return j;
+}
+
+}  // namespace crawlsim
