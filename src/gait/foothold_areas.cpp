@@ -2,6 +2,7 @@
 #include "crawlsim/gait/foothold_areas.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
@@ -112,6 +113,48 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lo
   piece = piece.intersected(c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead)));
   if (piece.empty()) return piece;
   return piece.intersected(inscribed_disk(c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices));
+}
+
+ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const FT& s_lift, const ConvexRegion& piece) {
+  LegId other = LegId::LF;
+  for (LegId leg : kAllLegs)
+    if (leg != c.lt && leg != nlt && leg != nlt2) other = leg;
+  const auto i2 = static_cast<std::size_t>(index(nlt2));
+  const auto io = static_cast<std::size_t>(index(other));
+  FT s2 = (c.km[i2] < c.km[io] ? c.km[i2] : c.km[io]) - c.td_min;
+  if (s2 < s_lift + c.td_min) return ConvexRegion();
+  const ConvexRegion reach = c.frame->area_at(nlt, s_lift);
+  const exact::Vector u = c.frame->com_at(s_lift + 1) - c.frame->com_at(s_lift);
+  const Point nominal = exact::to_exact(c.frame->motion().body_pose(c.frame->s0() + exact::to_double(s_lift))
+                                            .to_world(c.frame->robot().leg(nlt).area.centroid_B()));
+  std::optional<Point> front;
+  FT best = 0;
+  for (const Point& v : reach.vertices()) {
+    const FT along = (v - nominal) * u;
+    if (!front || along > best) {
+      best = along;
+      front = v;
+    }
+  }
+  Point est = *front;
+  for (const exact::Line& l : reach.edge_lines()) {
+    const exact::Line through(nominal, u);
+    const auto side = l.oriented_side(nominal);
+    if (side == CGAL::ON_NEGATIVE_SIDE) continue;
+    const FT k = l.a() * u.x() + l.b() * u.y();
+    if (!(k < 0)) continue;
+    const FT t = -(l.a() * nominal.x() + l.b() * nominal.y() + l.c()) / k;
+    const Point q = nominal + u * t;
+    if (reach.contains(q)) est = q;
+  }
+  ConvexRegion out = piece;
+  for (const Point& q : critical_points(c.frame->com_at(s2), c.safety_margin)) {
+    const auto wedge = lift_wedge(q, c.feet[io], est);
+    if (!wedge) return ConvexRegion();
+    out = out.clipped(wedge->first).clipped(wedge->second);
+    if (out.empty()) break;
+  }
+  return out;
 }
 
 }  // namespace crawlsim

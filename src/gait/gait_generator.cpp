@@ -121,6 +121,11 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     std::vector<ConvexRegion> pieces;
     for (const FT& sl : instants) {
       ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step);
+      if (!p.empty() && params_.mode == GaitMode::Wave && params_.next_lift_check) {
+        const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
+        const LegId nlt2 = seq[(npos + 1) % 4];
+        if (nlt2 != lt) p = clip_next_lift(c, nlt, nlt2, sl, p);
+      }
       if (p.empty()) continue;
       a.vertices += static_cast<int>(p.vertices().size());
       pieces.push_back(std::move(p));

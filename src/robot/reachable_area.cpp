@@ -26,15 +26,18 @@ ReachableArea::ReachableArea(std::vector<Vec2> vertices_B) : vertices_B_(std::mo
 }
 
 Vec2 ReachableArea::centroid_B() const {
-  const double a = signed_area(vertices_B_);
+  Vec2 origin(0.0, 0.0);
+  for (const Vec2& v : vertices_B_) origin += v / static_cast<double>(vertices_B_.size());
+  double twice_area = 0.0;
   Vec2 c(0.0, 0.0);
   for (std::size_t i = 0; i < vertices_B_.size(); ++i) {
-    const Vec2& p = vertices_B_[i];
-    const Vec2& q = vertices_B_[(i + 1) % vertices_B_.size()];
+    const Vec2 p = vertices_B_[i] - origin;
+    const Vec2 q = vertices_B_[(i + 1) % vertices_B_.size()] - origin;
     const double cross = p.x() * q.y() - q.x() * p.y();
+    twice_area += cross;
     c += (p + q) * cross;
   }
-  return c / (6.0 * a);
+  return origin + c / (3.0 * twice_area);
 }
 
 double ReachableArea::area() const { return signed_area(vertices_B_); }

@@ -41,6 +41,13 @@ std::vector<exact::FT> lift_instants(const StepContext& c, LegId nlt, int sample
 ConvexRegion abc_piece(const StepContext& c, LegId nlt, const exact::FT& s_lift, int lookahead,
                        const ConvexRegion& od, int disk_vertices, double arc_step);
 
+/// Area C, second part (wave mode; docs/model.md): the leg after NLT in the wave sequence,
+/// `nlt2`, can still be lifted at its latest instant s_L2 = min(KM_nlt2, KM_other) − TD_min:
+/// c(s_L2) ∈ triangle(P, f_other, NLT's estimated foothold), NLT's foothold estimated at the
+/// front of its reach (along the motion) at s_L. Clips `piece`; empty when impossible.
+ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const exact::FT& s_lift,
+                            const ConvexRegion& piece);
+
 /// The two stance legs other than LT and NLT.
 std::array<LegId, 2> remaining_pair(LegId lt, LegId nlt);
 
