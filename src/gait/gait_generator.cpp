@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/foothold_selector.hpp"
+#include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 
 namespace crawlsim {
@@ -39,15 +41,17 @@ bool GaitGenerator::can_lift(double t, LegId lt, const std::array<Vec2, kLegCoun
 std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const {
   const PathFrame frame(robot_, motion_, s, params_.arc_sample_step);
   const auto seq = wave_sequence(s);
-  std::vector<std::pair<FT, int>> ranked;
+  std::vector<std::tuple<FT, bool, int>> ranked;
+  const double t = s / motion_.speed();
   for (int pos = 0; pos < kLegCount; ++pos) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
-    ranked.emplace_back(frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])), pos);
+    ranked.emplace_back(frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])),
+                        !can_lift(t, leg, feet_W), pos);
   }
   std::sort(ranked.begin(), ranked.end());
   std::vector<LegId> order;
   if (priority_) order.push_back(*priority_);
-  for (const auto& [km, pos] : ranked) {
+  for (const auto& [km, blocked, pos] : ranked) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
     if (std::find(order.begin(), order.end(), leg) == order.end()) order.push_back(leg);
   }
@@ -89,16 +93,22 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
     return d;
   }
-  const ConvexRegion O = area_O(c, params_.area_o_transfer == AreaOTransfer::Largest ? td_d : c.td_min);
-  d.o_vertices = static_cast<int>(O.vertices().size());
-  if (O.empty()) {
-    d.reason = "O empty: no foothold stays in reach until KM_min + TD";
-    return d;
+  std::vector<ConvexRegion> od_pieces;
+  const int rings = params_.area_o_transfer == AreaOTransfer::Largest ? params_.o_rings : 1;
+  const FT r_d = c.foot_travel(td_d);
+  for (int i = rings; i >= 1; --i) {
+    const FT r = r_d * FT(i) / FT(rings);
+    const FT td = params_.area_o_transfer == AreaOTransfer::Largest ? (r + c.two_clearance) / c.foot_per_td : c.td_min;
+    const ConvexRegion O = area_O(c, td);
+    if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
+    if (O.empty()) continue;
+    ConvexRegion piece = O.intersected(i == rings ? D : inscribed_disk(c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices));
+    if (piece.empty()) continue;
+    d.od_vertices += static_cast<int>(piece.vertices().size());
+    od_pieces.push_back(std::move(piece));
   }
-  const ConvexRegion OD = O.intersected(D);
-  d.od_vertices = static_cast<int>(OD.vertices().size());
-  if (OD.empty()) {
-    d.reason = "O ∩ D empty";
+  if (od_pieces.empty()) {
+    d.reason = "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
     return d;
   }
   const auto seq = wave_sequence(s);
@@ -119,7 +129,8 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     const auto instants = lift_instants(c, nlt, params_.lift_samples);
     a.lift_samples = static_cast<int>(instants.size());
     std::vector<ConvexRegion> pieces;
-    for (const FT& sl : instants) {
+    for (const FT& sl : instants)
+      for (const ConvexRegion& OD : od_pieces) {
       ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step);
       if (!p.empty() && params_.mode == GaitMode::Wave && params_.next_lift_check) {
         const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
@@ -129,7 +140,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
       if (p.empty()) continue;
       a.vertices += static_cast<int>(p.vertices().size());
       pieces.push_back(std::move(p));
-    }
+      }
     a.pieces = static_cast<int>(pieces.size());
     if (instants.empty()) {
       a.rejected = "no lift instant: NLT or the remaining pair reach their limit within 2 TD_min";

@@ -55,6 +55,11 @@ class GaitGenerator {
   /// counter-clockwise of it).
   std::array<LegId, kLegCount> wave_sequence(double s) const;
   std::optional<LegId> priority() const { return priority_; }
+  /// S0's order: [priority leg], then legs by rising KM; equal KM (exact) goes to liftable
+  /// legs first, then by position in the wave sequence (docs/model.md, "Leg preference").
+  std::vector<LegId> preference(double t, const std::array<Vec2, kLegCount>& feet_W) const {
+    return leg_preference(motion_.path_length(t), feet_W);
+  }
 
  private:
   std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const;
