@@ -4,6 +4,14 @@ include(Catch)
 add_executable(crawlsim_tests
   test_main.cpp
   test_vmax.cpp
+  test_configs.cpp
+  test_geometry.cpp
+  test_gait.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests)
+target_compile_definitions(crawlsim_tests PRIVATE CRAWLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(crawlsim_tests PRIVATE CGAL::CGAL)
+
+add_test(NAME cli.bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:crawlsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+add_test(NAME cli.basics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})

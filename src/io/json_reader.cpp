@@ -151,6 +151,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
     const auto pos = what.find("syntax error");
     throw ConfigError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " +
                                     std::to_string(col) + ": " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    throw ConfigError(file, "", "malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
 }
 

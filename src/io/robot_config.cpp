@@ -32,6 +32,10 @@ std::vector<Vec2> read_polygon(const JsonNode& area) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
       if (pts[i] == pts[j]) verts.at(j).fail("repeats vertex " + std::to_string(i));
+  bool collinear = true;
+  for (std::size_t i = 2; i < n; ++i)
+    collinear = collinear && CGAL::collinear(poly[0], poly[1], poly[static_cast<int>(i)]);
+  if (collinear) verts.fail("polygon has zero area (all vertices on one line)");
   if (!poly.is_simple()) verts.fail("polygon is self-intersecting (not simple)");
   if (poly.area() == 0) verts.fail("polygon has zero area");
   if (!poly.is_convex()) verts.fail("reachable area must be convex (the foothold search relies on it)");

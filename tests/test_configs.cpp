@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/motion_config.hpp"
+#include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/robot/three_dof_leg.hpp"
+
+using namespace crawlsim;
+
+namespace {
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+const std::string kSource = CRAWLSIM_SOURCE_DIR;
+}  // namespace
+
+TEST_CASE("the embedded default robot is the shipped config file, byte for byte", "[config]") {
+  CHECK(std::string(embedded_default_robot_json()) == read_text(kSource + "/configs/robots/dresscher2014.json"));
+}
+
+TEST_CASE("the default robot has the DESIGN.md geometry and the Fig. 14 stance", "[config]") {
+  const RobotModel r = default_robot().model;
+  CHECK(r.stroke_x() == Approx(0.51));
+  CHECK(r.gap_d() == Approx(0.49));
+  CHECK(r.leg(LegId::LF).initial_foot_B.x() == Approx((0.245 + 0.755) / 2));
+  CHECK(r.leg(LegId::LF).initial_foot_B.y() == Approx((0.40 + 0.70) / 2));
+  CHECK(r.com_B.x() == Approx(-0.1));
+  CHECK(r.com_B.y() == Approx(0.0).margin(1e-15));
+}
+
+TEST_CASE("a clockwise polygon is accepted and normalised to counter-clockwise", "[config]") {
+  auto doc = nlohmann::json::parse(embedded_default_robot_json());
+  doc["legs"][0]["reachable_area"] = {{"type", "polygon"},
+                                      {"vertices", {{0.245, 0.40}, {0.245, 0.70}, {0.755, 0.70}, {0.755, 0.40}}}};
+  const RobotModel r = parse_robot(doc, "cw.json").model;
+  CHECK(r.leg(LegId::LF).area.area() == Approx(0.51 * 0.30));
+}
+
+TEST_CASE("every bad-input corpus file is refused with its expected message", "[config][bad-input]") {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/tests/data/bad")) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    std::string expect = read_text(entry.path().string().substr(0, path.size() - 5) + ".expect");
+    expect.erase(expect.find_last_not_of("\n") + 1);
+    INFO(path);
+    try {
+      load_robot_file(path);
+      FAIL("accepted " << path);
+    } catch (const ConfigError& e) {
+      CHECK(e.file() == path);
+      CHECK_THAT(std::string(e.what()), Catch::Contains(expect));
+    }
+  }
+  CHECK(files >= 15);
+}
+
+TEST_CASE("motion and gait files are validated with JSON pointers", "[config]") {
+  CHECK_THROWS_WITH(parse_motion(nlohmann::json::parse(R"({"type": "hop"})"), "m.json"),
+                    Catch::Contains("m.json: /type: expected one of crab, turn, crab-turn"));
+  CHECK_THROWS_WITH(parse_motion(nlohmann::json::parse(R"({"type": "crab", "speed": 0})"), "m.json"),
+                    Catch::Contains("/speed: must be positive"));
+  const MotionSpec m = parse_motion(nlohmann::json::parse(R"({"type": "crab", "crab_angle": "90deg"})"), "m.json");
+  CHECK(m.crab_angle == Approx(3.14159265358979323846 / 2));
+  CHECK_THROWS_WITH(parse_gait(nlohmann::json::parse(R"({"mode": "wave", "lift_samples": 2.5})"), "g.json"),
+                    Catch::Contains("g.json: /lift_samples: expected an integer"));
+}
+
+TEST_CASE("the 3-DOF leg's derived polygon lies inside the true reachable area", "[config][kinematics]") {
+  const RobotConfig cfg = load_robot_file(kSource + "/configs/robots/three-dof-leg.json");
+  const auto& leg_json = cfg.source["legs"][0]["reachable_area"];
+  ThreeDofLegParams p;
+  p.coxa = leg_json["coxa"];
+  p.femur = leg_json["femur"];
+  p.tibia = leg_json["tibia"];
+  p.height = leg_json["height"];
+  p.mount_yaw = 3.14159265358979323846 / 2;
+  p.hip_yaw_limits = Eigen::Vector2d(leg_json["hip_yaw_limits"][0].get<double>(), leg_json["hip_yaw_limits"][1].get<double>());
+  p.hip_pitch_limits = Eigen::Vector2d(leg_json["hip_pitch_limits"][0].get<double>(), leg_json["hip_pitch_limits"][1].get<double>());
+  p.knee_limits = Eigen::Vector2d(leg_json["knee_limits"][0].get<double>(), leg_json["knee_limits"][1].get<double>());
+  const ThreeDofLeg kin(p);
+  const LegModel& lf = cfg.model.leg(LegId::LF);
+  const auto& verts = lf.area.vertices_B();
+  double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
+  for (const Vec2& v : verts) {
+    xmin = std::min(xmin, v.x()); xmax = std::max(xmax, v.x());
+    ymin = std::min(ymin, v.y()); ymax = std::max(ymax, v.y());
+  }
+  int inside = 0;
+  for (int i = 0; i <= 60; ++i)
+    for (int j = 0; j <= 60; ++j) {
+      const Vec2 q(xmin + (xmax - xmin) * i / 60.0, ymin + (ymax - ymin) * j / 60.0);
+      if (!lf.area.contains_B(q)) continue;
+      ++inside;
+      const Vec2 rel = q - lf.pivot_B;
+      // leg frame: rotate by -mount_yaw
+      const Eigen::Vector3d foot_L(rel.y(), -rel.x(), -p.height);
+      const auto qsol = kin.inverse(foot_L);
+      INFO("point " << q.transpose());
+      REQUIRE(qsol);
+      const Eigen::Vector3d back = kin.forward(*qsol);
+      CHECK((back - foot_L).norm() == Approx(0.0).margin(1e-9));
+    }
+  CHECK(inside > 500);
+}

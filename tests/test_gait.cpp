@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "crawlsim/gait/foothold_areas.hpp"
+#include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/sim/simulator.hpp"
+#include "crawlsim/theory/vmax.hpp"
+
+using namespace crawlsim;
+using exact::FT;
+
+namespace {
+
+/// Independent whole-run checker: reads timeline.csv text and the robot, and checks at every
+/// sample before the end that the CoM is inside the convex hull of the contact feet (by
+/// Carathéodory: inside some triangle of them, exact orientation tests) and every contact foot
+/// is inside its rectangle/polygon in the body frame rebuilt from (com, yaw).
+struct CheckStats {
+  int rows = 0;
+};
+
+bool in_triangle(const exact::Point& p, const exact::Point& a, const exact::Point& b, const exact::Point& c) {
+  const auto t = CGAL::orientation(a, b, c);
+  if (t == CGAL::COLLINEAR) return false;
+  return CGAL::orientation(a, b, p) != -t && CGAL::orientation(b, c, p) != -t && CGAL::orientation(c, a, p) != -t;
+}
+
+bool in_polygon_tol(const std::vector<Vec2>& poly, const Vec2& p, double tol) {
+  double signed_area = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % poly.size()];
+    signed_area += a.x() * b.y() - b.x() * a.y();
+  }
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % poly.size()];
+    const Vec2 e = b - a;
+    const double cross = (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x())) / e.norm();
+    if ((signed_area > 0 ? cross : -cross) < -tol) return false;
+  }
+  return true;
+}
+
+CheckStats check_timeline(const std::string& csv, const RobotModel& robot, double end_time) {
+  CheckStats st;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  REQUIRE(line.rfind("t,state,transfer_leg,com_x,com_y,yaw,LF_x,LF_y,LF_contact", 0) == 0);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) f.push_back(cell);
+    const double t = std::stod(f[0]);
+    if (t >= end_time - 1e-9) continue;
+    const Vec2 com(std::stod(f[3]), std::stod(f[4]));
+    const double yaw = std::stod(f[5]);
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const Vec2 origin = com - Vec2(c * robot.com_B.x() - s * robot.com_B.y(), s * robot.com_B.x() + c * robot.com_B.y());
+    std::vector<exact::Point> contact;
+    for (LegId leg : kAllLegs) {
+      const std::size_t k = 6 + 3 * static_cast<std::size_t>(index(leg));
+      const Vec2 p(std::stod(f[k]), std::stod(f[k + 1]));
+      if (f[k + 2] != "1") continue;
+      contact.push_back(exact::to_exact(p));
+      const Vec2 d = p - origin;
+      const Vec2 p_B(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+      INFO("t = " << t << " leg " << leg_name(leg));
+      CHECK(in_polygon_tol(robot.leg(leg).area.vertices_B(), p_B, 1e-9));
+    }
+    bool supported = false;
+    for (std::size_t i = 0; i < contact.size(); ++i)
+      for (std::size_t j = i + 1; j < contact.size(); ++j)
+        for (std::size_t k = j + 1; k < contact.size(); ++k)
+          supported = supported || in_triangle(exact::to_exact(com), contact[i], contact[j], contact[k]);
+    INFO("t = " << t);
+    CHECK(contact.size() >= 3);
+    CHECK(supported);
+    ++st.rows;
+  }
+  return st;
+}
+
+void check_transfers(const RunResult& r, const RobotModel& robot) {
+  for (const auto& e : r.events) {
+    if (e.at("event") != "lift") continue;
+    const Vec2 from(e["from"][0].get<double>(), e["from"][1].get<double>());
+    const Vec2 to(e["to"][0].get<double>(), e["to"][1].get<double>());
+    const double expected = ((to - from).norm() + 2 * robot.transfer.clearance) / robot.transfer.foot_speed;
+    CHECK(e["touchdown_t"].get<double>() - e["t"].get<double>() == Approx(expected).margin(1e-12));
+  }
+}
+
+RunResult run(const RobotModel& robot, MotionType type, double speed, GaitMode mode, double crab = 0.0,
+              double radius = 2.0, double duration = 25.0) {
+  MotionSpec m;
+  m.type = type;
+  m.speed = speed;
+  m.crab_angle = crab;
+  m.radius = radius;
+  m.duration = duration;
+  GaitParams g;
+  g.mode = mode;
+  return Simulator(robot, m, g).run();
+}
+
+}  // namespace
+
+TEST_CASE("the wave gait walks straight forward for 25 s at 0.3 m/s on the default robot", "[gait][run]") {
+  const RobotModel robot = default_robot().model;
+  const RunResult r = run(robot, MotionType::Crab, 0.3, GaitMode::Wave);
+  CHECK(r.success);
+  CHECK(r.distance == Approx(0.3 * 25));
+  CHECK(r.transfers > 40);
+  // the crawl sequence LF-RR-RF-LR holds throughout a forward run
+  for (std::size_t i = 0; i + 4 < r.sequence.size(); ++i) CHECK(r.sequence[i] == r.sequence[i + 4]);
+  const CheckStats st = check_timeline(r.timeline_csv, robot, r.end_time);
+  CHECK(st.rows == 2500);
+  check_transfers(r, robot);
+}
+
+TEST_CASE("whole-run invariants hold over runs of both modes and all motion types", "[gait][run]") {
+  const RobotModel robot = default_robot().model;
+  const std::vector<RunResult> runs{
+      run(robot, MotionType::Crab, 0.5, GaitMode::Wave, 0.0, 2.0, 6.0),
+      run(robot, MotionType::Crab, 0.1, GaitMode::Random, 0.0, 2.0, 6.0),
+      run(robot, MotionType::Crab, 0.2, GaitMode::Wave, 3.14159265358979323846 / 2, 2.0, 6.0),
+      run(robot, MotionType::Crab, 0.1, GaitMode::Wave, 3.14159265358979323846, 2.0, 6.0),
+      run(robot, MotionType::Turn, 0.1, GaitMode::Wave, 0.0, 1.0, 6.0),
+      run(robot, MotionType::Turn, 0.1, GaitMode::Random, 0.0, 2.0, 6.0),
+      run(robot, MotionType::CrabTurn, 0.1, GaitMode::Wave, 0.0, 2.0, 6.0),
+      run(robot, MotionType::CrabTurn, 0.1, GaitMode::Random, 0.0, 1.0, 6.0)};
+  for (const RunResult& r : runs) {
+    const CheckStats st = check_timeline(r.timeline_csv, robot, r.end_time);
+    CHECK(st.rows > 0);
+    check_transfers(r, robot);
+    if (!r.success) CHECK(!r.failure_reason.empty());
+  }
+}
+
+TEST_CASE("no straight run succeeds above the eq. (4) bound of its geometry", "[gait][theory]") {
+  const RobotConfig cfg = default_robot();
+  RobotModel robot = cfg.model;
+  robot.transfer.theory_t_step.reset();
+  const double bound = compute_vmax(vmax_inputs_from_robot(robot, cfg.file)).vmax;  // (0.51 + 0.49) / (7 * 0.142)
+  CHECK(bound == Approx((0.51 + 0.49) / (7 * (0.51 + 0.2) / 5)));
+  for (double factor : {1.01, 1.1, 1.3}) {
+    INFO("speed " << factor * bound);
+    for (GaitMode mode : {GaitMode::Wave, GaitMode::Random}) CHECK_FALSE(run(robot, MotionType::Crab, factor * bound, mode).success);
+  }
+}
+
+TEST_CASE("a run is deterministic: same inputs, identical timeline and events", "[gait][run]") {
+  const RobotModel robot = default_robot().model;
+  const RunResult a = run(robot, MotionType::Crab, 0.4, GaitMode::Wave, 0.0, 2.0, 3.0);
+  const RunResult b = run(robot, MotionType::Crab, 0.4, GaitMode::Wave, 0.0, 2.0, 3.0);
+  CHECK(a.timeline_csv == b.timeline_csv);
+  REQUIRE(a.events.size() == b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) CHECK(a.events[i].dump() == b.events[i].dump());
+}
+
+TEST_CASE("area D is sound and covers most of its exact set at the Fig. 14 stance", "[gait][areas]") {
+  // Default robot at t = 0, LT = LF, forward 0.3 m/s: S = {RF, RR, LR} at their area centres.
+  const RobotModel robot = default_robot().model;
+  MotionSpec m;
+  m.speed = 0.3;
+  const auto motion = make_motion(m, robot.com_B);
+  const PathFrame frame(robot, *motion, 0.0);
+  std::array<Vec2, kLegCount> feet;
+  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
+  const StepContext c = StepContext::make(frame, LegId::LF, feet);
+  FT td_d, exit_sp;
+  const ConvexRegion D = area_D(c, 16, td_d, exit_sp);
+  REQUIRE_FALSE(D.empty());
+  // KM_min over S is the rear legs' 0.255 m; the CoM leaves triangle(RF, RR, LR) through the
+  // RF-LR diagonal x = 0 after 0.1 m... from the rear it is inside; it exits at the front edge.
+  CHECK(exact::to_double(c.km_min) == Approx(0.5 - 0.245));
+  const Vec2 f = feet[0];
+  const double v = 0.3, vf = 5.0, h = 0.1;
+  // Independent brute force: step the CoM forward in 0.1 mm and find how far it can travel with
+  // the CoM in triangle(S) and every stance foot in reach; P passes when TD(P) is within it.
+  double sigma_ok = 0.0;
+  for (int k = 0; k <= 10000; ++k) {
+    const double sigma = k * 1e-4;
+    const Vec2 com = robot.com_B + Vec2(sigma, 0);
+    bool ok = support_pattern({feet[1], feet[2], feet[3]}, 0).contains(exact::to_exact(com));
+    for (int leg = 1; leg < 4 && ok; ++leg)
+      ok = robot.legs[static_cast<std::size_t>(leg)].area.contains_B(feet[static_cast<std::size_t>(leg)] - Vec2(sigma, 0));
+    if (!ok) break;
+    sigma_ok = sigma;
+  }
+  int in_computed = 0, in_exact = 0;
+  for (int i = -80; i <= 80; ++i)
+    for (int j = -80; j <= 80; ++j) {
+      const Vec2 p = f + Vec2(i, j) * 0.015;
+      const double td = v * ((p - f).norm() + 2 * h) / vf;
+      const bool ok = td <= sigma_ok;
+      const bool computed = D.contains(exact::to_exact(p));
+      if (computed) {
+        INFO("P = " << p.transpose());
+        CHECK(ok);
+        ++in_computed;
+      }
+      in_exact += ok;
+    }
+  CHECK(in_computed > 0);
+  CHECK(static_cast<double>(in_computed) / in_exact >= 0.9);
+}
+
+TEST_CASE("area O is an exact translate intersection for a rectangle on a straight path", "[gait][areas]") {
+  const RobotModel robot = default_robot().model;
+  MotionSpec m;
+  m.speed = 0.3;
+  const auto motion = make_motion(m, robot.com_B);
+  const PathFrame frame(robot, *motion, 0.0);
+  std::array<Vec2, kLegCount> feet;
+  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
+  const StepContext c = StepContext::make(frame, LegId::LF, feet);
+  const FT td = FT(1) / FT(10);
+  const ConvexRegion O = area_O(c, td);
+  // in reach for sigma in [TD_min, KM_min + td]: x in [0.245 + KM_min + td, 0.755 + TD_min]
+  const double td_min = 0.3 * 0.2 / 5;
+  CHECK(O.area() == Approx((0.755 + td_min - (0.245 + 0.255 + 0.1)) * 0.30));
+  for (const auto& p : O.vertices()) {
+    const Vec2 q = exact::to_double(p);
+    CHECK((q.x() == Approx(0.755 + td_min) || q.x() == Approx(0.245 + 0.255 + 0.1)));
+  }
+}
