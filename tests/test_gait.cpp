@@ -110,6 +110,22 @@ RunResult run(const RobotModel& robot, MotionType type, double speed, GaitMode m
   return Simulator(robot, m, g).run();
 }
 
+/// Shared fixture: the default robot at the Fig. 14 stance (feet at area centres, CoM 0.1 m
+/// to the rear), t = 0, moving straight forward at 0.3 m/s, deciding for LT = LF.
+struct Fig14Forward {
+  RobotModel robot = default_robot().model;
+  std::unique_ptr<MotionProfile> motion = make_motion(MotionSpec{MotionType::Crab, 0.3}, robot.com_B);
+  PathFrame frame{robot, *motion, 0.0};
+  std::array<Vec2, kLegCount> feet = initial_feet(robot);
+  StepContext c = StepContext::make(frame, LegId::LF, feet);
+
+  static std::array<Vec2, kLegCount> initial_feet(const RobotModel& r) {
+    std::array<Vec2, kLegCount> f;
+    for (LegId leg : kAllLegs) f[static_cast<std::size_t>(index(leg))] = r.leg(leg).initial_foot_B;
+    return f;
+  }
+};
+
 }  // namespace
 
 TEST_CASE("the wave gait walks straight forward for 25 s at 0.3 m/s on the default robot", "[gait][run]") {
@@ -165,21 +181,11 @@ TEST_CASE("a run is deterministic: same inputs, identical timeline and events", 
   for (std::size_t i = 0; i < a.events.size(); ++i) CHECK(a.events[i].dump() == b.events[i].dump());
 }
 
-TEST_CASE("area D is sound and covers most of its exact set at the Fig. 14 stance", "[gait][areas]") {
-  // Default robot at t = 0, LT = LF, forward 0.3 m/s: S = {RF, RR, LR} at their area centres.
-  const RobotModel robot = default_robot().model;
-  MotionSpec m;
-  m.speed = 0.3;
-  const auto motion = make_motion(m, robot.com_B);
-  const PathFrame frame(robot, *motion, 0.0);
-  std::array<Vec2, kLegCount> feet;
-  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
-  const StepContext c = StepContext::make(frame, LegId::LF, feet);
+TEST_CASE_METHOD(Fig14Forward, "area D is sound and covers most of its exact set at the Fig. 14 stance", "[gait][areas]") {
   FT td_d, exit_sp;
   const ConvexRegion D = area_D(c, 16, td_d, exit_sp);
   REQUIRE_FALSE(D.empty());
-  // KM_min over S is the rear legs' 0.255 m; the CoM leaves triangle(RF, RR, LR) through the
-  // RF-LR diagonal x = 0 after 0.1 m... from the rear it is inside; it exits at the front edge.
+  // Every stance foot sits at its area's centre x, 0.5 - 0.245 m ahead of the area's rear edge.
   CHECK(exact::to_double(c.km_min) == Approx(0.5 - 0.245));
   const Vec2 f = feet[0];
   const double v = 0.3, vf = 5.0, h = 0.1;
@@ -213,15 +219,7 @@ TEST_CASE("area D is sound and covers most of its exact set at the Fig. 14 stanc
   CHECK(static_cast<double>(in_computed) / in_exact >= 0.9);
 }
 
-TEST_CASE("area O is an exact translate intersection for a rectangle on a straight path", "[gait][areas]") {
-  const RobotModel robot = default_robot().model;
-  MotionSpec m;
-  m.speed = 0.3;
-  const auto motion = make_motion(m, robot.com_B);
-  const PathFrame frame(robot, *motion, 0.0);
-  std::array<Vec2, kLegCount> feet;
-  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
-  const StepContext c = StepContext::make(frame, LegId::LF, feet);
+TEST_CASE_METHOD(Fig14Forward, "area O is an exact translate intersection for a rectangle on a straight path", "[gait][areas]") {
   const FT td = FT(1) / FT(10);
   const ConvexRegion O = area_O(c, td);
   // in reach for sigma in [TD_min, KM_min + td]: x in [0.245 + KM_min + td, 0.755 + TD_min]
