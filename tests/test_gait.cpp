@@ -230,3 +230,49 @@ TEST_CASE_METHOD(Fig14Forward, "area O is an exact translate intersection for a 
     CHECK((q.x() == Approx(0.755 + td_min) || q.x() == Approx(0.245 + 0.255 + 0.1)));
   }
 }
+
+TEST_CASE_METHOD(Fig14Forward, "area D is empty when a stance leg is about to reach its limit", "[gait][areas]") {
+  // Move RR's foot to 1 mm in front of its area's rear edge: KM_RR = 0.001 m < TD_min = 0.3 * 0.2 / 5,
+  // so no transfer of LF, however short, ends before RR runs out of reach.
+  feet[static_cast<std::size_t>(index(LegId::RR))] = Vec2(-0.755 + 0.001, -0.55);
+  const StepContext near_limit = StepContext::make(frame, LegId::LF, feet);
+  CHECK(exact::to_double(near_limit.km_min) == Approx(0.001));
+  FT td_d, exit_sp;
+  CHECK(area_D(near_limit, 16, td_d, exit_sp).empty());
+  CHECK(exact::to_double(td_d) == Approx(0.001));
+}
+
+TEST_CASE_METHOD(Fig14Forward, "every piece of A ∩ B ∩ C passes a direct check of its conditions", "[gait][areas]") {
+  // LT = LF, NLT = RR, {a, b} = {RF, LR}: for sampled P in a piece at lift instant s_L, check directly
+  // that TD(P) <= s_L, that the CoM at s_L and s_L + TD_min lies in triangle(P, RF, LR), and that P is
+  // in LF's reach (rectangle translated by sigma) for sigma in [s_L, s_L + 3 TD_min].
+  FT td_d, exit_sp;
+  const ConvexRegion D = area_D(c, 16, td_d, exit_sp);
+  const ConvexRegion OD = area_O(c, td_d).intersected(D);
+  REQUIRE_FALSE(OD.empty());
+  const auto instants = lift_instants(c, LegId::RR, 7);
+  REQUIRE(instants.size() == 7);
+  const Vec2 rf = feet[1], lr = feet[3], lf = feet[0];
+  int checked = 0;
+  for (const FT& sl_exact : instants) {
+    const ConvexRegion piece = abc_piece(c, LegId::RR, sl_exact, 3, OD, 16, 0.02);
+    if (piece.empty()) continue;
+    const double sl = exact::to_double(sl_exact), td_min = 0.3 * 0.2 / 5;
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; j <= 40; ++j) {
+        const Vec2 p = Vec2(0.0, 0.2) + Vec2(i * 0.03, j * 0.015);
+        if (!piece.contains(exact::to_exact(p))) continue;
+        ++checked;
+        CHECK(0.3 * ((p - lf).norm() + 0.2) / 5 <= sl + 1e-12);
+        for (double sigma : {sl, sl + td_min}) {
+          const Vec2 com = robot.com_B + Vec2(sigma, 0);
+          CHECK(support_pattern({p, rf, lr}, 0).contains(exact::to_exact(com)));
+        }
+        for (int k = 0; k <= 20; ++k) {
+          const double sigma = sl + 3 * td_min * k / 20;
+          CHECK(robot.leg(LegId::LF).area.contains_B(p - Vec2(sigma, 0)));
+        }
+      }
+  }
+  CHECK(checked > 20);
+}
