@@ -56,6 +56,9 @@ target_include_directories(crawlsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(crawlsim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                     PRIVATE CGAL::CGAL)
 target_compile_options(crawlsim_core PRIVATE -Wall -Wextra)
+# Sweeps parallelise with processes, never share CGAL objects between threads: CGAL's
+# thread-safe lazy evaluation (std::call_once per exact evaluation) costs ~30 % of a run.
+target_compile_definitions(crawlsim_core PUBLIC CGAL_HAS_NO_THREADS)
 
 add_executable(crawlsim
   src/cli/main.cpp

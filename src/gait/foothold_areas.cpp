@@ -112,7 +112,7 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lo
   }
   piece = piece.intersected(c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead)));
   if (piece.empty()) return piece;
-  return piece.intersected(inscribed_disk(c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices));
+  return clip_to_disk(piece, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
 }
 
 ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const FT& s_lift, const ConvexRegion& piece) {

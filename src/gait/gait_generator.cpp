@@ -7,6 +7,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/foothold_selector.hpp"
+#include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 
@@ -21,7 +22,7 @@ int crab_sector(double angle) {
 }
 
 GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
-    : robot_(robot), motion_(motion), params_(params) {}
+    : robot_(robot), motion_(motion), params_(params), areas_(std::make_shared<ExactAreas>(robot)) {}
 
 std::array<LegId, kLegCount> GaitGenerator::wave_sequence(double s) const {
   static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
@@ -35,11 +36,11 @@ bool GaitGenerator::can_lift(double t, LegId lt, const std::array<Vec2, kLegCoun
   std::vector<Vec2> others;
   for (LegId leg : kAllLegs)
     if (leg != lt) others.push_back(feet_W[static_cast<std::size_t>(index(leg))]);
-  return support_pattern(others, robot_.safety_margin).contains(exact::to_exact(motion_.com_W(motion_.path_length(t))));
+  return supports(others, motion_.com_W(motion_.path_length(t)), robot_.safety_margin);
 }
 
 std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const {
-  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step);
+  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
   const auto seq = wave_sequence(s);
   std::vector<std::tuple<FT, bool, int>> ranked;
   const double t = s / motion_.speed();
@@ -61,7 +62,8 @@ std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2
 std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec2, kLegCount>& feet_W) {
   const double s = motion_.path_length(t);
   std::vector<FootholdDecision> out;
-  const std::vector<LegId> order = leg_preference(s, feet_W);
+  const std::vector<LegId> order =
+      params_.mode == GaitMode::Wave && priority_ ? std::vector<LegId>{*priority_} : leg_preference(s, feet_W);
   const std::size_t tries = params_.mode == GaitMode::Wave ? 1 : order.size();
   for (std::size_t i = 0; i < tries; ++i) {
     const LegId lt = order[i];
@@ -77,7 +79,7 @@ std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec
 
 FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const {
   const double s = motion_.path_length(t);
-  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step);
+  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
   const StepContext c = StepContext::make(frame, lt, feet_W);
   FootholdDecision d;
   d.t = t;
@@ -102,7 +104,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     const ConvexRegion O = area_O(c, td);
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
-    ConvexRegion piece = O.intersected(i == rings ? D : inscribed_disk(c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices));
+    ConvexRegion piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
     if (piece.empty()) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
     od_pieces.push_back(std::move(piece));

@@ -24,7 +24,12 @@ ConvexRegion exact_polygon(const std::vector<Vec2>& pts) {
 }
 }  // namespace
 
-PathFrame::PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step)
+ExactAreas::ExactAreas(const RobotModel& robot) {
+  for (LegId leg : kAllLegs) body[static_cast<std::size_t>(index(leg))] = exact_polygon(robot.leg(leg).area.vertices_B());
+}
+
+PathFrame::PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step,
+                     const ExactAreas* areas)
     : robot_(robot), motion_(motion), s0_(s0), arc_step_(arc_step), straight_(motion.straight()) {
   com0_ = exact::to_exact(motion.com_W(s0));
   u_ = exact::to_exact_vector(motion.tangent_W(s0));
@@ -34,7 +39,7 @@ PathFrame::PathFrame(const RobotModel& robot, const MotionProfile& motion, doubl
     for (const Vec2& v : area.vertices_B()) rho = std::max(rho, (v - robot.com_B).norm());
     reach_radius_[static_cast<std::size_t>(index(leg))] = rho;
     if (straight_) {
-      ConvexRegion body = exact_polygon(area.vertices_B());
+      const ConvexRegion body = areas ? areas->body[static_cast<std::size_t>(index(leg))] : exact_polygon(area.vertices_B());
       area0_[static_cast<std::size_t>(index(leg))] = body.translated(com0_ - exact::to_exact(robot.com_B));
     }
   }

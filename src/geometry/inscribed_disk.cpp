@@ -28,6 +28,20 @@ ConvexRegion inscribed_disk(const exact::Point& centre, const exact::FT& radius_
   return ConvexRegion::from_ccw_points(pts);
 }
 
+ConvexRegion clip_to_disk(const ConvexRegion& region, const exact::Point& centre, const exact::FT& radius_squared,
+                          int n) {
+  if (region.empty() || !(radius_squared > 0)) return ConvexRegion();
+  bool inside = true;
+  for (const exact::Point& v : region.vertices()) {
+    if ((v - centre).squared_length() > radius_squared) {
+      inside = false;
+      break;
+    }
+  }
+  if (inside) return region;
+  return region.intersected(inscribed_disk(centre, radius_squared, n));
+}
+
 double inscribed_polygon_area_ratio(int n) { return n * std::sin(2.0 * kPi / n) / (2.0 * kPi); }
 
 }  // namespace crawlsim

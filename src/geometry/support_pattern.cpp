@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/geometry/support_pattern.hpp"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
 
 #include <cmath>
@@ -15,6 +16,40 @@ ConvexRegion support_pattern(const std::vector<Vec2>& feet_W, double safety_marg
   std::vector<exact::Point> hull;
   CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull), exact::Kernel());
   return ConvexRegion::from_ccw_points(hull).eroded(safety_margin);
+}
+
+bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_margin) {
+  if (safety_margin > 0.0) return support_pattern(feet_W, safety_margin).contains(exact::to_exact(p_W));
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const Epick::Point_2 p(p_W.x(), p_W.y());
+  const std::size_t n = feet_W.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const Epick::Point_2 a(feet_W[i].x(), feet_W[i].y()), b(feet_W[j].x(), feet_W[j].y()),
+            c(feet_W[k].x(), feet_W[k].y());
+        const auto t = CGAL::orientation(a, b, c);
+        if (t == CGAL::COLLINEAR) continue;
+        if (CGAL::orientation(a, b, p) != -t && CGAL::orientation(b, c, p) != -t && CGAL::orientation(c, a, p) != -t)
+          return true;
+      }
+  return false;
+}
+
+double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W) {
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Epick::Point_2> pts, hull;
+  for (const Vec2& f : feet_W) pts.emplace_back(f.x(), f.y());
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull), Epick());
+  if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a(hull[i].x(), hull[i].y());
+    const Vec2 b(hull[(i + 1) % hull.size()].x(), hull[(i + 1) % hull.size()].y());
+    const Vec2 e = b - a;
+    best = std::min(best, (e.x() * (p_W.y() - a.y()) - e.y() * (p_W.x() - a.x())) / e.norm());
+  }
+  return best;
 }
 
 std::optional<std::pair<exact::Line, exact::Line>> lift_wedge(const exact::Point& c, const exact::Point& a,

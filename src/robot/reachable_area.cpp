@@ -57,6 +57,9 @@ double ReachableArea::min_along(const Vec2& d) const {
 double ReachableArea::extent_along(const Vec2& d) const { return max_along(d) - min_along(d); }
 
 bool ReachableArea::contains_B(const Vec2& p_B) const {
+  const double d = inner_distance_B(p_B);
+  if (d > 1e-12) return true;
+  if (d < -1e-12) return false;
   std::vector<exact::Point> pts;
   for (const Vec2& v : vertices_B_) pts.push_back(exact::to_exact(v));
   return ConvexRegion::from_ccw_points(pts).contains(exact::to_exact(p_B));

@@ -22,7 +22,8 @@ nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), 
 }  // namespace
 
 Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
-    : robot_(robot), spec_(motion), gait_(gait), options_(options), motion_(make_motion(motion, robot.com_B)) {
+    : robot_(robot), spec_(motion), gait_(gait), options_(options), motion_(make_motion(motion, robot.com_B)),
+      areas_(std::make_shared<ExactAreas>(robot)) {
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     feet_W_[i] = robot.leg(leg).initial_foot_B;
@@ -53,7 +54,7 @@ std::optional<Simulator::Violation> Simulator::violation(double t) const {
     if (!robot_.leg(leg).area.contains_B(pose.to_body(feet_W_[i])))
       return Violation{"stance foot left its reachable area", leg};
   }
-  if (!support_pattern(stance, robot_.safety_margin).contains(exact::to_exact(motion_->com_W(s))))
+  if (!supports(stance, motion_->com_W(s), robot_.safety_margin))
     return Violation{"CoM left the support pattern", std::nullopt};
   return std::nullopt;
 }
@@ -62,7 +63,7 @@ double Simulator::margin(double t) const {
   std::vector<Vec2> stance;
   for (LegId leg : kAllLegs)
     if (contact_[static_cast<std::size_t>(index(leg))]) stance.push_back(feet_W_[static_cast<std::size_t>(index(leg))]);
-  return signed_inner_distance(support_pattern(stance, robot_.safety_margin), motion_->com_W(motion_->path_length(t)));
+  return support_margin(stance, motion_->com_W(motion_->path_length(t))) - robot_.safety_margin;
 }
 
 void Simulator::sample(double t, RunResult& out) const {
@@ -77,7 +78,7 @@ void Simulator::sample(double t, RunResult& out) const {
     row += "," + num(feet[i].x()) + "," + num(feet[i].y()) + "," + (contact_[i] ? "1" : "0");
   }
   row += "," + num(margin(t));
-  const PathFrame frame(robot_, *motion_, s, gait_.arc_sample_step);
+  const PathFrame frame(robot_, *motion_, s, gait_.arc_sample_step, areas_.get());
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     row += "," + (contact_[i] ? num(frame.km_double(leg, feet_W_[i])) : std::string());

@@ -6,11 +6,15 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 
 namespace crawlsim {
+
+struct ExactAreas;
 
 /// One NLT candidate tried in S1 and what became of it.
 struct NltAttempt {
@@ -67,6 +71,7 @@ class GaitGenerator {
   const RobotModel& robot_;
   const MotionProfile& motion_;
   GaitParams params_;
+  std::shared_ptr<const ExactAreas> areas_;
   std::optional<LegId> priority_;
 };
 

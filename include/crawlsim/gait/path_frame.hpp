@@ -9,6 +9,12 @@
 
 namespace crawlsim {
 
+/// @brief The legs' reachable areas in B as exact convex regions, built once per robot.
+struct ExactAreas {
+  explicit ExactAreas(const RobotModel& robot);
+  std::array<ConvexRegion, kLegCount> body;
+};
+
 /// @brief The body's path seen from one decision instant (path length s0): exact reachable
 /// areas, CoM positions, kinematic margins (paper Sec. 3.1, Fig. 5) and exit distances as
 /// functions of σ, the CoM path length travelled from now [m].
@@ -19,7 +25,8 @@ namespace crawlsim {
 /// margins on arcs are bracketed by bisection in double and the conservative end is used.
 class PathFrame {
  public:
-  PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step = 0.02);
+  PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step = 0.02,
+            const ExactAreas* areas = nullptr);
 
   bool straight() const { return straight_; }
   const RobotModel& robot() const { return robot_; }

@@ -14,6 +14,15 @@ namespace crawlsim {
 /// feet as rationals, the erosion rounded so that it removes at least the margin.
 ConvexRegion support_pattern(const std::vector<Vec2>& feet_W, double safety_margin);
 
+/// Exact test "p ∈ SP(feet)" (closed). Without a safety margin it uses exact orientation
+/// predicates on the doubles directly (p is in the hull iff it is in a triangle of three feet),
+/// which is much cheaper than building the hull; with a margin it builds the eroded hull.
+bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_margin);
+
+/// Signed distance (double) from p to the boundary of the convex hull of the feet, positive
+/// inside (for reports: stability margin, without erosion).
+double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W);
+
 /// @brief The wedge {P : c ∈ triangle(P, a, b)} as two half-planes through c
 /// (DESIGN.md §4: c ∈ T(P) ⇔ P ∈ c + cone(c − a, c − b)). Clip a bounded region by both
 /// lines (positive sides) to intersect with the wedge. Nothing when the cone is degenerate

@@ -25,7 +25,8 @@ class ReachableArea {
   /// Largest and smallest projection of a vertex on `dir_B` [m].
   double max_along(const Vec2& dir_B) const;
   double min_along(const Vec2& dir_B) const;
-  /// Exact containment (closed) of a body-frame point.
+  /// Exact containment (closed) of a body-frame point: a double filter decides when the point
+  /// is more than 1e-12 m from the boundary, exact rational arithmetic otherwise.
   bool contains_B(const Vec2& p_B) const;
   /// Signed distance to the boundary, positive inside (double).
   double inner_distance_B(const Vec2& p_B) const;

@@ -59,6 +59,7 @@ class Simulator {
   GaitParams gait_;
   SimOptions options_;
   std::unique_ptr<MotionProfile> motion_;
+  std::shared_ptr<const ExactAreas> areas_;
   std::array<Vec2, kLegCount> feet_W_{};
   std::array<bool, kLegCount> contact_{};
   struct Transfer {
