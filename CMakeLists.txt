@@ -49,6 +49,10 @@ add_library(crawlsim_core STATIC
   src/io/gait_config.cpp
   src/io/atomic_file.cpp
   src/theory/vmax.cpp
+  src/experiment/sweep.cpp
+  src/experiment/sweep_runner.cpp
+  src/report/svg_writer.cpp
+  src/report/report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
@@ -65,6 +69,7 @@ add_executable(crawlsim
   src/cli/cli_common.cpp
   src/cli/cmd_vmax.cpp
   src/cli/cmd_simulate.cpp
+  src/cli/cmd_sweep.cpp
 )
 target_link_libraries(crawlsim PRIVATE crawlsim_core Boost::program_options)
 target_compile_options(crawlsim PRIVATE -Wall -Wextra)

@@ -28,5 +28,9 @@ double angle_option(const po::variables_map& vm, const std::string& name);
 
 int cmd_vmax(const std::vector<std::string>& args);
 int cmd_simulate(const std::vector<std::string>& args);
+int cmd_sweep(const std::vector<std::string>& args);
+int cmd_merge(const std::vector<std::string>& args);
+int cmd_reproduce(const std::vector<std::string>& args);
+int cmd_report(const std::vector<std::string>& args);
 
 }  // namespace crawlsim::cli

@@ -17,7 +17,9 @@ void print_usage() {
                "  vmax       theoretical maximum crawl velocity, paper eqs. (1)-(5)\n"
                "  simulate   one run of the gait generator: timeline, events, summary\n"
                "  sweep      maximum stable speed per crab angle / turn radius (Fig. 13)\n"
-               "  reproduce  the paper's Fig. 13 and eq. (5) on the default robot, into a report folder\n\n"
+               "  merge      join sweep shards into the files of an unsharded sweep\n"
+               "  reproduce  the paper's Fig. 13 and eq. (5) on the default robot, into a report folder\n"
+               "  report     render report.html / report.md with SVG figures from sweep results\n\n"
                "options: --help, --version\n"
                "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
 }
@@ -40,6 +42,10 @@ int main(int argc, char** argv) {
   try {
     if (command == "vmax") return cli::cmd_vmax(args);
     if (command == "simulate") return cli::cmd_simulate(args);
+    if (command == "sweep") return cli::cmd_sweep(args);
+    if (command == "merge") return cli::cmd_merge(args);
+    if (command == "reproduce") return cli::cmd_reproduce(args);
+    if (command == "report") return cli::cmd_report(args);
     std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
     return cli::kExitBadInput;
   } catch (const ConfigError& e) {

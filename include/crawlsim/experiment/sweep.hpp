@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/gait/gait_params.hpp"
+#include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
+
+namespace crawlsim {
+
+/// @brief An inclusive grid FROM:TO:STEP; values are FROM + i·STEP (no accumulation), TO
+/// included when it falls on the grid (within 1e-9·STEP).
+struct Grid {
+  double from = 0.0, to = 0.0, step = 1.0;
+  std::vector<double> values() const;
+  /// Parses "FROM:TO:STEP" (each part may carry a "deg" suffix when `angles`) or a single value.
+  static Grid parse(const std::string& text, bool angles, const std::string& option);
+};
+
+/// @brief One sweep (paper Fig. 13 a/b/c): a motion type, gait modes, the motion parameter grid
+/// (crab angles or radii, with turn directions) and the speed grid. Stored as sweep-spec.json so
+/// that --resume and merge can check they continue the same sweep.
+struct SweepSpec {
+  MotionType motion = MotionType::Crab;
+  std::vector<GaitMode> gaits{GaitMode::Wave, GaitMode::Random};
+  std::vector<double> params;      ///< crab angles [rad] (crab) or radii [m] (turns)
+  std::vector<int> directions{1};  ///< turns: +1 left, −1 right
+  std::vector<double> speeds;      ///< [m/s]
+  double duration = 25.0;          ///< [s]
+  GaitParams gait;                 ///< settings shared by all modes (mode overridden)
+  nlohmann::json robot_source;
+
+  nlohmann::json to_json() const;
+};
+
+/// One simulation of a sweep, identified by its index in the enumeration order
+/// (gait, parameter, direction, speed).
+struct RunSpec {
+  long id = 0;
+  GaitMode gait = GaitMode::Wave;
+  double param = 0.0;
+  int direction = 1;
+  double speed = 0.0;
+};
+
+/// The outcome of one run, as stored in the checkpoint and runs.csv.
+struct RunRecord {
+  long id = 0;
+  bool success = false;
+  double end_time = 0.0;
+  std::string reason;
+  std::string leg;
+  int transfers = 0;
+  double distance = 0.0;
+  double min_margin = 0.0;
+
+  nlohmann::json to_json() const;
+  static std::optional<RunRecord> from_line(const std::string& line);
+};
+
+std::vector<RunSpec> enumerate_runs(const SweepSpec& spec);
+/// Runs one simulation (no timeline) and returns its record.
+RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run);
+
+/// runs.csv text for complete records (sorted by id).
+std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);
+/// max_velocity.csv: per gait and parameter, the highest successful speed, the highest speed
+/// below which every grid speed succeeds, the first failure and the ratio to eq. (4)'s V_max.
+std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
+                             const std::vector<RunRecord>& records, double vmax);
+
+}  // namespace crawlsim

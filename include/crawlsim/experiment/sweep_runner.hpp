@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "crawlsim/experiment/sweep.hpp"
+
+namespace crawlsim {
+
+/// @brief How a sweep is executed (not what it computes: results do not depend on these).
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 1;            ///< worker processes
+  bool resume = false;     ///< continue from DIR/checkpoint.jsonl
+  int shard_k = 1;         ///< this shard, 1-based
+  int shard_n = 1;         ///< number of shards
+  bool progress = false;   ///< progress bar with ETA on stderr
+  std::string label;       ///< shown in the progress bar
+  std::string command_line;
+};
+
+/// @brief Runs a sweep's runs (this shard's 1/N, in enumeration order modulo N) in `jobs`
+/// worker processes. Every finished run is appended as one line to DIR/checkpoint.jsonl in a
+/// single write, so an interrupted (even SIGKILLed) sweep loses no finished run; --resume drops
+/// a torn last line and runs only what is missing. When the whole sweep is in DIR (one shard)
+/// it writes runs.csv, max_velocity.csv and sweep.json (deterministic) and provenance.json.
+/// @return the records of this shard, sorted by id.
+std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& options);
+
+/// @brief Joins shard folders into `out_dir` with the files an unsharded sweep writes.
+void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir, const std::string& command_line);
+
+/// Reads the valid records of a checkpoint (a torn or foreign line is skipped).
+std::vector<RunRecord> read_checkpoint(const std::string& path);
+
+/// The eq. (4) bound used for ratios: V = (l_step + d)/(7 t_step) from the robot geometry.
+double sweep_vmax(const RobotModel& robot);
+
+}  // namespace crawlsim

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace crawlsim {
+
+/// One row of a sweep's max_velocity.csv.
+struct MaxVelocityRow {
+  std::string motion, gait, direction;
+  double param = 0.0;  ///< crab angle [rad] or radius [m]
+  double max_success = 0.0, max_contiguous = 0.0;
+  std::string first_failure_reason;
+  double vmax = 0.0;
+};
+
+std::vector<MaxVelocityRow> read_max_velocity(const std::string& path);
+
+/// Fig. 13a: maximum speed against crab angle, polar, both gaits, V_max circle, paper values.
+std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax);
+/// Fig. 13b/c: maximum speed against turn radius, both gaits, the paper's finding marked.
+std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns);
+
+/// @brief Renders DIR/report.md and DIR/report.html (with DIR/fig13{a,b,c}.svg) from
+/// DIR/{crab,turn,crab-turn}/max_velocity.csv and DIR/vmax.json; panels whose sweep is missing
+/// are left out. Returns the path of report.html.
+std::string write_report(const std::string& dir);
+
+}  // namespace crawlsim

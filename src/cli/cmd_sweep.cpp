@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: MIT
+#include <unistd.h>
+
+#include <iostream>
+#include <thread>
+
+#include "cli_common.hpp"
+#include "crawlsim/experiment/sweep_runner.hpp"
+#include "crawlsim/io/atomic_file.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/report/report.hpp"
+#include "crawlsim/theory/vmax.hpp"
+
+namespace crawlsim::cli {
+
+namespace {
+
+constexpr const char* kDefaultAngles = "0:345deg:15deg";
+constexpr const char* kDefaultRadii = "0.25:4:0.25";
+constexpr const char* kDefaultSpeeds = "0.05:1.1:0.05";
+
+std::string joined(const std::string& command, const std::vector<std::string>& args) {
+  std::string s = "crawlsim " + command;
+  for (const auto& a : args) s += " " + a;
+  return s;
+}
+
+void add_grid_options(po::options_description& desc) {
+  desc.add_options()("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
+      ("gait", po::value<std::string>()->default_value("both"), "wave | random | both | G.json (settings; both modes)")
+      ("speeds", po::value<std::string>()->default_value(kDefaultSpeeds), "speed grid FROM:TO:STEP [m/s]")
+      ("duration", po::value<double>()->default_value(25.0), "run length [s]")
+      ("jobs,j", po::value<int>(), "worker processes (default: all cores)")
+      ("quiet,q", "no progress bar");
+}
+
+SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotConfig& robot, const std::string& params,
+                    const std::string& direction) {
+  SweepSpec spec;
+  spec.motion = motion;
+  const std::string g = vm["gait"].as<std::string>();
+  if (g == "wave") spec.gaits = {GaitMode::Wave};
+  else if (g == "random") spec.gaits = {GaitMode::Random};
+  else if (g != "both") spec.gait = load_gait_file(g);
+  spec.params = Grid::parse(params, motion == MotionType::Crab, motion == MotionType::Crab ? "angles" : "radii").values();
+  if (motion != MotionType::Crab)
+    for (double r : spec.params)
+      if (!(r > 0.0)) throw UsageError("--radii: radii must be positive");
+  spec.speeds = Grid::parse(vm["speeds"].as<std::string>(), false, "speeds").values();
+  for (double v : spec.speeds)
+    if (!(v > 0.0)) throw UsageError("--speeds: speeds must be positive");
+  if (direction == "left") spec.directions = {1};
+  else if (direction == "right") spec.directions = {-1};
+  else if (direction == "both") spec.directions = {1, -1};
+  else throw UsageError("--direction: expected left, right or both");
+  spec.duration = vm["duration"].as<double>();
+  if (!(spec.duration > 0.0)) throw UsageError("--duration must be positive");
+  spec.robot_source = robot.source;
+  return spec;
+}
+
+SweepOptions make_options(const po::variables_map& vm, const std::string& out, const std::string& label,
+                          const std::string& command_line) {
+  SweepOptions o;
+  o.out_dir = out;
+  o.jobs = vm.count("jobs") ? vm["jobs"].as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.jobs < 1) throw UsageError("--jobs must be at least 1");
+  o.progress = !vm.count("quiet") && ::isatty(STDERR_FILENO);
+  o.label = label;
+  o.command_line = command_line;
+  return o;
+}
+
+MotionType parse_motion_type(const std::string& m) {
+  if (m == "crab") return MotionType::Crab;
+  if (m == "turn") return MotionType::Turn;
+  if (m == "crab-turn") return MotionType::CrabTurn;
+  throw UsageError("--motion: expected crab, turn or crab-turn, got '" + m + "'");
+}
+
+}  // namespace
+
+int cmd_sweep(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim sweep options");
+  desc.add_options()("help,h", "show this help")
+      ("motion", po::value<std::string>(), "crab | turn | crab-turn (required)")
+      ("angles", po::value<std::string>()->default_value(kDefaultAngles), "crab angles FROM:TO:STEP (rad or deg suffix)")
+      ("radii", po::value<std::string>()->default_value(kDefaultRadii), "turn radii FROM:TO:STEP [m]")
+      ("direction", po::value<std::string>()->default_value("left"), "turns: left | right | both")
+      ("resume", "continue an interrupted sweep in --out")
+      ("shard", po::value<std::string>(), "K/N: run only the K-th of N deterministic parts (merge them with crawlsim merge)")
+      ("out", po::value<std::string>(), "output folder (required)");
+  add_grid_options(desc);
+  const auto vm = parse_options("sweep", desc, args);
+  if (vm.count("help")) {
+    print_help("crawlsim sweep --motion crab|turn|crab-turn [--robot R.json] [--gait wave|random|both]\n"
+               "                      [--angles FROM:TO:STEP] [--radii FROM:TO:STEP] [--speeds FROM:TO:STEP]\n"
+               "                      [--duration 25] [--jobs N] [--resume] [--shard K/N] --out DIR",
+               desc,
+               "  crawlsim sweep --motion crab --out sweeps/crab                  # Fig. 13a, both gaits\n"
+               "  crawlsim sweep --motion crab --angles 0:90deg:22.5deg --gait wave --jobs 2 --out sweeps/q1\n"
+               "  crawlsim sweep --motion turn --radii 0.5:4:0.5 --direction both --out sweeps/turn\n"
+               "  crawlsim sweep --motion crab --shard 2/4 --out shards/2          # then: crawlsim merge shards/* --out all\n"
+               "  crawlsim sweep --motion crab --out sweeps/crab --resume          # after an interruption\n"
+               "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json)\n");
+    return kExitOk;
+  }
+  if (!vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
+  if (!vm.count("out")) throw UsageError("crawlsim sweep: --out DIR is required (see --help)");
+  const MotionType motion = parse_motion_type(vm["motion"].as<std::string>());
+  const RobotConfig robot = load_robot_option(vm);
+  const SweepSpec spec = make_spec(motion, vm, robot,
+                                   vm[motion == MotionType::Crab ? "angles" : "radii"].as<std::string>(),
+                                   vm["direction"].as<std::string>());
+  SweepOptions opt = make_options(vm, vm["out"].as<std::string>(), "sweep " + motion_type_name(motion), joined("sweep", args));
+  opt.resume = vm.count("resume") > 0;
+  if (vm.count("shard")) {
+    const std::string s = vm["shard"].as<std::string>();
+    const auto slash = s.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      opt.shard_k = std::stoi(s.substr(0, slash));
+      opt.shard_n = std::stoi(s.substr(slash + 1));
+    } catch (const std::exception&) {
+      throw UsageError("--shard: expected K/N, got '" + s + "'");
+    }
+    if (opt.shard_n < 1 || opt.shard_k < 1 || opt.shard_k > opt.shard_n) throw UsageError("--shard: need 1 <= K <= N");
+  }
+  const auto records = run_sweep(robot, spec, opt);
+  if (!vm.count("quiet"))
+    std::cout << "sweep " << motion_type_name(motion) << ": " << records.size() << " runs in " << opt.out_dir
+              << (opt.shard_n > 1 ? " (shard " + std::to_string(opt.shard_k) + "/" + std::to_string(opt.shard_n) + ")" : "")
+              << "\n";
+  return kExitOk;
+}
+
+int cmd_merge(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim merge options");
+  desc.add_options()("help,h", "show this help")("out", po::value<std::string>(), "output folder (required)")
+      ("dirs", po::value<std::vector<std::string>>()->multitoken(), "shard folders");
+  po::positional_options_description pos;
+  pos.add("dirs", -1);
+  const auto vm = parse_options("merge", desc, args, &pos);
+  if (vm.count("help")) {
+    print_help("crawlsim merge DIR... --out OUT", desc,
+               "  crawlsim merge shards/1 shards/2 shards/3 shards/4 --out sweeps/crab\n"
+               "OUT gets the same runs.csv, max_velocity.csv and sweep.json as an unsharded sweep\n");
+    return kExitOk;
+  }
+  if (!vm.count("out")) throw UsageError("crawlsim merge: --out OUT is required");
+  if (!vm.count("dirs")) throw UsageError("crawlsim merge: give the shard folders");
+  merge_sweeps(vm["dirs"].as<std::vector<std::string>>(), vm["out"].as<std::string>(), joined("merge", args));
+  return kExitOk;
+}
+
+int cmd_reproduce(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim reproduce options");
+  desc.add_options()("help,h", "show this help")
+      ("out", po::value<std::string>()->default_value("results"), "report folder")
+      ("angles", po::value<std::string>()->default_value(kDefaultAngles), "Fig. 13a crab angles")
+      ("radii", po::value<std::string>()->default_value("0.25:3:0.25"), "Fig. 13b/c radii [m]")
+      ("resume", "continue an interrupted reproduction");
+  add_grid_options(desc);
+  const auto vm = parse_options("reproduce", desc, args);
+  if (vm.count("help")) {
+    print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json]", desc,
+               "  crawlsim reproduce                     # the paper's Fig. 13 a-c and eq. (5) into results/\n"
+               "  crawlsim reproduce --out r --speeds 0.05:1.1:0.1 --angles 0:345deg:45deg   # a quick look\n"
+               "writes OUT/{crab,turn,crab-turn}/ sweeps, OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg\n");
+    return kExitOk;
+  }
+  const std::string out = vm["out"].as<std::string>();
+  const RobotConfig robot = load_robot_option(vm);
+  ensure_directory(out);
+  const VmaxResult paper = compute_vmax(VmaxInputs{});
+  const VmaxResult geom = compute_vmax(vmax_inputs_from_robot(robot.model, robot.file));
+  write_file_atomic(out + "/vmax.json", nlohmann::json{{"paper_eq5", vmax_to_json(paper)}, {"robot", vmax_to_json(geom)}}.dump(2) + "\n");
+  for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
+    const SweepSpec spec = make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left");
+    SweepOptions opt = make_options(vm, out + "/" + motion_type_name(m), "fig13 " + motion_type_name(m), joined("reproduce", args));
+    opt.resume = vm.count("resume") > 0;
+    run_sweep(robot, spec, opt);
+  }
+  const std::string report = write_report(out);
+  std::cout << "report: " << report << "\n";
+  return kExitOk;
+}
+
+int cmd_report(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim report options");
+  desc.add_options()("help,h", "show this help")("dir", po::value<std::string>(), "results folder");
+  po::positional_options_description pos;
+  pos.add("dir", 1);
+  const auto vm = parse_options("report", desc, args, &pos);
+  if (vm.count("help") || !vm.count("dir")) {
+    print_help("crawlsim report DIR", desc,
+               "  crawlsim report results      # DIR/{crab,turn,crab-turn}/max_velocity.csv -> DIR/report.html, report.md\n");
+    return vm.count("help") ? kExitOk : kExitBadInput;
+  }
+  std::cout << "report: " << write_report(vm["dir"].as<std::string>()) << "\n";
+  return kExitOk;
+}
+
+}  // namespace crawlsim::cli

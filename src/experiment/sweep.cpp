@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/experiment/sweep.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/sim/simulator.hpp"
+
+namespace crawlsim {
+
+namespace {
+std::string fmt(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+std::string fmt17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+}  // namespace
+
+std::vector<double> Grid::values() const {
+  std::vector<double> v;
+  for (long i = 0;; ++i) {
+    const double x = from + static_cast<double>(i) * step;
+    if (x > to + 1e-9 * step) break;
+    v.push_back(x);
+    if (i > 100000) break;
+  }
+  return v;
+}
+
+Grid Grid::parse(const std::string& text, bool angles, const std::string& option) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string p;
+  while (std::getline(ss, p, ':')) parts.push_back(p);
+  auto value = [&](const std::string& s) {
+    const auto v = angles ? parse_angle(s) : parse_number(s);
+    if (!v) throw UsageError("--" + option + ": '" + s + "' is not a number" + (angles ? " or angle" : ""));
+    return *v;
+  };
+  Grid g;
+  if (parts.size() == 1) {
+    g.from = g.to = value(parts[0]);
+    g.step = 1.0;
+    return g;
+  }
+  if (parts.size() != 3) throw UsageError("--" + option + ": expected FROM:TO:STEP, got '" + text + "'");
+  g.from = value(parts[0]);
+  g.to = value(parts[1]);
+  g.step = value(parts[2]);
+  if (!(g.step > 0.0)) throw UsageError("--" + option + ": STEP must be positive");
+  if (g.to < g.from) throw UsageError("--" + option + ": TO must not be below FROM");
+  if ((g.to - g.from) / g.step > 100000) throw UsageError("--" + option + ": more than 100000 grid values");
+  return g;
+}
+
+nlohmann::json SweepSpec::to_json() const {
+  nlohmann::json j;
+  j["motion"] = motion_type_name(motion);
+  nlohmann::json g = nlohmann::json::array();
+  for (GaitMode m : gaits) g.push_back(gait_mode_name(m));
+  j["gaits"] = g;
+  j[motion == MotionType::Crab ? "crab_angles" : "radii"] = params;
+  j["directions"] = directions;
+  j["speeds"] = speeds;
+  j["duration"] = duration;
+  nlohmann::json gait_json = gait_to_json(gait);
+  gait_json.erase("mode");
+  j["gait"] = gait_json;
+  j["robot"] = robot_source;
+  return j;
+}
+
+nlohmann::json RunRecord::to_json() const {
+  return {{"id", id},           {"success", success},     {"end_time", end_time},   {"reason", reason},
+          {"leg", leg},         {"transfers", transfers}, {"distance", distance}, {"min_margin", min_margin}};
+}
+
+std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
+  try {
+    const auto j = nlohmann::json::parse(line);
+    RunRecord r;
+    r.id = j.at("id").get<long>();
+    r.success = j.at("success").get<bool>();
+    r.end_time = j.at("end_time").get<double>();
+    r.reason = j.at("reason").get<std::string>();
+    r.leg = j.at("leg").get<std::string>();
+    r.transfers = j.at("transfers").get<int>();
+    r.distance = j.at("distance").get<double>();
+    r.min_margin = j.at("min_margin").get<double>();
+    return r;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
+  std::vector<RunSpec> runs;
+  long id = 0;
+  const std::vector<int> dirs = spec.motion == MotionType::Crab ? std::vector<int>{1} : spec.directions;
+  for (GaitMode g : spec.gaits)
+    for (double p : spec.params)
+      for (int d : dirs)
+        for (double v : spec.speeds) runs.push_back(RunSpec{id++, g, p, d, v});
+  return runs;
+}
+
+RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run) {
+  MotionSpec m;
+  m.type = spec.motion;
+  m.speed = run.speed;
+  m.duration = spec.duration;
+  m.direction = run.direction;
+  if (spec.motion == MotionType::Crab) m.crab_angle = run.param;
+  else m.radius = run.param;
+  GaitParams g = spec.gait;
+  g.mode = run.gait;
+  SimOptions o;
+  o.record = false;
+  const RunResult r = Simulator(robot, m, g, o).run();
+  RunRecord rec;
+  rec.id = run.id;
+  rec.success = r.success;
+  rec.end_time = r.end_time;
+  rec.reason = r.failure_reason;
+  rec.leg = r.failure_leg ? std::string(leg_name(*r.failure_leg)) : std::string();
+  rec.transfers = r.transfers;
+  rec.distance = r.distance;
+  rec.min_margin = std::isfinite(r.min_margin) ? r.min_margin : 0.0;
+  return rec;
+}
+
+std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
+  std::string out = "id,motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad" : "radius_m") +
+                    ",direction,speed_mps,success,end_time_s,failure_reason,failure_leg,transfers,distance_m,min_margin_m\n";
+  for (const RunRecord& r : records) {
+    const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
+    out += std::to_string(r.id) + "," + motion_type_name(spec.motion) + "," + gait_mode_name(s.gait) + "," +
+           fmt(s.param) + "," + (s.direction > 0 ? "left" : "right") + "," + fmt(s.speed) + "," +
+           (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_text(r.reason) + "," + r.leg + "," +
+           std::to_string(r.transfers) + "," + fmt17(r.distance) + "," + fmt17(r.min_margin) + "\n";
+  }
+  return out;
+}
+
+std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
+                             const std::vector<RunRecord>& records, double vmax) {
+  struct Key {
+    int gait_index;
+    std::size_t param_index;
+    int direction;
+    bool operator<(const Key& o) const {
+      return std::tie(gait_index, param_index, direction) < std::tie(o.gait_index, o.param_index, o.direction);
+    }
+  };
+  std::map<Key, std::vector<std::pair<double, const RunRecord*>>> groups;
+  for (const RunRecord& r : records) {
+    const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
+    const int gi = static_cast<int>(std::find(spec.gaits.begin(), spec.gaits.end(), s.gait) - spec.gaits.begin());
+    const std::size_t pi = static_cast<std::size_t>(std::find(spec.params.begin(), spec.params.end(), s.param) - spec.params.begin());
+    groups[{gi, pi, s.direction}].emplace_back(s.speed, &r);
+  }
+  std::string out = "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
+                    ",direction,max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
+                    "ratio_to_vmax,vmax_eq4_mps\n";
+  for (auto& [key, list] : groups) {
+    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    double best = 0.0, contiguous = 0.0;
+    bool broken = false;
+    std::string first_reason;
+    double first_fail = 0.0;
+    bool any_fail = false;
+    for (const auto& [v, r] : list) {
+      if (r->success) {
+        best = v;
+        if (!broken) contiguous = v;
+      } else if (!broken) {
+        broken = true;
+        any_fail = true;
+        first_fail = v;
+        first_reason = r->reason + (r->leg.empty() ? "" : " (" + r->leg + ")");
+      }
+    }
+    const double param = spec.params[key.param_index];
+    out += motion_type_name(spec.motion) + "," + gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]) + "," +
+           fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
+           (key.direction > 0 ? "left" : "right") + "," + fmt(best) + "," + fmt(contiguous) + "," +
+           (any_fail ? fmt(first_fail) : std::string()) + "," + csv_text(first_reason) + "," + fmt(best / vmax) + "," +
+           fmt(vmax) + "\n";
+  }
+  return out;
+}
+
+}  // namespace crawlsim

@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/io/atomic_file.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/report/svg_writer.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
+      else if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string f2(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
+  std::vector<MaxVelocityRow> out;
+  for (const auto& r : rows)
+    if (r.gait == gait && r.direction == "left") out.push_back(r);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.param < b.param; });
+  return out;
+}
+
+void legend(SvgWriter& svg, double x, double y, bool paper) {
+  svg.begin_group("legend");
+  svg.rect(x - 8, y - 16, 210, paper ? 88 : 70, "#999", "white");
+  svg.line(x, y, x + 24, y, SvgWriter::kWave, 2.5);
+  svg.text(x + 30, y + 4, "wave gait (crawlsim)");
+  svg.line(x, y + 18, x + 24, y + 18, SvgWriter::kRandom, 2.5);
+  svg.text(x + 30, y + 22, "random gait (crawlsim)");
+  svg.line(x, y + 36, x + 24, y + 36, SvgWriter::kTheory, 1.5, "6,4");
+  svg.text(x + 30, y + 40, "eq. (4) V_max");
+  if (paper) {
+    svg.circle(x + 12, y + 54, 5, SvgWriter::kPaper, "#f1c40f", 1.5);
+    svg.text(x + 30, y + 58, "paper, wave gait");
+  }
+  svg.end_group();
+}
+
+}  // namespace
+
+std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("cannot read " + path);
+  std::string line;
+  std::getline(in, line);
+  const auto header = split_csv(line);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw UsageError(path + ": no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const bool crab = std::find(header.begin(), header.end(), "crab_angle_rad") != header.end();
+  const std::size_t c_param = col(crab ? "crab_angle_rad" : "radius_m");
+  const std::size_t c_gait = col("gait"), c_dir = col("direction"), c_max = col("max_success_speed_mps"),
+                    c_cont = col("max_contiguous_speed_mps"), c_reason = col("first_failure_reason"),
+                    c_motion = col("motion"), c_vmax = col("vmax_eq4_mps");
+  std::vector<MaxVelocityRow> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto f = split_csv(line);
+    MaxVelocityRow r;
+    r.motion = f[c_motion];
+    r.gait = f[c_gait];
+    r.direction = f[c_dir];
+    r.param = std::stod(f[c_param]);
+    r.max_success = std::stod(f[c_max]);
+    r.max_contiguous = std::stod(f[c_cont]);
+    r.first_failure_reason = f[c_reason];
+    r.vmax = std::stod(f[c_vmax]);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax) {
+  const double W = 640, H = 600, cx = 300, cy = 310, R = 240;
+  const double vscale = std::max(1.1, std::ceil(vmax * 4.0 + 0.01) / 4.0);
+  SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
+  svg.text(W / 2, 28, "Fig. 13a — maximum stable speed [m/s] against crab angle (straight motion)", 15, "middle", "#222", true);
+  svg.begin_group("grid");
+  for (double v = 0.25; v <= vscale + 1e-9; v += 0.25) {
+    svg.circle(cx, cy, R * v / vscale, SvgWriter::kGrid, "none");
+    svg.text(cx + 4, cy - R * v / vscale - 3, f2(v) + " m/s", 10, "start", "#777");
+  }
+  for (int deg = 0; deg < 360; deg += 45) {
+    const double a = deg * kPi / 180.0;
+    svg.line(cx, cy, cx + R * std::cos(a), cy - R * std::sin(a), SvgWriter::kGrid);
+    svg.text(cx + (R + 18) * std::cos(a), cy - (R + 18) * std::sin(a) + 4, std::to_string(deg) + "°", 11, "middle");
+  }
+  svg.text(cx + R + 18, cy + 20, "forward (+x)", 10, "middle", "#777");
+  svg.end_group();
+  svg.begin_group("vmax");
+  svg.circle(cx, cy, R * vmax / vscale, SvgWriter::kTheory, "none", 1.5, "6,4");
+  svg.end_group();
+  for (const std::string gait : {"wave", "random"}) {
+    const auto g = of_gait(rows, gait);
+    if (g.empty()) continue;
+    std::vector<std::pair<double, double>> pts;
+    for (const auto& r : g) pts.emplace_back(cx + R * r.max_success / vscale * std::cos(r.param),
+                                             cy - R * r.max_success / vscale * std::sin(r.param));
+    svg.begin_group("gait-" + gait);
+    const char* colour = gait == "wave" ? SvgWriter::kWave : SvgWriter::kRandom;
+    svg.polyline(pts, colour, 2.5, true, colour, "", 0.12);
+    for (const auto& [x, y] : pts) svg.circle(x, y, 2.5, colour, colour);
+    svg.end_group();
+  }
+  svg.begin_group("paper");
+  for (const auto& [v, deg] : {std::pair<double, double>{0.4, 0.0}, {0.75, 45.0}}) {
+    const double a = deg * kPi / 180.0;
+    svg.circle(cx + R * v / vscale * std::cos(a), cy - R * v / vscale * std::sin(a), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
+  }
+  svg.end_group();
+  legend(svg, W - 215, H - 85, true);
+  return svg.str();
+}
+
+std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns) {
+  const double W = 640, H = 420, x0 = 70, y0 = 360, pw = 520, ph = 300;
+  double rmax = 0.5, vtop = 0.5;
+  for (const auto& r : rows) {
+    rmax = std::max(rmax, r.param);
+    vtop = std::max(vtop, r.max_success);
+  }
+  vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
+  rmax = std::ceil(rmax);
+  auto X = [&](double r) { return x0 + pw * r / rmax; };
+  auto Y = [&](double v) { return y0 - ph * v / vtop; };
+  SvgWriter svg(W, H, title);
+  svg.text(W / 2, 28, title, 15, "middle", "#222", true);
+  svg.begin_group("axes");
+  for (double v = 0; v <= vtop + 1e-9; v += 0.25) {
+    svg.line(x0, Y(v), x0 + pw, Y(v), SvgWriter::kGrid);
+    svg.text(x0 - 8, Y(v) + 4, f2(v), 11, "end");
+  }
+  for (double r = 0; r <= rmax + 1e-9; r += 0.5) {
+    svg.line(X(r), y0, X(r), y0 - ph, SvgWriter::kGrid);
+    svg.text(X(r), y0 + 18, f2(r), 11, "middle");
+  }
+  svg.line(x0, y0, x0 + pw, y0, "#222", 1.5);
+  svg.line(x0, y0, x0, y0 - ph, "#222", 1.5);
+  svg.text(x0 + pw / 2, y0 + 40, "turn radius of the CoM path [m]", 12, "middle");
+  svg.text(18, y0 - ph / 2, "max. stable speed [m/s]", 12, "middle");
+  svg.end_group();
+  if (mark_paper_turns) {
+    svg.begin_group("paper");
+    svg.polyline({{X(0.45), Y(0.1)}, {X(rmax), Y(0.1)}}, SvgWriter::kPaper, 1.5, false, "none", "2,3");
+    svg.circle(X(0.45), Y(0.1), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
+    svg.text(X(0.45) + 8, Y(0.1) - 8, "paper: >= 0.1 m/s for r > 0.45 m", 11);
+    svg.end_group();
+  }
+  for (const std::string gait : {"wave", "random"}) {
+    const auto g = of_gait(rows, gait);
+    if (g.empty()) continue;
+    std::vector<std::pair<double, double>> pts;
+    for (const auto& r : g) pts.emplace_back(X(r.param), Y(r.max_success));
+    svg.begin_group("gait-" + gait);
+    const char* colour = gait == "wave" ? SvgWriter::kWave : SvgWriter::kRandom;
+    svg.polyline(pts, colour, 2.5);
+    for (const auto& [x, y] : pts) svg.circle(x, y, 3, colour, colour);
+    svg.end_group();
+  }
+  legend(svg, W - 225, 70, mark_paper_turns);
+  return svg.str();
+}
+
+std::string write_report(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::map<std::string, std::vector<MaxVelocityRow>> panels;
+  for (const std::string m : {"crab", "turn", "crab-turn"})
+    if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv");
+  if (panels.empty()) throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn}/max_velocity.csv)");
+  double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14);
+  if (fs::exists(dir + "/vmax.json")) {
+    const auto j = load_json_file(dir + "/vmax.json");
+    vmax_geom = j["robot"]["V"].get<double>();
+    vmax_paper = j["paper_eq5"]["V"].get<double>();
+  } else {
+    for (const auto& [m, rows] : panels)
+      if (!rows.empty()) vmax_geom = rows.front().vmax;
+  }
+  std::string figs;
+  auto best = [](const std::vector<MaxVelocityRow>& rows, const std::string& gait, double* at) {
+    double b = 0.0;
+    for (const auto& r : rows)
+      if (r.gait == gait && r.max_success > b) {
+        b = r.max_success;
+        if (at) *at = r.param;
+      }
+    return b;
+  };
+  auto at_angle = [](const std::vector<MaxVelocityRow>& rows, const std::string& gait, double deg) {
+    for (const auto& r : rows)
+      if (r.gait == gait && std::abs(r.param - deg * kPi / 180.0) < 1e-6) return f2(r.max_success) + " m/s";
+    return std::string("(not swept)");
+  };
+  auto turn_threshold = [](const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
+    const auto g = of_gait(rows, gait);
+    double from = -1.0;
+    for (auto it = g.rbegin(); it != g.rend(); ++it) {
+      if (it->max_success + 1e-9 < 0.1) break;
+      from = it->param;
+    }
+    return from < 0 ? std::string("never (no radius holds 0.1 m/s up to the largest)") : "r >= " + f2(from) + " m";
+  };
+  std::string md = "# crawlsim reproduction of Dresscher et al. (SIMPAR 2014), Fig. 13 and eq. (5)\n\n";
+  md += "Robot: the embedded default robot of DESIGN.md §2 unless the sweeps say otherwise. Maximum speed = the highest grid "
+        "speed whose 25-s run succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
+        "speed below which every grid speed succeeded).\n\n";
+  md += "| quantity | paper | crawlsim |\n|---|---|---|\n";
+  md += "| theoretical V_max, eq. (5) (l_step 0.51, t_step 0.14, a 0.08) | 1 m/s | " + f2(vmax_paper) + " m/s |\n";
+  md += "| V_max from the robot geometry, eqs. (2)+(4) | — | " + f2(vmax_geom) + " m/s |\n";
+  if (panels.count("crab")) {
+    const auto& c = panels["crab"];
+    double at = 0.0;
+    const double wmax = best(c, "wave", &at);
+    md += "| wave gait, straight forward (crab angle 0) | 0.4 m/s (40 %) | " + at_angle(c, "wave", 0) + " |\n";
+    md += "| wave gait, crab angle π/4 | 0.75 m/s (75 %) | " + at_angle(c, "wave", 45) + " |\n";
+    md += "| wave gait, best crab angle | 0.75 m/s at π/4 | " + f2(wmax) + " m/s at " + f2(at * 180 / kPi) + "° (" +
+          f2(100 * wmax / vmax_geom) + " % of V_max) |\n";
+    md += "| random gait, straight motion | poor | forward " + at_angle(c, "random", 0) + ", best " + f2(best(c, "random", nullptr)) + " m/s |\n";
+    write_file_atomic(dir + "/fig13a.svg", polar_speed_figure(c, vmax_geom));
+    figs += "fig13a.svg ";
+  }
+  if (panels.count("turn")) {
+    const auto& t = panels["turn"];
+    md += "| normal turns hold 0.1 m/s | for r > 0.45 m | wave: " + turn_threshold(t, "wave") + "; random: " +
+          turn_threshold(t, "random") + " |\n";
+    md += "| normal turns: better gait | random | wave best " + f2(best(t, "wave", nullptr)) + " m/s, random best " +
+          f2(best(t, "random", nullptr)) + " m/s |\n";
+    write_file_atomic(dir + "/fig13b.svg", radius_speed_figure(t, "Fig. 13b — normal turn: maximum stable speed against radius", true));
+    figs += "fig13b.svg ";
+  }
+  if (panels.count("crab-turn")) {
+    const auto& t = panels["crab-turn"];
+    int irregular = 0;
+    for (const auto& r : t) irregular += r.max_success > r.max_contiguous + 1e-9;
+    md += "| crab turns | too unpredictable to be useful | wave best " + f2(best(t, "wave", nullptr)) + " m/s, random best " +
+          f2(best(t, "random", nullptr)) + " m/s; " + std::to_string(irregular) + " of " + std::to_string(t.size()) +
+          " curves non-monotone in speed |\n";
+    write_file_atomic(dir + "/fig13c.svg", radius_speed_figure(t, "Fig. 13c — crab turn: maximum stable speed against radius", false));
+    figs += "fig13c.svg ";
+  }
+  md += "\nFigures: " + figs + "\n\nThe per-run results are in `*/runs.csv`, the per-curve maxima in `*/max_velocity.csv`.\n";
+  for (const std::string f : {"fig13a.svg", "fig13b.svg", "fig13c.svg"})
+    if (figs.find(f) != std::string::npos) md += "\n![" + f + "](" + f + ")\n";
+  write_file_atomic(dir + "/report.md", md);
+
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crawlsim report</title>\n"
+                     "<style>body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;max-width:900px;margin:2em auto;color:#222}"
+                     "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:4px 8px;text-align:left}"
+                     "th{background:#eee}img{max-width:100%;margin:1em 0;border:1px solid #ddd}</style></head><body>\n";
+  std::istringstream lines(md);
+  std::string l;
+  bool in_table = false, header = true;
+  while (std::getline(lines, l)) {
+    if (l.rfind("| ", 0) == 0) {
+      if (l.rfind("|---", 0) == 0) continue;
+      if (!in_table) { html += "<table>\n"; in_table = true; header = true; }
+      std::string row = "<tr>";
+      std::stringstream cells(l.substr(2, l.size() - 4));
+      std::string cell;
+      while (std::getline(cells, cell, '|')) {
+        const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+        const std::string c = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
+        row += std::string(header ? "<th>" : "<td>") + xml_escape(c) + (header ? "</th>" : "</td>");
+      }
+      html += row + "</tr>\n";
+      header = false;
+      continue;
+    }
+    if (in_table) { html += "</table>\n"; in_table = false; }
+    if (l.rfind("# ", 0) == 0) html += "<h1>" + xml_escape(l.substr(2)) + "</h1>\n";
+    else if (l.rfind("![", 0) == 0) {
+      const auto p = l.find("](");
+      const std::string src = l.substr(p + 2, l.size() - p - 3);
+      html += "<img src=\"" + xml_escape(src) + "\" alt=\"" + xml_escape(src) + "\">\n";
+    } else if (!l.empty()) html += "<p>" + xml_escape(l) + "</p>\n";
+  }
+  if (in_table) html += "</table>\n";
+  html += "</body></html>\n";
+  write_file_atomic(dir + "/report.html", html);
+  return dir + "/report.html";
+}
+
+}  // namespace crawlsim
