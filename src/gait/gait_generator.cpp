@@ -77,6 +77,19 @@ std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec
   return out;
 }
 
+LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const {
+  if (params_.mode == GaitMode::Wave) {
+    const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
+    return seq[(npos + 1) % 4];
+  }
+  std::optional<LegId> best;
+  for (LegId leg : seq) {
+    if (leg == lt || leg == nlt) continue;
+    if (!best || c.km[static_cast<std::size_t>(index(leg))] < c.km[static_cast<std::size_t>(index(*best))]) best = leg;
+  }
+  return *best;
+}
+
 FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const {
   const double s = motion_.path_length(t);
   const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
@@ -134,9 +147,8 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     for (const FT& sl : instants)
       for (const ConvexRegion& OD : od_pieces) {
       ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step);
-      if (!p.empty() && params_.mode == GaitMode::Wave && params_.next_lift_check) {
-        const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
-        const LegId nlt2 = seq[(npos + 1) % 4];
+      if (!p.empty() && params_.next_lift_check) {
+        const LegId nlt2 = next_after(seq, c, lt, nlt);
         if (nlt2 != lt) p = clip_next_lift(c, nlt, nlt2, sl, p);
       }
       if (p.empty()) continue;

@@ -15,6 +15,7 @@
 namespace crawlsim {
 
 struct ExactAreas;
+struct StepContext;
 
 /// One NLT candidate tried in S1 and what became of it.
 struct NltAttempt {
@@ -67,6 +68,9 @@ class GaitGenerator {
 
  private:
   std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const;
+  /// The leg expected to follow NLT: next in the wave sequence (wave), else the lower-KM one of
+  /// the two legs left (random mode's preference by rising KM).
+  LegId next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const;
 
   const RobotModel& robot_;
   const MotionProfile& motion_;
