@@ -15,3 +15,5 @@ target_link_libraries(crawlsim_tests PRIVATE CGAL::CGAL)
 
 add_test(NAME cli.bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:crawlsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 add_test(NAME cli.basics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweeps.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:crawlsim>)

@@ -56,7 +56,7 @@ std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, con
   return out;
 }
 
-void legend(SvgWriter& svg, double x, double y, bool paper) {
+void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& paper_label = "paper, wave gait") {
   svg.begin_group("legend");
   svg.rect(x - 8, y - 16, 210, paper ? 88 : 70, "#999", "white");
   svg.line(x, y, x + 24, y, SvgWriter::kWave, 2.5);
@@ -67,7 +67,7 @@ void legend(SvgWriter& svg, double x, double y, bool paper) {
   svg.text(x + 30, y + 40, "eq. (4) V_max");
   if (paper) {
     svg.circle(x + 12, y + 54, 5, SvgWriter::kPaper, "#f1c40f", 1.5);
-    svg.text(x + 30, y + 58, "paper, wave gait");
+    svg.text(x + 30, y + 58, paper_label);
   }
   svg.end_group();
 }
@@ -112,7 +112,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   const double W = 640, H = 600, cx = 300, cy = 310, R = 240;
   const double vscale = std::max(1.1, std::ceil(vmax * 4.0 + 0.01) / 4.0);
   SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
-  svg.text(W / 2, 28, "Fig. 13a — maximum stable speed [m/s] against crab angle (straight motion)", 15, "middle", "#222", true);
+  svg.text(W / 2, 28, "Fig. 13a — max. stable speed [m/s] vs crab angle (straight)", 15, "middle", "#222", true);
   svg.begin_group("grid");
   for (double v = 0.25; v <= vscale + 1e-9; v += 0.25) {
     svg.circle(cx, cy, R * v / vscale, SvgWriter::kGrid, "none");
@@ -151,8 +151,10 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
 }
 
 std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns) {
-  const double W = 640, H = 420, x0 = 70, y0 = 360, pw = 520, ph = 300;
+  const double W = 640, H = 500, x0 = 70, y0 = 360, pw = 520, ph = 300;
   double rmax = 0.5, vtop = 0.5;
+  const double vmax = rows.empty() ? 0.0 : rows.front().vmax;
+  vtop = std::max(vtop, vmax);
   for (const auto& r : rows) {
     rmax = std::max(rmax, r.param);
     vtop = std::max(vtop, r.max_success);
@@ -175,7 +177,11 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   svg.line(x0, y0, x0 + pw, y0, "#222", 1.5);
   svg.line(x0, y0, x0, y0 - ph, "#222", 1.5);
   svg.text(x0 + pw / 2, y0 + 40, "turn radius of the CoM path [m]", 12, "middle");
-  svg.text(18, y0 - ph / 2, "max. stable speed [m/s]", 12, "middle");
+  svg.vertical_text(24, y0 - ph / 2, "max. stable speed [m/s]", 12);
+  svg.end_group();
+  svg.begin_group("vmax");
+  svg.line(x0, Y(vmax), x0 + pw, Y(vmax), SvgWriter::kTheory, 1.5, "6,4");
+  svg.text(x0 + pw - 4, Y(vmax) - 6, "eq. (4) V_max (straight motion) " + f2(vmax) + " m/s", 10, "end", SvgWriter::kTheory);
   svg.end_group();
   if (mark_paper_turns) {
     svg.begin_group("paper");
@@ -195,7 +201,7 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
     for (const auto& [x, y] : pts) svg.circle(x, y, 3, colour, colour);
     svg.end_group();
   }
-  legend(svg, W - 225, 70, mark_paper_turns);
+  legend(svg, x0 + pw - 210, y0 + 62, mark_paper_turns, "paper (turns)");
   return svg.str();
 }
 
@@ -289,8 +295,8 @@ std::string write_report(const std::string& dir) {
   std::string l;
   bool in_table = false, header = true;
   while (std::getline(lines, l)) {
+    if (l.rfind("|---", 0) == 0) continue;
     if (l.rfind("| ", 0) == 0) {
-      if (l.rfind("|---", 0) == 0) continue;
       if (!in_table) { html += "<table>\n"; in_table = true; header = true; }
       std::string row = "<tr>";
       std::stringstream cells(l.substr(2, l.size() - 4));

@@ -75,6 +75,11 @@ void SvgWriter::text(double x, double y, const std::string& s, double size, cons
            "\" fill=\"" + fill + "\"" + (bold ? " font-weight=\"bold\"" : "") + ">" + xml_escape(s) + "</text>\n";
 }
 
+void SvgWriter::vertical_text(double x, double y, const std::string& s, double size) {
+  body_ += "<text x=\"" + n(x) + "\" y=\"" + n(y) + "\" font-size=\"" + n(size) + "\" text-anchor=\"middle\" fill=\"#222\"" +
+           " transform=\"rotate(-90 " + n(x) + " " + n(y) + ")\">" + xml_escape(s) + "</text>\n";
+}
+
 std::string SvgWriter::str() const {
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
                     n(width_) + "\" height=\"" + n(height_) + "\" viewBox=\"0 0 " + n(width_) + " " + n(height_) +

@@ -24,6 +24,8 @@ class SvgWriter {
   void rect(double x, double y, double w, double h, const std::string& stroke, const std::string& fill);
   void text(double x, double y, const std::string& s, double size = 12.0, const std::string& anchor = "start",
             const std::string& fill = "#222", bool bold = false);
+  /// Text turned 90° counter-clockwise about (x, y) (vertical axis labels).
+  void vertical_text(double x, double y, const std::string& s, double size = 12.0);
   std::string str() const;
 
   /// Colours of the figures: wave gait, random gait, theory, paper values, grid.
