@@ -2,6 +2,7 @@
 #include "crawlsim/gait/foothold_selector.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace crawlsim {
 
@@ -76,9 +77,20 @@ std::optional<SelectedFoothold> select_foothold(const StepContext& c, const std:
         if (s1 != CGAL::ON_ORIENTED_BOUNDARY && s2 != CGAL::ON_ORIENTED_BOUNDARY && s1 != s2)
           pts.push_back(exact::intersect(piece.edge_lines()[i], cut));
       }
-    for (const Point& p : pts) cands.push_back({p, c.frame->km(c.lt, p, c.td_min), k});
+    for (const Point& p : pts) cands.push_back({p, FT(0), k});
   }
   if (cands.empty()) return std::nullopt;
+  std::vector<double> approx(cands.size());
+  double approx_best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    approx[i] = c.frame->km_double(c.lt, exact::to_double(cands[i].p), exact::to_double(c.td_min));
+    approx_best = std::max(approx_best, approx[i]);
+  }
+  std::vector<Candidate> near;
+  for (std::size_t i = 0; i < cands.size(); ++i)
+    if (approx[i] >= approx_best - 1e-9) near.push_back(cands[i]);
+  cands.swap(near);
+  for (Candidate& cd : cands) cd.km = c.frame->km(c.lt, cd.p, c.td_min);
   FT best = cands.front().km;
   for (const Candidate& cd : cands)
     if (cd.km > best) best = cd.km;

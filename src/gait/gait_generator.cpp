@@ -108,7 +108,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
     return d;
   }
-  std::vector<ConvexRegion> od_pieces;
+  std::vector<std::pair<FT, ConvexRegion>> od_pieces;
   const int rings = params_.area_o_transfer == AreaOTransfer::Largest ? params_.o_rings : 1;
   const FT r_d = c.foot_travel(td_d);
   for (int i = rings; i >= 1; --i) {
@@ -120,8 +120,9 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     ConvexRegion piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
     if (piece.empty()) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
-    od_pieces.push_back(std::move(piece));
+    od_pieces.emplace_back(r, std::move(piece));
   }
+  std::reverse(od_pieces.begin(), od_pieces.end());
   if (od_pieces.empty()) {
     d.reason = "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
     return d;
@@ -144,17 +145,21 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     const auto instants = lift_instants(c, nlt, params_.lift_samples);
     a.lift_samples = static_cast<int>(instants.size());
     std::vector<ConvexRegion> pieces;
-    for (const FT& sl : instants)
-      for (const ConvexRegion& OD : od_pieces) {
+    for (const FT& sl : instants) {
+      const FT r_lift = c.foot_travel(sl);
+      for (const auto& [r_ring, OD] : od_pieces) {
       ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step);
       if (!p.empty() && params_.next_lift_check) {
         const LegId nlt2 = next_after(seq, c, lt, nlt);
         if (nlt2 != lt) p = clip_next_lift(c, nlt, nlt2, sl, p);
       }
-      if (p.empty()) continue;
-      a.vertices += static_cast<int>(p.vertices().size());
-      pieces.push_back(std::move(p));
+      if (!p.empty()) {
+        a.vertices += static_cast<int>(p.vertices().size());
+        pieces.push_back(std::move(p));
       }
+      if (!(r_ring < r_lift)) break;
+      }
+    }
     a.pieces = static_cast<int>(pieces.size());
     if (instants.empty()) {
       a.rejected = "no lift instant: NLT or the remaining pair reach their limit within 2 TD_min";

@@ -122,7 +122,21 @@ FT PathFrame::km(LegId leg, const Point& p, const FT& sigma_from, bool upper) co
 }
 
 double PathFrame::km_double(LegId leg, const Vec2& p, double sigma_from) const {
-  if (straight_) return exact::to_double(km(leg, exact::to_exact(p), FT(sigma_from)));
+  if (straight_) {
+    const Pose2 pose = motion_.body_pose(s0_);
+    const Vec2 u = pose.to_body(pose.origin_W + motion_.tangent_W(s0_));
+    const Vec2 q = pose.to_body(p);
+    const auto& v = robot_.leg(leg).area.vertices_B();
+    double best = kHorizon;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Vec2 e = v[(i + 1) % v.size()] - v[i];
+      const Vec2 inward(-e.y(), e.x());
+      const double k = inward.dot(u);
+      if (!(k > 0.0)) continue;
+      best = std::min(best, inward.dot(q - v[i]) / k);
+    }
+    return best;
+  }
   const auto& area = robot_.leg(leg).area;
   return bracket_exit([&](double s) { return area.inner_distance_B(motion_.body_pose(s0_ + s).to_body(p)); },
                       sigma_from, false);

@@ -26,6 +26,16 @@ ConvexRegion ConvexRegion::from_ccw_points(const std::vector<Point>& points) {
   return r;
 }
 
+ConvexRegion ConvexRegion::from_convex_ccw_unchecked(const std::vector<Point>& points) {
+  ConvexRegion r;
+  const std::size_t n = points.size();
+  if (n < 3) return r;
+  r.vertices_ = points;
+  r.lines_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) r.lines_.emplace_back(points[i], points[(i + 1) % n]);
+  return r;
+}
+
 ConvexRegion ConvexRegion::clipped(const Line& keep) const {
   if (empty()) return *this;
   const std::size_t n = vertices_.size();

@@ -25,7 +25,7 @@ ConvexRegion inscribed_disk(const exact::Point& centre, const exact::FT& radius_
       if (scale < 0.999) scale *= 0.5;
     }
   }
-  return ConvexRegion::from_ccw_points(pts);
+  return ConvexRegion::from_convex_ccw_unchecked(pts);
 }
 
 ConvexRegion clip_to_disk(const ConvexRegion& region, const exact::Point& centre, const exact::FT& radius_squared,

@@ -18,6 +18,9 @@ class ConvexRegion {
   ConvexRegion() = default;
   /// From the vertices of a convex polygon, counter-clockwise.
   static ConvexRegion from_ccw_points(const std::vector<exact::Point>& points);
+  /// As from_ccw_points, for points known by construction to be a convex counter-clockwise
+  /// polygon of positive area (no orientation check).
+  static ConvexRegion from_convex_ccw_unchecked(const std::vector<exact::Point>& points);
 
   bool empty() const { return vertices_.size() < 3; }
   const std::vector<exact::Point>& vertices() const { return vertices_; }
