@@ -13,7 +13,7 @@ using exact::Point;
 
 namespace {
 constexpr double kHorizon = 4.0;
-constexpr double kMarchStep = 0.004;
+constexpr double kMinStep = 1e-4;
 constexpr double kRotationSlack = 1e-12;
 
 ConvexRegion exact_polygon(const std::vector<Vec2>& pts) {
@@ -55,13 +55,8 @@ Vec2 PathFrame::com_at_double(double sigma) const { return motion_.com_W(s0_ + s
 ConvexRegion PathFrame::area_at(LegId leg, const FT& sigma) const {
   if (straight_) return area0_[static_cast<std::size_t>(index(leg))].translated(u_ * sigma);
   const Pose2 pose = motion_.body_pose(s0_ + exact::to_double(sigma));
-  const FT c(std::cos(pose.yaw)), s(std::sin(pose.yaw));
-  const Point o = exact::to_exact(pose.origin_W);
   std::vector<Point> pts;
-  for (const Vec2& v : robot_.leg(leg).area.vertices_B()) {
-    const FT x(v.x()), y(v.y());
-    pts.emplace_back(o.x() + c * x - s * y, o.y() + s * x + c * y);
-  }
+  for (const Vec2& v : robot_.leg(leg).area.vertices_B()) pts.push_back(exact::to_exact(pose.to_world(v)));
   return ConvexRegion::from_ccw_points(pts).eroded(kRotationSlack);
 }
 
@@ -71,33 +66,40 @@ ConvexRegion PathFrame::area_over(LegId leg, const FT& sigma1, const FT& sigma2)
     return sigma2 == sigma1 ? r : r.intersected(area_at(leg, sigma2));
   }
   const double a = exact::to_double(sigma1), b = exact::to_double(sigma2);
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a) / arc_step_)));
-  const double delta = (b - a) / n;
-  const double slack = 0.5 * delta * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] *
-                                                std::abs(motion_.yaw_rate_per_length()));
-  ConvexRegion r;
-  for (int k = 0; k <= n; ++k) {
-    ConvexRegion piece = area_at(leg, FT(a + delta * k)).eroded(slack);
-    r = k == 0 ? piece : r.intersected(piece);
-    if (r.empty()) break;
+  const double slack = 0.5 * arc_step_ * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] *
+                                                    std::abs(motion_.yaw_rate_per_length()));
+  ConvexRegion r = area_at(leg, sigma1);
+  const long k0 = static_cast<long>(std::floor(a / arc_step_)) + 1;
+  for (long k = k0; static_cast<double>(k) * arc_step_ < b && !r.empty(); ++k) {
+    auto key = std::make_pair(index(leg), k);
+    auto it = grid_cache_.find(key);
+    if (it == grid_cache_.end()) it = grid_cache_.emplace(key, area_at(leg, FT(static_cast<double>(k) * arc_step_))).first;
+    r = r.intersected(it->second);
   }
-  return r;
+  if (b > a && !r.empty()) r = r.intersected(area_at(leg, sigma2));
+  return b > a ? r.eroded(slack) : r;
 }
 
-double PathFrame::bracket_exit(const std::function<double(double)>& inside, double from, bool upper) const {
-  if (inside(from) < 0.0) return from;
+double PathFrame::bracket_exit(const std::function<double(double)>& inside, double from, double lipschitz,
+                               bool upper) const {
+  double g = inside(from);
+  if (g < 0.0) return from;
   double lo = from, hi = from;
   bool found = false;
-  for (double s = from + kMarchStep; s <= from + kHorizon; s += kMarchStep) {
-    if (inside(s) < 0.0) {
+  double s = from;
+  while (s <= from + kHorizon) {
+    const double step = std::max(g / lipschitz, kMinStep);
+    lo = s;
+    s += step;
+    g = inside(s);
+    if (g < 0.0) {
       hi = s;
       found = true;
       break;
     }
-    lo = s;
   }
   if (!found) return from + kHorizon;
-  for (int i = 0; i < 45; ++i) {
+  for (int i = 0; i < 45 && hi - lo > 1e-12; ++i) {
     const double mid = 0.5 * (lo + hi);
     (inside(mid) < 0.0 ? hi : lo) = mid;
   }
@@ -138,8 +140,9 @@ double PathFrame::km_double(LegId leg, const Vec2& p, double sigma_from) const {
     return best;
   }
   const auto& area = robot_.leg(leg).area;
+  const double lipschitz = 1.0 + std::abs(motion_.yaw_rate_per_length()) * ((p - com_at_double(0.0)).norm() + kHorizon);
   return bracket_exit([&](double s) { return area.inner_distance_B(motion_.body_pose(s0_ + s).to_body(p)); },
-                      sigma_from, false);
+                      sigma_from, lipschitz, false);
 }
 
 FT PathFrame::exit_distance(const ConvexRegion& region, bool upper) const {
@@ -156,7 +159,7 @@ FT PathFrame::exit_distance(const ConvexRegion& region, bool upper) const {
     }
     return any ? best : FT(kHorizon);
   }
-  return FT(bracket_exit([&](double s) { return signed_inner_distance(region, com_at_double(s)); }, 0.0, upper));
+  return FT(bracket_exit([&](double s) { return signed_inner_distance(region, com_at_double(s)); }, 0.0, 1.0, upper));
 }
 
 }  // namespace crawlsim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 
 #include "crawlsim/geometry/convex_region.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -20,9 +21,11 @@ struct ExactAreas {
 /// functions of σ, the CoM path length travelled from now [m].
 ///
 /// Straight paths are exact: areas are exact translates by σ·u. On arcs the pose is sampled
-/// every `arc_step` metres and each sampled area is eroded by the largest displacement of a
-/// body point between samples, so "in reach over [σ1, σ2]" stays an inner approximation;
-/// margins on arcs are bracketed by bisection in double and the conservative end is used.
+/// at σ1, σ2 and every multiple of `arc_step` between, the sampled areas are intersected and the
+/// result eroded by the largest displacement of a body point between samples (erosion commutes
+/// with intersection of convex sets), so "in reach over [σ1, σ2]" stays an inner approximation;
+/// margins on arcs are bracketed in double — steps no longer than the distance to the boundary
+/// over its Lipschitz bound, so no crossing is skipped — and the conservative end is used.
 class PathFrame {
  public:
   PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step = 0.02,
@@ -48,7 +51,10 @@ class PathFrame {
   exact::FT exit_distance(const ConvexRegion& region, bool upper = false) const;
 
  private:
-  double bracket_exit(const std::function<double(double)>& inside_distance, double from, bool upper) const;
+  /// First σ ≥ from where `inside_distance` (signed, positive inside, Lipschitz in σ with the
+  /// given constant) turns negative: safe steps of distance/L, then bisection.
+  double bracket_exit(const std::function<double(double)>& inside_distance, double from, double lipschitz,
+                      bool upper) const;
 
   const RobotModel& robot_;
   const MotionProfile& motion_;
@@ -59,6 +65,7 @@ class PathFrame {
   exact::Vector u_;
   std::array<ConvexRegion, kLegCount> area0_;
   std::array<double, kLegCount> reach_radius_{};
+  mutable std::map<std::pair<int, long>, ConvexRegion> grid_cache_;  ///< arcs: areas at σ = k·arc_step
 };
 
 }  // namespace crawlsim
