@@ -134,8 +134,9 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
   for (LegId leg : kAllLegs)
     if (leg != lt) ranked.emplace_back(c.km[static_cast<std::size_t>(index(leg))], index(leg));
   std::sort(ranked.begin(), ranked.end());
-  for (const auto& [km, i] : ranked)
-    if (static_cast<LegId>(i) != nlts.front()) nlts.push_back(static_cast<LegId>(i));
+  if (!(params_.mode == GaitMode::Wave && params_.strict_wave_nlt))
+    for (const auto& [km, i] : ranked)
+      if (static_cast<LegId>(i) != nlts.front()) nlts.push_back(static_cast<LegId>(i));
 
   const int lookahead = params_.mode == GaitMode::Wave ? params_.wave_lookahead : 1;
   const Vec2 nominal_W = motion_.body_pose(s).to_world(robot_.leg(lt).area.centroid_B());

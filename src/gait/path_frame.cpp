@@ -66,18 +66,23 @@ ConvexRegion PathFrame::area_over(LegId leg, const FT& sigma1, const FT& sigma2)
     return sigma2 == sigma1 ? r : r.intersected(area_at(leg, sigma2));
   }
   const double a = exact::to_double(sigma1), b = exact::to_double(sigma2);
-  const double slack = 0.5 * arc_step_ * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] *
-                                                    std::abs(motion_.yaw_rate_per_length()));
   ConvexRegion r = area_at(leg, sigma1);
   const long k0 = static_cast<long>(std::floor(a / arc_step_)) + 1;
+  double previous = a, max_gap = 0.0;
   for (long k = k0; static_cast<double>(k) * arc_step_ < b && !r.empty(); ++k) {
+    const double sigma = static_cast<double>(k) * arc_step_;
+    max_gap = std::max(max_gap, sigma - previous);
+    previous = sigma;
     auto key = std::make_pair(index(leg), k);
     auto it = grid_cache_.find(key);
-    if (it == grid_cache_.end()) it = grid_cache_.emplace(key, area_at(leg, FT(static_cast<double>(k) * arc_step_))).first;
+    if (it == grid_cache_.end()) it = grid_cache_.emplace(key, area_at(leg, FT(sigma))).first;
     r = r.intersected(it->second);
   }
-  if (b > a && !r.empty()) r = r.intersected(area_at(leg, sigma2));
-  return b > a ? r.eroded(slack) : r;
+  if (!(b > a) || r.empty()) return r;
+  max_gap = std::max(max_gap, b - previous);
+  const double slack =
+      0.5 * max_gap * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] * std::abs(motion_.yaw_rate_per_length()));
+  return r.intersected(area_at(leg, sigma2)).eroded(slack);
 }
 
 double PathFrame::bracket_exit(const std::function<double(double)>& inside, double from, double lipschitz,

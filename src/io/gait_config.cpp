@@ -19,7 +19,7 @@ int read_count(const JsonNode& root, const std::string& key, int fallback, int m
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "arc_sample_step"});
+                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "strict_wave_nlt", "arc_sample_step"});
   GaitParams g;
   g.mode = root.one_of("mode", {"wave", "random"}, std::string("wave")) == "wave" ? GaitMode::Wave : GaitMode::Random;
   g.control_period = root.number_or("control_period", g.control_period, NumberRule::Positive);
@@ -36,6 +36,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
           : AreaOTransfer::Minimal;
   g.o_rings = read_count(root, "o_rings", g.o_rings, 1);
   g.next_lift_check = root.boolean_or("next_lift_check", g.next_lift_check);
+  g.strict_wave_nlt = root.boolean_or("strict_wave_nlt", g.strict_wave_nlt);
   g.arc_sample_step = root.number_or("arc_sample_step", g.arc_sample_step, NumberRule::Positive);
   return g;
 }
@@ -52,6 +53,7 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"area_o_transfer", g.area_o_transfer == AreaOTransfer::Largest ? "largest" : "minimal"},
           {"o_rings", g.o_rings},
           {"next_lift_check", g.next_lift_check},
+          {"strict_wave_nlt", g.strict_wave_nlt},
           {"arc_sample_step", g.arc_sample_step}};
 }
 

@@ -25,7 +25,9 @@ struct GaitParams {
   int lift_samples = 7;            ///< sampled NLT lift instants s_L for A ∩ B ∩ C
   int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)
   int o_rings = 4;                 ///< O ∩ D as rings |P − f| ≤ r_i, each with its own TD bound
-  bool next_lift_check = true;     ///< wave mode: area C also keeps the leg after NLT liftable
+  bool next_lift_check = true;
+  bool strict_wave_nlt = false;    ///< wave mode: NLT only the next wave leg (T10 otherwise); paper: fall back
+     ///< wave mode: area C also keeps the leg after NLT liftable
   AreaOTransfer area_o_transfer = AreaOTransfer::Largest;
   double arc_sample_step = 0.02;   ///< curved paths: pose sampling step for "in reach over [s1, s2]" [m]
 };
