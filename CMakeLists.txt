@@ -53,6 +53,8 @@ add_library(crawlsim_core STATIC
   src/experiment/sweep_runner.cpp
   src/report/svg_writer.cpp
   src/report/report.cpp
+  src/report/explain.cpp
+  src/report/run_drawing.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
@@ -70,6 +72,7 @@ add_executable(crawlsim
   src/cli/cmd_vmax.cpp
   src/cli/cmd_simulate.cpp
   src/cli/cmd_sweep.cpp
+  src/cli/cmd_explain.cpp
 )
 target_link_libraries(crawlsim PRIVATE crawlsim_core Boost::program_options)
 target_compile_options(crawlsim PRIVATE -Wall -Wextra)

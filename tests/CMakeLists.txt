@@ -17,3 +17,4 @@ add_test(NAME cli.bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_in
 add_test(NAME cli.basics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweeps.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:crawlsim>)
+add_test(NAME cli.explain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/explain.sh $<TARGET_FILE:crawlsim>)

@@ -32,5 +32,7 @@ int cmd_sweep(const std::vector<std::string>& args);
 int cmd_merge(const std::vector<std::string>& args);
 int cmd_reproduce(const std::vector<std::string>& args);
 int cmd_report(const std::vector<std::string>& args);
+int cmd_explain(const std::vector<std::string>& args);
+int cmd_draw(const std::vector<std::string>& args);
 
 }  // namespace crawlsim::cli

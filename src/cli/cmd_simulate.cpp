@@ -5,6 +5,7 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
+#include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/sim/run_writer.hpp"
 
 namespace crawlsim::cli {
@@ -22,6 +23,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
       ("duration", po::value<double>(), "run length [s] (default 25)")
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
       ("out", po::value<std::string>(), "output folder (required)")
+      ("svg", "also draw DIR/run.svg and DIR/gait.svg (as crawlsim draw DIR)")
       ("quiet,q", "print nothing on success");
   const auto vm = parse_options("simulate", desc, args);
   if (vm.count("help")) {
@@ -70,6 +72,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const nlohmann::json config{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
                               {"gait", gait_to_json(gait)}, {"sample_period", opts.sample_period}};
   write_run(vm["out"].as<std::string>(), r, config);
+  if (vm.count("svg")) draw_run(vm["out"].as<std::string>());
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_type_name(motion.type) << " at " << motion.speed
               << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";

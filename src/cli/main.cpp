@@ -19,6 +19,8 @@ void print_usage() {
                "  sweep      maximum stable speed per crab angle / turn radius (Fig. 13)\n"
                "  merge      join sweep shards into the files of an unsharded sweep\n"
                "  reproduce  the paper's Fig. 13 and eq. (5) on the default robot, into a report folder\n"
+               "  explain    draw one foothold decision: areas O, D, A, B, C and the chosen foothold\n"
+               "  draw       draw a simulate folder: run.svg (top view) and gait.svg (gait diagram)\n"
                "  report     render report.html / report.md with SVG figures from sweep results\n\n"
                "options: --help, --version\n"
                "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
     if (command == "merge") return cli::cmd_merge(args);
     if (command == "reproduce") return cli::cmd_reproduce(args);
     if (command == "report") return cli::cmd_report(args);
+    if (command == "explain") return cli::cmd_explain(args);
+    if (command == "draw") return cli::cmd_draw(args);
     std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
     return cli::kExitBadInput;
   } catch (const ConfigError& e) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 
@@ -90,9 +91,16 @@ std::vector<Point> critical_points(const Point& com, double margin) {
 }  // namespace
 
 ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lookahead, const ConvexRegion& od,
-                       int disk_vertices, double arc_step) {
+                       int disk_vertices, double arc_step, PieceTrace* trace, const ConvexRegion* window) {
   const FT r = c.foot_travel(s_lift);
-  if (!(r > 0)) return ConvexRegion();
+  if (trace) {
+    trace->nlt = nlt;
+    trace->s_lift = s_lift;
+    trace->area_a = trace->area_b = *window;
+    if (r > 0) trace->landed = inscribed_disk(c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
+    trace->area_c = c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead));
+  }
+  if (!(r > 0) && !trace) return ConvexRegion();
   const auto pair = remaining_pair(c.lt, nlt);
   const Point& fa = c.feet[static_cast<std::size_t>(index(pair[0]))];
   const Point& fb = c.feet[static_cast<std::size_t>(index(pair[1]))];
@@ -101,16 +109,26 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lo
     const int n = std::max(1, static_cast<int>(std::ceil(exact::to_double(c.td_min) / arc_step)));
     for (int k = 1; k < n; ++k) sigmas.push_back(s_lift + c.td_min * FT(k) / FT(n));
   }
-  ConvexRegion piece = od;
-  for (const FT& s : sigmas) {
-    for (const Point& q : critical_points(c.frame->com_at(s), c.safety_margin)) {
+  ConvexRegion piece = r > 0 ? od : ConvexRegion();
+  for (std::size_t i = 0; i < sigmas.size(); ++i) {
+    for (const Point& q : critical_points(c.frame->com_at(sigmas[i]), c.safety_margin)) {
       const auto wedge = lift_wedge(q, fa, fb);
-      if (!wedge) return ConvexRegion();
-      piece = piece.clipped(wedge->first).clipped(wedge->second);
-      if (piece.empty()) return piece;
+      if (!wedge) {
+        piece = ConvexRegion();
+        if (trace) (i == 0 ? trace->area_b : trace->area_a) = ConvexRegion();
+        continue;
+      }
+      if (trace) {
+        ConvexRegion& shown = i == 0 ? trace->area_b : trace->area_a;
+        shown = shown.clipped(wedge->first).clipped(wedge->second);
+      }
+      if (!piece.empty()) piece = piece.clipped(wedge->first).clipped(wedge->second);
     }
+    if (piece.empty() && !trace) return piece;
   }
-  piece = piece.intersected(c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead)));
+  if (trace) trace->area_b = trace->area_b.intersected(trace->landed);
+  if (piece.empty()) return piece;
+  piece = piece.intersected(trace ? trace->area_c : c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead)));
   if (piece.empty()) return piece;
   return clip_to_disk(piece, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
 }

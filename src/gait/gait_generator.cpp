@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/gait/foothold_selector.hpp"
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
@@ -90,7 +91,8 @@ LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const S
   return *best;
 }
 
-FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const {
+FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+                                          DecisionTrace* trace) const {
   const double s = motion_.path_length(t);
   const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
   const StepContext c = StepContext::make(frame, lt, feet_W);
@@ -104,6 +106,13 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
   d.td_d = exact::to_double(td_d);
   d.exit_sp = exact::to_double(exit_sp);
   d.d_vertices = static_cast<int>(D.vertices().size());
+  if (trace) {
+    const Vec2 f = feet_W[static_cast<std::size_t>(index(lt))];
+    const double w = 1.2;
+    trace->window = ConvexRegion::from_ccw_points({exact::to_exact(f + Vec2(-w, -w)), exact::to_exact(f + Vec2(w, -w)),
+                                                   exact::to_exact(f + Vec2(w, w)), exact::to_exact(f + Vec2(-w, w))});
+    trace->D = D;
+  }
   if (D.empty()) {
     d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
     return d;
@@ -115,6 +124,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     const FT r = r_d * FT(i) / FT(rings);
     const FT td = params_.area_o_transfer == AreaOTransfer::Largest ? (r + c.two_clearance) / c.foot_per_td : c.td_min;
     const ConvexRegion O = area_O(c, td);
+    if (trace) trace->O_rings.push_back(O);
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
     ConvexRegion piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
@@ -123,6 +133,8 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     od_pieces.emplace_back(r, std::move(piece));
   }
   std::reverse(od_pieces.begin(), od_pieces.end());
+  if (trace)
+    for (const auto& [r, piece] : od_pieces) trace->OD.push_back(piece);
   if (od_pieces.empty()) {
     d.reason = "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
     return d;
@@ -149,10 +161,19 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     for (const FT& sl : instants) {
       const FT r_lift = c.foot_travel(sl);
       for (const auto& [r_ring, OD] : od_pieces) {
-      ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step);
-      if (!p.empty() && params_.next_lift_check) {
+      PieceTrace pt;
+      ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step,
+                                 trace ? &pt : nullptr, trace ? &trace->window : nullptr);
+      if (params_.next_lift_check) {
         const LegId nlt2 = next_after(seq, c, lt, nlt);
-        if (nlt2 != lt) p = clip_next_lift(c, nlt, nlt2, sl, p);
+        if (nlt2 != lt) {
+          if (trace) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window);
+          if (!p.empty()) p = clip_next_lift(c, nlt, nlt2, sl, p);
+        }
+      }
+      if (trace) {
+        pt.piece = p;
+        trace->pieces.push_back(pt);
       }
       if (!p.empty()) {
         a.vertices += static_cast<int>(p.vertices().size());
@@ -174,6 +195,10 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
         d.attempts.push_back(a);
         d.found = true;
         d.nlt = nlt;
+        if (trace) {
+          trace->combined = pieces;
+          trace->chosen = sel->point;
+        }
         d.foothold_W = sel->point_W;
         d.km_lt = exact::to_double(sel->km);
         return d;

@@ -38,8 +38,10 @@ ConvexRegion area_O(const StepContext& c, const exact::FT& td);
 std::vector<exact::FT> lift_instants(const StepContext& c, LegId nlt, int samples);
 /// One piece of A ∩ B ∩ C at lift instant s_L, intersected with `od` (= O ∩ D):
 /// {TD(P) ≤ s_L} ∩ {c(s_L), c(s_L + TD_min) ∈ T(P)} ∩ {P in reach over [s_L, s_L + k·TD_min]}.
+/// With `trace`, also records the piece's components (A, B, C, landed-by) clipped to `window`.
 ConvexRegion abc_piece(const StepContext& c, LegId nlt, const exact::FT& s_lift, int lookahead,
-                       const ConvexRegion& od, int disk_vertices, double arc_step);
+                       const ConvexRegion& od, int disk_vertices, double arc_step,
+                       struct PieceTrace* trace = nullptr, const ConvexRegion* window = nullptr);
 
 /// Area C, second part (wave mode; docs/model.md): the leg after NLT in the wave sequence,
 /// `nlt2`, can still be lifted at its latest instant s_L2 = min(KM_nlt2, KM_other) − TD_min:

@@ -16,6 +16,7 @@ namespace crawlsim {
 
 struct ExactAreas;
 struct StepContext;
+struct DecisionTrace;
 
 /// One NLT candidate tried in S1 and what became of it.
 struct NltAttempt {
@@ -52,7 +53,9 @@ class GaitGenerator {
   /// preference; returns the S1 attempts made (the last one found a foothold when T12 fires).
   std::vector<FootholdDecision> tick(double t, const std::array<Vec2, kLegCount>& feet_W);
   /// S1 for one leg (exposed for tests, `explain` and benchmarks).
-  FootholdDecision calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const;
+  /// With `trace`, every area computed is also recorded (for `crawlsim explain`).
+  FootholdDecision calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+                             DecisionTrace* trace = nullptr) const;
   /// T01: the CoM is inside SP of the three other feet (exact, eroded by the safety margin).
   bool can_lift(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const;
   /// Crawl sequence FL–RR–FR–RL relabelled for the crab-angle sector at path length s

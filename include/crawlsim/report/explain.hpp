@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/io/robot_config.hpp"
+
+namespace crawlsim {
+
+struct DecisionTrace;
+
+/// @brief A state for one S1 decision: robot, motion, gait, time [s], the leg LT and the feet.
+struct ExplainInput {
+  RobotConfig robot;
+  MotionSpec motion;
+  GaitParams gait;
+  double t = 0.0;
+  LegId lt = LegId::LF;
+  std::array<Vec2, kLegCount> feet_W{};
+  std::string source;  ///< where the state came from (for the figure's caption)
+};
+
+/// @brief The decision and every area behind it, computed by GaitGenerator::calculate itself.
+struct ExplainOutput {
+  FootholdDecision decision;
+  std::shared_ptr<DecisionTrace> trace;
+};
+
+ExplainOutput explain_decision(const ExplainInput& in);
+/// The paper's Figs. 5, 7, 8 for one decision: reach areas, feet, support pattern, CoM path, KM
+/// lines, areas O, D, A, B, C, their combination, the NLTs tried and the chosen foothold.
+std::string explain_svg(const ExplainInput& in, const ExplainOutput& out);
+/// Every area's vertices as exact rationals (strings) and doubles, and the decision.
+nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out);
+
+/// A state file: {"t": s, "lt": "LF", "feet": {"LF": [x, y], ...}} (robot, motion, gait given apart).
+ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
+                                      const GaitParams& gait);
+/// The N-th (1-based) S1 decision of a `simulate` folder, or the last one at or before `time`.
+ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> decision, std::optional<double> time);
+
+}  // namespace crawlsim

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "crawlsim/io/atomic_file.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/motion_config.hpp"
+#include "crawlsim/report/explain.hpp"
+#include "crawlsim/report/run_drawing.hpp"
+
+namespace crawlsim::cli {
+
+int cmd_explain(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim explain options");
+  desc.add_options()("help,h", "show this help")
+      ("run", po::value<std::string>(), "a simulate output folder")
+      ("decision", po::value<int>(), "with --run: the N-th S1 decision (1-based) in events.jsonl")
+      ("time", po::value<double>(), "with --run: the last decision at or before t [s]")
+      ("state", po::value<std::string>(), "a state file {\"t\", \"lt\", \"feet\": {...}}")
+      ("robot", po::value<std::string>(), "with --state: robot config (default: embedded)")
+      ("motion", po::value<std::string>(), "with --state: motion file")
+      ("gait", po::value<std::string>(), "with --state: gait file")
+      ("out", po::value<std::string>(), "output folder (required)");
+  const auto vm = parse_options("explain", desc, args);
+  if (vm.count("help")) {
+    print_help("crawlsim explain (--run DIR (--decision N | --time t) | --state S.json [--robot R] [--motion M] [--gait G]) --out DIR",
+               desc,
+               "  crawlsim simulate --speed 0.3 --out runs/fwd && crawlsim explain --run runs/fwd --decision 1 --out ex/first\n"
+               "  crawlsim explain --run runs/crab45 --time 6.0 --out ex/fail\n"
+               "writes DIR/explain.svg (areas O, D, A, B, C, combination, chosen foothold) and DIR/explain.json\n");
+    return kExitOk;
+  }
+  if (!vm.count("out")) throw UsageError("crawlsim explain: --out DIR is required");
+  ExplainInput in;
+  if (vm.count("run")) {
+    if (!vm.count("decision") && !vm.count("time")) throw UsageError("crawlsim explain: --run needs --decision N or --time t");
+    in = explain_input_from_run(vm["run"].as<std::string>(),
+                                vm.count("decision") ? std::optional<int>(vm["decision"].as<int>()) : std::nullopt,
+                                vm.count("time") ? std::optional<double>(vm["time"].as<double>()) : std::nullopt);
+  } else if (vm.count("state")) {
+    const RobotConfig robot = load_robot_option(vm);
+    MotionSpec motion;
+    if (vm.count("motion")) motion = load_motion_file(vm["motion"].as<std::string>());
+    GaitParams gait;
+    if (vm.count("gait")) gait = load_gait_file(vm["gait"].as<std::string>());
+    in = explain_input_from_state(vm["state"].as<std::string>(), robot, motion, gait);
+  } else {
+    throw UsageError("crawlsim explain: give --run DIR or --state FILE (see --help)");
+  }
+  const ExplainOutput out = explain_decision(in);
+  const std::string dir = vm["out"].as<std::string>();
+  ensure_directory(dir);
+  write_file_atomic(dir + "/explain.svg", explain_svg(in, out));
+  write_file_atomic(dir + "/explain.json", explain_json(in, out).dump(2) + "\n");
+  std::cout << "decision for " << leg_name(out.decision.lt) << " at t = " << in.t << " s: "
+            << (out.decision.found ? "foothold found" : "no foothold — " + out.decision.reason) << "\nwrote " << dir
+            << "/{explain.svg,explain.json}\n";
+  return out.decision.found ? kExitOk : kExitFailed;
+}
+
+int cmd_draw(const std::vector<std::string>& args) {
+  po::options_description desc("crawlsim draw options");
+  desc.add_options()("help,h", "show this help")("dir", po::value<std::string>(), "a simulate output folder");
+  po::positional_options_description pos;
+  pos.add("dir", 1);
+  const auto vm = parse_options("draw", desc, args, &pos);
+  if (vm.count("help") || !vm.count("dir")) {
+    print_help("crawlsim draw DIR", desc, "  crawlsim draw runs/forward     # -> runs/forward/run.svg, runs/forward/gait.svg\n");
+    return vm.count("help") ? kExitOk : kExitBadInput;
+  }
+  draw_run(vm["dir"].as<std::string>());
+  std::cout << "wrote " << vm["dir"].as<std::string>() << "/{run.svg,gait.svg}\n";
+  return kExitOk;
+}
+
+}  // namespace crawlsim::cli

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# explain and draw: valid SVG with the expected layers; explain.json carries exactly the decision
+# the simulator made (same P, same vertex count of the combined area: the same code path).
+set -u
+bin=$1; fails=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+"$bin" simulate --speed 0.3 --duration 3 --out "$tmp/fwd" --svg -q || fail "simulate --svg"
+"$bin" explain --run "$tmp/fwd" --decision 1 --out "$tmp/ex1" >/dev/null || fail "explain decision 1 should find a foothold (exit 0)"
+for f in "$tmp/ex1/explain.svg" "$tmp/fwd/run.svg" "$tmp/fwd/gait.svg"; do
+  xmllint --noout "$f" || fail "$f is not valid XML"
+done
+for id in area-O area-D area-A area-B area-C combined chosen support com-path legend reach-LF foot-LF km-RR scale-bar; do
+  grep -q "id=\"$id\"" "$tmp/ex1/explain.svg" || fail "explain.svg lacks layer $id"
+done
+for id in support-patterns com-path footprints-LF footprints-RR legend; do
+  grep -q "id=\"$id\"" "$tmp/fwd/run.svg" || fail "run.svg lacks layer $id"
+done
+for id in gait-diagram stability-margin kinematic-margins; do
+  grep -q "id=\"$id\"" "$tmp/fwd/gait.svg" || fail "gait.svg lacks layer $id"
+done
+first=$(grep '"event":"decision"' "$tmp/fwd/events.jsonl" | head -1)
+p_event=$(echo "$first" | grep -o '"P":\[[^]]*\]' | tr -d ' ')
+p_explain=$(tr -d ' \n' < "$tmp/ex1/explain.json" | grep -o '"P":\[[^]]*\]')
+[ -n "$p_event" ] && [ "$p_event" = "$p_explain" ] || fail "explain P $p_explain differs from the simulator's $p_event"
+v_event=$(echo "$first" | grep -o '"rejected":"","vertices":[0-9]*' | grep -o '[0-9]*$')
+v_explain=$(tr -d ' \n' < "$tmp/ex1/explain.json" | sed 's/.*"combined":\[//; s/\],"pieces".*//' | grep -o '"exact"' | wc -l)
+[ "$v_event" = "$v_explain" ] || fail "combined area has $v_explain vertices in explain.json, $v_event in events.jsonl"
+"$bin" simulate --speed 0.1 --crab-angle 45deg --duration 8 --out "$tmp/c45" -q
+n=$(grep '"event":"decision"' "$tmp/c45/events.jsonl" | grep -n '"found":false' | head -1 | cut -d: -f1)
+if [ -n "$n" ]; then
+  "$bin" explain --run "$tmp/c45" --decision "$n" --out "$tmp/ex2" >/dev/null; [ $? -eq 1 ] || fail "a failing decision exits 1"
+  grep -q "why: " "$tmp/ex2/explain.svg" || fail "failing decision's figure says why"
+  grep -q '"found": false' "$tmp/ex2/explain.json" || fail "explain.json of a failing decision"
+else
+  fail "the 45 deg run had no failing decision"
+fi
+"$bin" explain --run "$tmp/fwd" --decision 100000 --out "$tmp/ex3" >/dev/null 2>&1; [ $? -eq 2 ] || fail "a missing decision exits 2"
+echo "explain: $fails problems"
+[ "$fails" -eq 0 ]
