@@ -40,6 +40,7 @@ add_library(crawlsim_core STATIC
   src/gait/foothold_areas.cpp
   src/gait/foothold_selector.cpp
   src/gait/gait_generator.cpp
+  src/gait/periodic_gait.cpp
   src/sim/simulator.cpp
   src/sim/run_writer.cpp
   src/io/config_error.cpp

@@ -151,7 +151,10 @@ TEST_CASE("whole-run invariants hold over runs of both modes and all motion type
       run(robot, MotionType::Turn, 0.1, GaitMode::Wave, 0.0, 1.0, 6.0),
       run(robot, MotionType::Turn, 0.1, GaitMode::Random, 0.0, 2.0, 6.0),
       run(robot, MotionType::CrabTurn, 0.1, GaitMode::Wave, 0.0, 2.0, 6.0),
-      run(robot, MotionType::CrabTurn, 0.1, GaitMode::Random, 0.0, 1.0, 6.0)};
+      run(robot, MotionType::CrabTurn, 0.1, GaitMode::Random, 0.0, 1.0, 6.0),
+      run(robot, MotionType::Crab, 0.1, GaitMode::Periodic, 0.0, 2.0, 6.0),
+      run(robot, MotionType::Crab, 0.2, GaitMode::Periodic, 3.14159265358979323846, 2.0, 6.0),
+      run(robot, MotionType::Turn, 0.1, GaitMode::Periodic, 0.0, 2.0, 6.0)};
   for (const RunResult& r : runs) {
     const CheckStats st = check_timeline(r.timeline_csv, robot, r.end_time);
     CHECK(st.rows > 0);

@@ -15,7 +15,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   desc.add_options()("help,h", "show this help")
       ("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
       ("motion", po::value<std::string>()->default_value("crab"), "crab | turn | crab-turn | M.json")
-      ("gait", po::value<std::string>()->default_value("wave"), "wave | random | G.json")
+      ("gait", po::value<std::string>()->default_value("wave"), "wave | random | periodic | G.json")
       ("speed", po::value<double>(), "CoM speed [m/s] (default 0.3)")
       ("crab-angle", po::value<std::string>(), "crab angle, radians or e.g. 45deg (default 0)")
       ("radius", po::value<double>(), "turn radius [m] (default 2)")
@@ -49,6 +49,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const std::string g = vm["gait"].as<std::string>();
   if (g == "wave") gait.mode = GaitMode::Wave;
   else if (g == "random") gait.mode = GaitMode::Random;
+  else if (g == "periodic") gait.mode = GaitMode::Periodic;
   else gait = load_gait_file(g);
   auto positive = [&](const char* name, double& target) {
     if (!vm.count(name)) return;

@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/experiment/sweep_runner.hpp"
+#include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
@@ -28,7 +29,7 @@ std::string joined(const std::string& command, const std::vector<std::string>& a
 
 void add_grid_options(po::options_description& desc) {
   desc.add_options()("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
-      ("gait", po::value<std::string>()->default_value("both"), "wave | random | both | G.json (settings; both modes)")
+      ("gait", po::value<std::string>()->default_value("all"), "wave | random | periodic | both (wave, random) | all | G.json (settings; all modes)")
       ("speeds", po::value<std::string>()->default_value(kDefaultSpeeds), "speed grid FROM:TO:STEP [m/s]")
       ("duration", po::value<double>()->default_value(25.0), "run length [s]")
       ("jobs,j", po::value<int>(), "worker processes (default: all cores)")
@@ -42,6 +43,8 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   const std::string g = vm["gait"].as<std::string>();
   if (g == "wave") spec.gaits = {GaitMode::Wave};
   else if (g == "random") spec.gaits = {GaitMode::Random};
+  else if (g == "periodic") spec.gaits = {GaitMode::Periodic};
+  else if (g == "all") spec.gaits = {GaitMode::Wave, GaitMode::Random, GaitMode::Periodic};
   else if (g != "both") spec.gait = load_gait_file(g);
   spec.params = Grid::parse(params, motion == MotionType::Crab, motion == MotionType::Crab ? "angles" : "radii").values();
   if (motion != MotionType::Crab)
@@ -175,7 +178,11 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   ensure_directory(out);
   const VmaxResult paper = compute_vmax(VmaxInputs{});
   const VmaxResult geom = compute_vmax(vmax_inputs_from_robot(robot.model, robot.file));
-  write_file_atomic(out + "/vmax.json", nlohmann::json{{"paper_eq5", vmax_to_json(paper)}, {"robot", vmax_to_json(geom)}}.dump(2) + "\n");
+  const double stroke = robot.model.stroke_x();
+  const double periodic_top = PeriodicGait::top_speed(stroke, robot.model.transfer.foot_speed, robot.model.transfer.clearance);
+  write_file_atomic(out + "/vmax.json", nlohmann::json{{"paper_eq5", vmax_to_json(paper)},
+                                                       {"robot", vmax_to_json(geom)},
+                                                       {"periodic_top_speed", periodic_top}}.dump(2) + "\n");
   for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
     const SweepSpec spec = make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left");
     SweepOptions opt = make_options(vm, out + "/" + motion_type_name(m), "fig13 " + motion_type_name(m), joined("reproduce", args));

@@ -223,7 +223,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   const std::string motion = b["motion"];
   spec.motion = motion == "crab" ? MotionType::Crab : motion == "turn" ? MotionType::Turn : MotionType::CrabTurn;
   spec.gaits.clear();
-  for (const auto& g : b["gaits"]) spec.gaits.push_back(g == "wave" ? GaitMode::Wave : GaitMode::Random);
+  for (const auto& g : b["gaits"]) spec.gaits.push_back(*parse_gait_mode(g.get<std::string>()));
   spec.params = b[spec.motion == MotionType::Crab ? "crab_angles" : "radii"].get<std::vector<double>>();
   spec.directions = b["directions"].get<std::vector<int>>();
   spec.speeds = b["speeds"].get<std::vector<double>>();

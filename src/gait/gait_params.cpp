@@ -3,7 +3,21 @@
 
 namespace crawlsim {
 
-std::string gait_mode_name(GaitMode m) { return m == GaitMode::Wave ? "wave" : "random"; }
+std::string gait_mode_name(GaitMode m) {
+  switch (m) {
+    case GaitMode::Wave: return "wave";
+    case GaitMode::Random: return "random";
+    case GaitMode::Periodic: return "periodic";
+  }
+  return "wave";
+}
+
+std::optional<GaitMode> parse_gait_mode(const std::string& name) {
+  if (name == "wave") return GaitMode::Wave;
+  if (name == "random") return GaitMode::Random;
+  if (name == "periodic") return GaitMode::Periodic;
+  return std::nullopt;
+}
 
 std::string tie_break_name(TieBreak t) {
   return t == TieBreak::NearestNominal ? "nearest-nominal" : "lexicographic";

@@ -52,6 +52,30 @@ double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W) {
   return best;
 }
 
+double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u) {
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Epick::Point_2> pts, hull;
+  for (const Vec2& f : feet_W) pts.emplace_back(f.x(), f.y());
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull), Epick());
+  if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a(hull[i].x(), hull[i].y());
+    const Vec2 b(hull[(i + 1) % hull.size()].x(), hull[(i + 1) % hull.size()].y());
+    const Vec2 e = b - a;
+    const Vec2 inward(-e.y(), e.x());
+    const double k = inward.dot(u), g = inward.dot(p_W - a);
+    if (std::abs(k) < 1e-300) {
+      if (g < 0) return -std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double t = -g / k;
+    if (k > 0) lo = std::max(lo, t);
+    else hi = std::min(hi, t);
+  }
+  return std::min(hi, -lo);
+}
+
 std::optional<std::pair<exact::Line, exact::Line>> lift_wedge(const exact::Point& c, const exact::Point& a,
                                                               const exact::Point& b) {
   const exact::Vector u = c - a;

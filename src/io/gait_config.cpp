@@ -19,9 +19,15 @@ int read_count(const JsonNode& root, const std::string& key, int fallback, int m
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "strict_wave_nlt", "arc_sample_step"});
+                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "strict_wave_nlt", "duty_factor", "arc_sample_step"});
   GaitParams g;
-  g.mode = root.one_of("mode", {"wave", "random"}, std::string("wave")) == "wave" ? GaitMode::Wave : GaitMode::Random;
+  g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
+  if (root.has("duty_factor")) {
+    const JsonNode b = root.at("duty_factor");
+    const double beta = b.as_number();
+    if (beta < 0.75 || beta >= 1.0) b.fail("duty factor must be in [0.75, 1) for a statically stable wave gait");
+    g.duty_factor = beta;
+  }
   g.control_period = root.number_or("control_period", g.control_period, NumberRule::Positive);
   g.tie_break = root.one_of("tie_break", {"nearest-nominal", "lexicographic"}, std::string("nearest-nominal")) ==
                         "nearest-nominal"
@@ -44,7 +50,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
 GaitParams load_gait_file(const std::string& path) { return parse_gait(load_json_file(path), path); }
 
 nlohmann::json gait_to_json(const GaitParams& g) {
-  return {{"mode", gait_mode_name(g.mode)},
+  nlohmann::json j = {{"mode", gait_mode_name(g.mode)},
           {"control_period", g.control_period},
           {"tie_break", tie_break_name(g.tie_break)},
           {"disk_vertices", g.disk_vertices},
@@ -55,6 +61,8 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"next_lift_check", g.next_lift_check},
           {"strict_wave_nlt", g.strict_wave_nlt},
           {"arc_sample_step", g.arc_sample_step}};
+  if (g.duty_factor) j["duty_factor"] = *g.duty_factor;
+  return j;
 }
 
 }  // namespace crawlsim

@@ -58,16 +58,18 @@ std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, con
 
 void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& paper_label = "paper, wave gait") {
   svg.begin_group("legend");
-  svg.rect(x - 8, y - 16, 210, paper ? 88 : 70, "#999", "white");
+  svg.rect(x - 8, y - 16, 210, paper ? 106 : 88, "#999", "white");
   svg.line(x, y, x + 24, y, SvgWriter::kWave, 2.5);
   svg.text(x + 30, y + 4, "wave gait (crawlsim)");
   svg.line(x, y + 18, x + 24, y + 18, SvgWriter::kRandom, 2.5);
   svg.text(x + 30, y + 22, "random gait (crawlsim)");
-  svg.line(x, y + 36, x + 24, y + 36, SvgWriter::kTheory, 1.5, "6,4");
-  svg.text(x + 30, y + 40, "eq. (4) V_max");
+  svg.line(x, y + 36, x + 24, y + 36, SvgWriter::kPeriodic, 2.5);
+  svg.text(x + 30, y + 40, "periodic wave gait (baseline)");
+  svg.line(x, y + 54, x + 24, y + 54, SvgWriter::kTheory, 1.5, "6,4");
+  svg.text(x + 30, y + 58, "eq. (4) V_max");
   if (paper) {
-    svg.circle(x + 12, y + 54, 5, SvgWriter::kPaper, "#f1c40f", 1.5);
-    svg.text(x + 30, y + 58, paper_label);
+    svg.circle(x + 12, y + 72, 5, SvgWriter::kPaper, "#f1c40f", 1.5);
+    svg.text(x + 30, y + 76, paper_label);
   }
   svg.end_group();
 }
@@ -128,14 +130,14 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   svg.begin_group("vmax");
   svg.circle(cx, cy, R * vmax / vscale, SvgWriter::kTheory, "none", 1.5, "6,4");
   svg.end_group();
-  for (const std::string gait : {"wave", "random"}) {
+  for (const std::string gait : {"periodic", "wave", "random"}) {
     const auto g = of_gait(rows, gait);
     if (g.empty()) continue;
     std::vector<std::pair<double, double>> pts;
     for (const auto& r : g) pts.emplace_back(cx + R * r.max_success / vscale * std::cos(r.param),
                                              cy - R * r.max_success / vscale * std::sin(r.param));
     svg.begin_group("gait-" + gait);
-    const char* colour = gait == "wave" ? SvgWriter::kWave : SvgWriter::kRandom;
+    const char* colour = gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
     svg.polyline(pts, colour, 2.5, true, colour, "", 0.12);
     for (const auto& [x, y] : pts) svg.circle(x, y, 2.5, colour, colour);
     svg.end_group();
@@ -146,12 +148,12 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
     svg.circle(cx + R * v / vscale * std::cos(a), cy - R * v / vscale * std::sin(a), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
   }
   svg.end_group();
-  legend(svg, W - 215, H - 85, true);
+  legend(svg, W - 215, H - 100, true);
   return svg.str();
 }
 
 std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns) {
-  const double W = 640, H = 500, x0 = 70, y0 = 360, pw = 520, ph = 300;
+  const double W = 640, H = 520, x0 = 70, y0 = 360, pw = 520, ph = 300;
   double rmax = 0.5, vtop = 0.5;
   const double vmax = rows.empty() ? 0.0 : rows.front().vmax;
   vtop = std::max(vtop, vmax);
@@ -190,18 +192,18 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
     svg.text(X(0.45) + 8, Y(0.1) - 8, "paper: >= 0.1 m/s for r > 0.45 m", 11);
     svg.end_group();
   }
-  for (const std::string gait : {"wave", "random"}) {
+  for (const std::string gait : {"periodic", "wave", "random"}) {
     const auto g = of_gait(rows, gait);
     if (g.empty()) continue;
     std::vector<std::pair<double, double>> pts;
     for (const auto& r : g) pts.emplace_back(X(r.param), Y(r.max_success));
     svg.begin_group("gait-" + gait);
-    const char* colour = gait == "wave" ? SvgWriter::kWave : SvgWriter::kRandom;
+    const char* colour = gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
     svg.polyline(pts, colour, 2.5);
     for (const auto& [x, y] : pts) svg.circle(x, y, 3, colour, colour);
     svg.end_group();
   }
-  legend(svg, x0 + pw - 210, y0 + 62, mark_paper_turns, "paper (turns)");
+  legend(svg, x0 + pw - 210, y0 + 58, mark_paper_turns, "paper (turns)");
   return svg.str();
 }
 
@@ -211,11 +213,12 @@ std::string write_report(const std::string& dir) {
   for (const std::string m : {"crab", "turn", "crab-turn"})
     if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv");
   if (panels.empty()) throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn}/max_velocity.csv)");
-  double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14);
+  double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14), periodic_top = 0.0;
   if (fs::exists(dir + "/vmax.json")) {
     const auto j = load_json_file(dir + "/vmax.json");
     vmax_geom = j["robot"]["V"].get<double>();
     vmax_paper = j["paper_eq5"]["V"].get<double>();
+    periodic_top = j.value("periodic_top_speed", 0.0);
   } else {
     for (const auto& [m, rows] : panels)
       if (!rows.empty()) vmax_geom = rows.front().vmax;
@@ -260,6 +263,16 @@ std::string write_report(const std::string& dir) {
     md += "| wave gait, best crab angle | 0.75 m/s at π/4 | " + f2(wmax) + " m/s at " + f2(at * 180 / kPi) + "° (" +
           f2(100 * wmax / vmax_geom) + " % of V_max) |\n";
     md += "| random gait, straight motion | poor | forward " + at_angle(c, "random", 0) + ", best " + f2(best(c, "random", nullptr)) + " m/s |\n";
+    bool periodic = false;
+    for (const auto& r : c) periodic = periodic || r.gait == "periodic";
+    if (periodic) {
+      double v0 = 0.0;
+      for (const auto& r : c)
+        if (r.gait == "periodic" && std::abs(r.param) < 1e-9) v0 = r.max_success;
+      md += "| periodic wave gait (McGhee–Frank baseline), forward | — | periodic wave gait reaches " + f2(v0) + " m/s forward (" +
+            f2(100 * v0 / vmax_geom) + " % of V_max)" +
+            (periodic_top > 0 ? "; its β = 3/4 limit with the CoM centred is " + f2(periodic_top) + " m/s" : std::string()) + " |\n";
+    }
     write_file_atomic(dir + "/fig13a.svg", polar_speed_figure(c, vmax_geom));
     figs += "fig13a.svg ";
   }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/sim/run_writer.hpp"
 
+#include <cmath>
+
 #include "crawlsim/io/atomic_file.hpp"
 
 namespace crawlsim {
@@ -23,6 +25,8 @@ nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
   for (LegId leg : r.sequence) seq += (seq.empty() ? "" : " ") + std::string(leg_name(leg));
   j["leg_sequence"] = seq;
   j["min_stability_margin"] = r.min_margin;
+  j["min_longitudinal_margin"] = std::isfinite(r.min_longitudinal_margin) ? r.min_longitudinal_margin : 0.0;
+  if (!r.periodic.is_null()) j["periodic"] = r.periodic;
   j["config"] = config;
   return j;
 }

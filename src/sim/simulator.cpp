@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 
 namespace crawlsim {
@@ -57,6 +58,14 @@ std::optional<Simulator::Violation> Simulator::violation(double t) const {
   if (!supports(stance, motion_->com_W(s), robot_.safety_margin))
     return Violation{"CoM left the support pattern", std::nullopt};
   return std::nullopt;
+}
+
+double Simulator::longitudinal_margin(double t) const {
+  std::vector<Vec2> stance;
+  for (LegId leg : kAllLegs)
+    if (contact_[static_cast<std::size_t>(index(leg))]) stance.push_back(feet_W_[static_cast<std::size_t>(index(leg))]);
+  const double s = motion_->path_length(t);
+  return longitudinal_stability_margin(stance, motion_->com_W(s), motion_->tangent_W(s));
 }
 
 double Simulator::margin(double t) const {
@@ -121,13 +130,37 @@ RunResult Simulator::run() {
       out.events.push_back({{"t", tf}, {"event", "failure"}, {"reason", v.reason},
                             {"leg", v.leg ? nlohmann::json(std::string(leg_name(*v.leg))) : nlohmann::json(nullptr)}});
   };
+  std::optional<PeriodicGait> plan;
+  if (gait_.mode == GaitMode::Periodic) {
+    plan.emplace(robot_, *motion_, gait_);
+    out.periodic = nlohmann::json{{"duty_factor", plan->duty_factor()}, {"period", plan->period()},
+                                  {"stride", plan->stride()}, {"stroke", plan->stroke()}, {"chord", plan->chord()}};
+    if (!plan->feasible()) {
+      finish_failure(0.0, Violation{plan->why_infeasible(), std::nullopt});
+      return out;
+    }
+    feet_W_ = plan->initial_feet();
+  }
+  out.min_longitudinal_margin = std::numeric_limits<double>::infinity();
   if (auto v = violation(0.0)) {
     finish_failure(0.0, *v);
     return out;
   }
+  auto lift = [&](LegId leg, const Vec2& to) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    const double travel = (to - feet_W_[i]).norm();
+    transfer_ = Transfer{leg, feet_W_[i], to, t, t + robot_.transfer.duration(travel)};
+    contact_[i] = false;
+    out.transfers += 1;
+    out.sequence.push_back(leg);
+    if (options_.record)
+      out.events.push_back({{"t", t}, {"event", "lift"}, {"leg", std::string(leg_name(leg))},
+                            {"from", point_json(feet_W_[i])}, {"to", point_json(to)},
+                            {"touchdown_t", transfer_->t_touchdown}});
+  };
   bool run_tick = true;
   for (;;) {
-    if (run_tick && !transfer_) {
+    if (run_tick && !transfer_ && !plan) {
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<FootholdDecision> decisions = gen.tick(t, feet_W_);
       const auto t1 = std::chrono::steady_clock::now();
@@ -155,24 +188,34 @@ RunResult Simulator::run() {
           }
           out.events.push_back(e);
         }
-        if (!d.found) continue;
-        const auto i = static_cast<std::size_t>(index(d.lt));
-        const double travel = (d.foothold_W - feet_W_[i]).norm();
-        transfer_ = Transfer{d.lt, feet_W_[i], d.foothold_W, t, t + robot_.transfer.duration(travel)};
-        contact_[i] = false;
-        out.transfers += 1;
-        out.sequence.push_back(d.lt);
-        if (options_.record)
-          out.events.push_back({{"t", t}, {"event", "lift"}, {"leg", std::string(leg_name(d.lt))},
-                                {"from", point_json(feet_W_[i])}, {"to", point_json(d.foothold_W)},
-                                {"touchdown_t", transfer_->t_touchdown}});
+        if (d.found) lift(d.lt, d.foothold_W);
       }
     }
+    out.min_longitudinal_margin = std::min(out.min_longitudinal_margin, longitudinal_margin(t));
+    if (auto v = violation(t)) {
+      finish_failure(t, *v);
+      out.distance = motion_->path_length(t);
+      return out;
+    }
     out.min_margin = std::min(out.min_margin, margin(t));
-    const double t_tick = static_cast<double>(tick + 1) * dt;
+    const double t_tick = plan ? std::numeric_limits<double>::infinity() : static_cast<double>(tick + 1) * dt;
     double t_end = std::min(t_tick, duration);
-    const bool touchdown = transfer_ && transfer_->t_touchdown <= t_end;
-    if (touchdown) t_end = transfer_->t_touchdown;
+    std::optional<LegId> lift_leg;
+    if (plan) {
+      for (LegId leg : kAllLegs) {
+        if (!contact_[static_cast<std::size_t>(index(leg))]) continue;
+        const double tl = plan->next_lift(leg, t);
+        if (tl < t_end) {
+          t_end = tl;
+          lift_leg = leg;
+        }
+      }
+    }
+    const bool touchdown = transfer_ && transfer_->t_touchdown <= t_end + (plan ? 1e-9 : 0.0);
+    if (touchdown) {
+      if (lift_leg && transfer_->t_touchdown < t_end) lift_leg.reset();
+      t_end = std::max(t, transfer_->t_touchdown);
+    }
     if (violation(t_end)) {
       double lo = t, hi = t_end;
       for (int k = 0; k < 60 && hi - lo > 1e-12; ++k) {
@@ -184,6 +227,7 @@ RunResult Simulator::run() {
       return out;
     }
     record_until(t_end - 1e-12);
+    out.min_longitudinal_margin = std::min(out.min_longitudinal_margin, longitudinal_margin(t_end));
     t = t_end;
     run_tick = false;
     if (touchdown) {
@@ -201,6 +245,14 @@ RunResult Simulator::run() {
       if (options_.record)
         out.events.push_back({{"t", t}, {"event", "touchdown"}, {"leg", std::string(leg_name(tr.leg))},
                               {"at", point_json(tr.to_W)}});
+    }
+    if (lift_leg && t < duration) {
+      if (transfer_) {
+        finish_failure(t, Violation{"periodic gait: two legs would be in the air at once", lift_leg});
+        out.distance = motion_->path_length(t);
+        return out;
+      }
+      lift(*lift_leg, plan->foothold_at(*lift_leg, t + (1.0 - plan->duty_factor()) * plan->period()));
     }
     if (t >= duration) break;
     if (t >= t_tick) {

@@ -11,7 +11,7 @@ for f in report.html report.md vmax.json fig13a.svg fig13b.svg fig13c.svg; do
 done
 for f in "$tmp"/r/*.svg; do
   xmllint --noout "$f" || { echo "FAIL: $f is not valid XML"; fails=$((fails + 1)); }
-  for id in gait-wave gait-random vmax legend; do
+  for id in gait-wave gait-random gait-periodic vmax legend; do
     grep -q "id=\"$id\"" "$f" || { echo "FAIL: $f lacks layer $id"; fails=$((fails + 1)); }
   done
 done

@@ -27,7 +27,7 @@ struct Grid {
 /// that --resume and merge can check they continue the same sweep.
 struct SweepSpec {
   MotionType motion = MotionType::Crab;
-  std::vector<GaitMode> gaits{GaitMode::Wave, GaitMode::Random};
+  std::vector<GaitMode> gaits{GaitMode::Wave, GaitMode::Random, GaitMode::Periodic};
   std::vector<double> params;      ///< crab angles [rad] (crab) or radii [m] (turns)
   std::vector<int> directions{1};  ///< turns: +1 left, −1 right
   std::vector<double> speeds;      ///< [m/s]

@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace crawlsim {
 
-/// Gait modes: the paper's wave and random readings of the free crab gait (Sec. 3.1, Fig. 13).
-enum class GaitMode { Wave, Random };
+/// Gait modes: the paper's wave and random readings of the free crab gait (Sec. 3.1, Fig. 13),
+/// and the classical periodic wave(-crab) gait of McGhee & Frank as a baseline (no foothold search).
+enum class GaitMode { Wave, Random, Periodic };
 std::string gait_mode_name(GaitMode m);
+/// Parses "wave", "random" or "periodic".
+std::optional<GaitMode> parse_gait_mode(const std::string& name);
 
 /// Exact tie-break among footholds of equal (maximum) KM (DESIGN.md §4, "Selection").
 enum class TieBreak { NearestNominal, Lexicographic };
@@ -29,7 +33,10 @@ struct GaitParams {
   bool strict_wave_nlt = false;    ///< wave mode: NLT only the next wave leg (T10 otherwise); paper: fall back
      ///< wave mode: area C also keeps the leg after NLT liftable
   AreaOTransfer area_o_transfer = AreaOTransfer::Largest;
-  double arc_sample_step = 0.02;   ///< curved paths: pose sampling step for "in reach over [s1, s2]" [m]
+  double arc_sample_step = 0.02;
+  /// Periodic mode: duty factor β in [3/4, 1); unset: the largest β whose stroke fits the
+  /// reachable area's chord along the motion (docs/model.md, "Periodic wave gait").
+  std::optional<double> duty_factor;   ///< curved paths: pose sampling step for "in reach over [s1, s2]" [m]
 };
 
 }  // namespace crawlsim

@@ -23,6 +23,10 @@ bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_ma
 /// inside (for reports: stability margin, without erosion).
 double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W);
 
+/// McGhee–Frank longitudinal stability margin: the distance from p to the boundary of the hull
+/// of the feet along ±u, the smaller one; negative when p is outside (double, for reports/tests).
+double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u);
+
 /// @brief The wedge {P : c ∈ triangle(P, a, b)} as two half-planes through c
 /// (DESIGN.md §4: c ∈ T(P) ⇔ P ∈ c + cone(c − a, c − b)). Clip a bounded region by both
 /// lines (positive sides) to intersect with the wedge. Nothing when the cone is degenerate

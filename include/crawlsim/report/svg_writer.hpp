@@ -31,6 +31,7 @@ class SvgWriter {
   /// Colours of the figures: wave gait, random gait, theory, paper values, grid.
   static constexpr const char* kWave = "#1f5fbf";
   static constexpr const char* kRandom = "#c0392b";
+  static constexpr const char* kPeriodic = "#27ae60";
   static constexpr const char* kTheory = "#555555";
   static constexpr const char* kPaper = "#111111";
   static constexpr const char* kGrid = "#d5d5d5";

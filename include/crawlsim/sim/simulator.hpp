@@ -33,6 +33,10 @@ struct RunResult {
   std::string timeline_csv;
   std::vector<nlohmann::json> events;
   std::vector<double> decision_us;  ///< per S1 attempt, when timed
+  /// McGhee–Frank longitudinal stability margin: the minimum over the run (sampled at every
+  /// event, where it is extremal) of the CoM's distance to the support boundary along the motion [m].
+  double min_longitudinal_margin = 0.0;
+  nlohmann::json periodic;          ///< periodic mode: duty factor, period, stride, stroke, chord
 };
 
 /// @brief The simulator of paper Sec. 5 / Fig. 11: the body follows its motion exactly, feet
@@ -51,6 +55,7 @@ class Simulator {
   };
   std::optional<Violation> violation(double t) const;
   double margin(double t) const;
+  double longitudinal_margin(double t) const;
   std::array<Vec2, kLegCount> feet_at(double t) const;
   void sample(double t, RunResult& out) const;
 

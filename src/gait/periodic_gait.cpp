@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/gait/periodic_gait.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/gait/gait_generator.hpp"
+
+namespace crawlsim {
+
+namespace {
+/// The stroke stays this far inside both ends of the chord [m], so rounding of the double
+/// foot positions cannot put a foot outside its area at the instant the gait lifts it.
+constexpr double kEdgeGuard = 1e-12;
+}  // namespace
+
+double chord_through(const std::vector<Vec2>& poly, const Vec2& p, const Vec2& u, Vec2* front) {
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& a = poly[i];
+    const Vec2 e = poly[(i + 1) % poly.size()] - a;
+    const Vec2 inward(-e.y(), e.x());
+    const double k = inward.dot(u), g = inward.dot(p - a);
+    if (std::abs(k) < 1e-15) continue;
+    const double t = -g / k;
+    if (k > 0) lo = std::max(lo, t);
+    else hi = std::min(hi, t);
+  }
+  if (front) *front = p + hi * u;
+  return std::max(0.0, hi - lo);
+}
+
+double PeriodicGait::top_speed(double c, double vf, double h) { return c * vf / (4.0 * c + 6.0 * h); }
+
+PeriodicGait::PeriodicGait(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
+    : robot_(robot), motion_(motion) {
+  const double alpha = motion.crab_angle_B(0.0);
+  const Vec2 u_B(std::cos(alpha), std::sin(alpha));
+  chord_ = std::numeric_limits<double>::infinity();
+  for (LegId leg : kAllLegs) {
+    const auto& area = robot.leg(leg).area;
+    Vec2 front;
+    chord_ = std::min(chord_, chord_through(area.vertices_B(), area.centroid_B(), u_B, &front) - 2.0 * kEdgeGuard);
+    front_B_[static_cast<std::size_t>(index(leg))] = front - kEdgeGuard * u_B;
+  }
+  const double v = motion.speed(), vf = robot.transfer.foot_speed, h = robot.transfer.clearance;
+  beta_ = params.duty_factor ? *params.duty_factor : chord_ * (vf - v) / (2.0 * h * v + chord_ * vf);
+  const double denom = vf * (1.0 - beta_) - v;
+  if (!(denom > 0.0)) {
+    feasible_ = false;
+    why_ = "no period: the foot cannot make a stride in the transfer time (v >= v_f (1 - beta))";
+    period_ = std::numeric_limits<double>::infinity();
+    return;
+  }
+  period_ = 2.0 * h / denom;
+  stride_ = v * period_;
+  const GaitGenerator gen(robot, motion, params);
+  const auto seq = gen.wave_sequence(0.0);
+  phase_[static_cast<std::size_t>(index(seq[0]))] = 0.0;                                  // FL
+  phase_[static_cast<std::size_t>(index(seq[2]))] = 0.5;                                  // FR
+  phase_[static_cast<std::size_t>(index(seq[3]))] = std::fmod(beta_, 1.0);                // RL
+  phase_[static_cast<std::size_t>(index(seq[1]))] = std::fmod(beta_ - 0.5 + 1.0, 1.0);    // RR
+}
+
+double PeriodicGait::next_lift(LegId leg, double t) const {
+  const double lift_phase = touchdown_phase(leg) + beta_;
+  const double k = std::ceil((t / period_ - lift_phase) - 1e-12);
+  return (lift_phase + k) * period_;
+}
+
+Vec2 PeriodicGait::foothold_at(LegId leg, double t) const {
+  return motion_.body_pose(motion_.path_length(t)).to_world(front_B_[static_cast<std::size_t>(index(leg))]);
+}
+
+std::array<Vec2, kLegCount> PeriodicGait::initial_feet() const {
+  std::array<Vec2, kLegCount> feet{};
+  for (LegId leg : kAllLegs) {
+    const double since = std::fmod(1.0 - touchdown_phase(leg), 1.0) * period_;
+    feet[static_cast<std::size_t>(index(leg))] = foothold_at(leg, -since);
+  }
+  return feet;
+}
+
+}  // namespace crawlsim
