@@ -128,7 +128,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
     ConvexRegion piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
-    if (piece.empty()) continue;
+    if (piece.empty() || piece.area() < params_.min_piece_area) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
     od_pieces.emplace_back(r, std::move(piece));
   }
@@ -171,6 +171,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
           if (!p.empty()) p = clip_next_lift(c, nlt, nlt2, sl, p);
         }
       }
+      if (!p.empty() && p.area() < params_.min_piece_area) p = ConvexRegion();
       if (trace) {
         pt.piece = p;
         trace->pieces.push_back(pt);

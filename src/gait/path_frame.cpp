@@ -55,8 +55,13 @@ Vec2 PathFrame::com_at_double(double sigma) const { return motion_.com_W(s0_ + s
 ConvexRegion PathFrame::area_at(LegId leg, const FT& sigma) const {
   if (straight_) return area0_[static_cast<std::size_t>(index(leg))].translated(u_ * sigma);
   const Pose2 pose = motion_.body_pose(s0_ + exact::to_double(sigma));
+  const FT c(std::cos(pose.yaw)), s(std::sin(pose.yaw));
+  const Point o = exact::to_exact(pose.origin_W);
   std::vector<Point> pts;
-  for (const Vec2& v : robot_.leg(leg).area.vertices_B()) pts.push_back(exact::to_exact(pose.to_world(v)));
+  for (const Vec2& v : robot_.leg(leg).area.vertices_B()) {
+    const FT x(v.x()), y(v.y());
+    pts.emplace_back(o.x() + c * x - s * y, o.y() + s * x + c * y);
+  }
   return ConvexRegion::from_ccw_points(pts).eroded(kRotationSlack);
 }
 
@@ -66,22 +71,13 @@ ConvexRegion PathFrame::area_over(LegId leg, const FT& sigma1, const FT& sigma2)
     return sigma2 == sigma1 ? r : r.intersected(area_at(leg, sigma2));
   }
   const double a = exact::to_double(sigma1), b = exact::to_double(sigma2);
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a) / arc_step_)));
+  const double delta = (b - a) / n;
   ConvexRegion r = area_at(leg, sigma1);
-  const long k0 = static_cast<long>(std::floor(a / arc_step_)) + 1;
-  double previous = a, max_gap = 0.0;
-  for (long k = k0; static_cast<double>(k) * arc_step_ < b && !r.empty(); ++k) {
-    const double sigma = static_cast<double>(k) * arc_step_;
-    max_gap = std::max(max_gap, sigma - previous);
-    previous = sigma;
-    auto key = std::make_pair(index(leg), k);
-    auto it = grid_cache_.find(key);
-    if (it == grid_cache_.end()) it = grid_cache_.emplace(key, area_at(leg, FT(sigma))).first;
-    r = r.intersected(it->second);
-  }
+  for (int k = 1; k < n && !r.empty(); ++k) r = r.intersected(area_at(leg, FT(a + delta * k)));
   if (!(b > a) || r.empty()) return r;
-  max_gap = std::max(max_gap, b - previous);
   const double slack =
-      0.5 * max_gap * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] * std::abs(motion_.yaw_rate_per_length()));
+      0.5 * delta * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] * std::abs(motion_.yaw_rate_per_length()));
   return r.intersected(area_at(leg, sigma2)).eroded(slack);
 }
 
@@ -104,7 +100,7 @@ double PathFrame::bracket_exit(const std::function<double(double)>& inside, doub
     }
   }
   if (!found) return from + kHorizon;
-  for (int i = 0; i < 45 && hi - lo > 1e-12; ++i) {
+  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
     const double mid = 0.5 * (lo + hi);
     (inside(mid) < 0.0 ? hi : lo) = mid;
   }

@@ -19,7 +19,7 @@ int read_count(const JsonNode& root, const std::string& key, int fallback, int m
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "strict_wave_nlt", "duty_factor", "arc_sample_step"});
+                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step"});
   GaitParams g;
   g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
   if (root.has("duty_factor")) {
@@ -43,6 +43,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   g.o_rings = read_count(root, "o_rings", g.o_rings, 1);
   g.next_lift_check = root.boolean_or("next_lift_check", g.next_lift_check);
   g.strict_wave_nlt = root.boolean_or("strict_wave_nlt", g.strict_wave_nlt);
+  g.min_piece_area = root.number_or("min_piece_area", g.min_piece_area, NumberRule::NonNegative);
   g.arc_sample_step = root.number_or("arc_sample_step", g.arc_sample_step, NumberRule::Positive);
   return g;
 }
@@ -60,6 +61,7 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"o_rings", g.o_rings},
           {"next_lift_check", g.next_lift_check},
           {"strict_wave_nlt", g.strict_wave_nlt},
+          {"min_piece_area", g.min_piece_area},
           {"arc_sample_step", g.arc_sample_step}};
   if (g.duty_factor) j["duty_factor"] = *g.duty_factor;
   return j;

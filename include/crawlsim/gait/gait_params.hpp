@@ -30,6 +30,9 @@ struct GaitParams {
   int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)
   int o_rings = 4;                 ///< O ∩ D as rings |P − f| ≤ r_i, each with its own TD bound
   bool next_lift_check = true;
+  /// Pieces of the foothold area smaller than this are dropped [m²] (sound: an inner
+  /// approximation may drop anything); slivers made decisions flip on 1e-12 m differences.
+  double min_piece_area = 1e-6;
   bool strict_wave_nlt = false;    ///< wave mode: NLT only the next wave leg (T10 otherwise); paper: fall back
      ///< wave mode: area C also keeps the leg after NLT liftable
   AreaOTransfer area_o_transfer = AreaOTransfer::Largest;

@@ -21,7 +21,7 @@ struct ExactAreas {
 /// functions of σ, the CoM path length travelled from now [m].
 ///
 /// Straight paths are exact: areas are exact translates by σ·u. On arcs the pose is sampled
-/// at σ1, σ2 and every multiple of `arc_step` between, the sampled areas are intersected and the
+/// at n + 1 equally spaced σ in [σ1, σ2], n = ⌈(σ2 − σ1)/arc_step⌉, the sampled areas are intersected and the
 /// result eroded by the largest displacement of a body point between samples (erosion commutes
 /// with intersection of convex sets), so "in reach over [σ1, σ2]" stays an inner approximation;
 /// margins on arcs are bracketed in double — steps no longer than the distance to the boundary
@@ -65,7 +65,6 @@ class PathFrame {
   exact::Vector u_;
   std::array<ConvexRegion, kLegCount> area0_;
   std::array<double, kLegCount> reach_radius_{};
-  mutable std::map<std::pair<int, long>, ConvexRegion> grid_cache_;  ///< arcs: areas at σ = k·arc_step
 };
 
 }  // namespace crawlsim
