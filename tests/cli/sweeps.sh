@@ -14,7 +14,7 @@ same() {  # same DIR_A DIR_B: results identical
 "$bin" sweep "${args[@]}" --jobs 1 --out "$tmp/j1" || { echo "FAIL: sweep --jobs 1"; exit 1; }
 "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/j2" || { echo "FAIL: sweep --jobs 2"; exit 1; }
 same "$tmp/j1" "$tmp/j2"
-[ "$(wc -l < "$tmp/j1/runs.csv")" -eq $((2 * 3 * 5 + 1)) ] || { echo "FAIL: runs.csv row count"; fails=$((fails + 1)); }
+[ "$(wc -l < "$tmp/j1/runs.csv")" -eq $((3 * 3 * 5 + 1)) ] || { echo "FAIL: runs.csv row count"; fails=$((fails + 1)); }
 
 for k in 1 2 3; do "$bin" sweep "${args[@]}" --jobs 1 --shard $k/3 --out "$tmp/s$k" || fails=$((fails + 1)); done
 "$bin" merge "$tmp/s1" "$tmp/s2" "$tmp/s3" --out "$tmp/merged" || { echo "FAIL: merge"; fails=$((fails + 1)); }
