@@ -27,6 +27,7 @@ configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ver
 add_library(crawlsim_core STATIC
   src/core/leg_id.cpp
   src/core/angle.cpp
+  src/core/format.cpp
   src/geometry/exact.cpp
   src/geometry/convex_region.cpp
   src/geometry/inscribed_disk.cpp

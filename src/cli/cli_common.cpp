@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "crawlsim/core/angle.hpp"
@@ -37,6 +38,13 @@ double angle_option(const po::variables_map& vm, const std::string& name) {
   const auto a = parse_angle(text);
   if (!a) throw UsageError("--" + name + ": expected an angle in radians or with a 'deg' suffix, got '" + text + "'");
   return *a;
+}
+
+void positive_option(const po::variables_map& vm, const char* name, double& target) {
+  if (!vm.count(name)) return;
+  const double v = vm[name].as<double>();
+  if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(std::string("--") + name + " must be a positive number");
+  target = v;
 }
 
 }  // namespace crawlsim::cli

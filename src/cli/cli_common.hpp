@@ -25,6 +25,8 @@ po::variables_map parse_options(const std::string& command, const po::options_de
 void print_help(const std::string& usage, const po::options_description& desc, const std::string& examples);
 RobotConfig load_robot_option(const po::variables_map& vm);
 double angle_option(const po::variables_map& vm, const std::string& name);
+/// Sets `target` from option `name` when given; UsageError unless it is a positive finite number.
+void positive_option(const po::variables_map& vm, const char* name, double& target);
 
 int cmd_vmax(const std::vector<std::string>& args);
 int cmd_simulate(const std::vector<std::string>& args);

@@ -51,12 +51,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   else if (g == "random") gait.mode = GaitMode::Random;
   else if (g == "periodic") gait.mode = GaitMode::Periodic;
   else gait = load_gait_file(g);
-  auto positive = [&](const char* name, double& target) {
-    if (!vm.count(name)) return;
-    const double v = vm[name].as<double>();
-    if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(std::string("--") + name + " must be a positive number");
-    target = v;
-  };
+  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
   positive("speed", motion.speed);
   positive("radius", motion.radius);
   positive("duration", motion.duration);

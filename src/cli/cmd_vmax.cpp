@@ -32,12 +32,7 @@ int cmd_vmax(const std::vector<std::string>& args) {
     const RobotConfig robot = load_robot_option(vm);
     in = vmax_inputs_from_robot(robot.model, robot.file);
   }
-  auto positive = [&](const char* name, double& target) {
-    if (!vm.count(name)) return;
-    const double v = vm[name].as<double>();
-    if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(std::string("--") + name + " must be a positive number");
-    target = v;
-  };
+  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
   positive("l-step", in.l_step);
   if (vm.count("t-step")) {
     positive("t-step", in.t_step);

@@ -10,20 +10,13 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/sim/simulator.hpp"
+#include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
 namespace {
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-std::string fmt17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string fmt(double v) { return format_double(v, "%.10g"); }
+std::string fmt17(double v) { return format_double(v, "%.17g"); }
 std::string csv_text(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";

@@ -10,12 +10,8 @@ using exact::Line;
 using exact::Point;
 
 ConvexRegion ConvexRegion::from_ccw_points(const std::vector<Point>& points) {
-  ConvexRegion r;
   const std::size_t n = points.size();
-  if (n < 3) return r;
-  r.vertices_ = points;
-  r.lines_.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) r.lines_.emplace_back(points[i], points[(i + 1) % n]);
+  if (n < 3) return ConvexRegion();
   FT twice_area = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Point& a = points[i];
@@ -23,7 +19,7 @@ ConvexRegion ConvexRegion::from_ccw_points(const std::vector<Point>& points) {
     twice_area += a.x() * b.y() - b.x() * a.y();
   }
   if (!(twice_area > 0)) return ConvexRegion();
-  return r;
+  return from_convex_ccw_unchecked(points);
 }
 
 ConvexRegion ConvexRegion::from_convex_ccw_unchecked(const std::vector<Point>& points) {

@@ -13,6 +13,7 @@
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/report/svg_writer.hpp"
+#include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
@@ -26,11 +27,7 @@ struct View {
   }
 };
 
-std::string f3(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
+std::string f3(double v) { return format_double(v, "%.3f"); }
 
 ConvexRegion view_box(const View& view) {
   const double h = view.half / view.scale;

@@ -14,6 +14,7 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/report/svg_writer.hpp"
+#include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
@@ -42,11 +43,7 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
-std::string f2(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string f2(double v) { return format_double(v, "%.2f"); }
 
 std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
   std::vector<MaxVelocityRow> out;

@@ -16,6 +16,7 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/report/svg_writer.hpp"
+#include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
@@ -28,11 +29,7 @@ struct Sample {
   std::array<double, kLegCount> km;
 };
 
-std::string f2(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string f2(double v) { return format_double(v, "%.2f"); }
 
 std::vector<Sample> read_timeline(const std::string& path) {
   std::ifstream in(path);

@@ -2,15 +2,12 @@
 #include "crawlsim/report/svg_writer.hpp"
 
 #include <cstdio>
+#include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
 namespace {
-std::string n(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string n(double v) { return format_double(v, "%.2f"); }
 std::string dash_attr(const std::string& dash) { return dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\""; }
 }  // namespace
 

@@ -9,15 +9,12 @@
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
 namespace {
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return format_double(v, "%.17g"); }
 
 nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
 }  // namespace
