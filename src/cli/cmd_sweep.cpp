@@ -97,11 +97,11 @@ int cmd_sweep(const std::vector<std::string>& args) {
   add_grid_options(desc);
   const auto vm = parse_options("sweep", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim sweep --motion crab|turn|crab-turn [--robot R.json] [--gait wave|random|both]\n"
+    print_help("crawlsim sweep --motion crab|turn|crab-turn [--robot R.json] [--gait wave|random|periodic|both|all]\n"
                "                      [--angles FROM:TO:STEP] [--radii FROM:TO:STEP] [--speeds FROM:TO:STEP]\n"
                "                      [--duration 25] [--jobs N] [--resume] [--shard K/N] --out DIR",
                desc,
-               "  crawlsim sweep --motion crab --out sweeps/crab                  # Fig. 13a, both gaits\n"
+               "  crawlsim sweep --motion crab --out sweeps/crab                  # Fig. 13a, all three gaits\n"
                "  crawlsim sweep --motion crab --angles 0:90deg:22.5deg --gait wave --jobs 2 --out sweeps/q1\n"
                "  crawlsim sweep --motion turn --radii 0.5:4:0.5 --direction both --out sweeps/turn\n"
                "  crawlsim sweep --motion crab --shard 2/4 --out shards/2          # then: crawlsim merge shards/* --out all\n"
