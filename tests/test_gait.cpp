@@ -258,7 +258,7 @@ TEST_CASE_METHOD(Fig14Forward, "every piece of A ∩ B ∩ C passes a direct che
   const Vec2 rf = feet[1], lr = feet[3], lf = feet[0];
   int checked = 0;
   for (const FT& sl_exact : instants) {
-    const ConvexRegion piece = abc_piece(c, LegId::RR, sl_exact, 3, OD, 16, 0.02);
+    const ConvexRegion piece = abc_piece(c, LegId::RR, sl_exact, 3, &OD, 16, 0.02);
     if (piece.empty()) continue;
     const double sl = exact::to_double(sl_exact), td_min = 0.3 * 0.2 / 5;
     for (int i = 0; i <= 40; ++i)

@@ -90,17 +90,18 @@ std::vector<Point> critical_points(const Point& com, double margin) {
 }
 }  // namespace
 
-ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lookahead, const ConvexRegion& od,
+ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lookahead, const ConvexRegion* od,
                        int disk_vertices, double arc_step, PieceTrace* trace, const ConvexRegion* window) {
   const FT r = c.foot_travel(s_lift);
+  if (!(r > 0) && !trace) return ConvexRegion();
+  const ConvexRegion area_c = c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead));
   if (trace) {
     trace->nlt = nlt;
     trace->s_lift = s_lift;
     trace->area_a = trace->area_b = *window;
     if (r > 0) trace->landed = inscribed_disk(c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
-    trace->area_c = c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead));
+    trace->area_c = area_c;
   }
-  if (!(r > 0) && !trace) return ConvexRegion();
   const auto pair = remaining_pair(c.lt, nlt);
   const Point& fa = c.feet[static_cast<std::size_t>(index(pair[0]))];
   const Point& fb = c.feet[static_cast<std::size_t>(index(pair[1]))];
@@ -109,7 +110,7 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lo
     const int n = std::max(1, static_cast<int>(std::ceil(exact::to_double(c.td_min) / arc_step)));
     for (int k = 1; k < n; ++k) sigmas.push_back(s_lift + c.td_min * FT(k) / FT(n));
   }
-  ConvexRegion piece = r > 0 ? od : ConvexRegion();
+  ConvexRegion piece = r > 0 ? (od ? od->intersected(area_c) : area_c) : ConvexRegion();
   for (std::size_t i = 0; i < sigmas.size(); ++i) {
     for (const Point& q : critical_points(c.frame->com_at(sigmas[i]), c.safety_margin)) {
       const auto wedge = lift_wedge(q, fa, fb);
@@ -127,8 +128,6 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lo
     if (piece.empty() && !trace) return piece;
   }
   if (trace) trace->area_b = trace->area_b.intersected(trace->landed);
-  if (piece.empty()) return piece;
-  piece = piece.intersected(trace ? trace->area_c : c.frame->area_over(c.lt, s_lift, s_lift + c.td_min * FT(lookahead)));
   if (piece.empty()) return piece;
   return clip_to_disk(piece, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
 }

@@ -160,27 +160,28 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     std::vector<ConvexRegion> pieces;
     for (const FT& sl : instants) {
       const FT r_lift = c.foot_travel(sl);
-      for (const auto& [r_ring, OD] : od_pieces) {
       PieceTrace pt;
-      ConvexRegion p = abc_piece(c, nlt, sl, lookahead, OD, params_.disk_vertices, params_.arc_sample_step,
-                                 trace ? &pt : nullptr, trace ? &trace->window : nullptr);
+      ConvexRegion base = abc_piece(c, nlt, sl, lookahead, nullptr, params_.disk_vertices, params_.arc_sample_step,
+                                    trace ? &pt : nullptr, trace ? &trace->window : nullptr);
       if (params_.next_lift_check) {
         const LegId nlt2 = next_after(seq, c, lt, nlt);
         if (nlt2 != lt) {
           if (trace) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window);
-          if (!p.empty()) p = clip_next_lift(c, nlt, nlt2, sl, p);
+          if (!base.empty()) base = clip_next_lift(c, nlt, nlt2, sl, base);
         }
       }
-      if (!p.empty() && p.area() < params_.min_piece_area) p = ConvexRegion();
-      if (trace) {
-        pt.piece = p;
-        trace->pieces.push_back(pt);
-      }
-      if (!p.empty()) {
-        a.vertices += static_cast<int>(p.vertices().size());
-        pieces.push_back(std::move(p));
-      }
-      if (!(r_ring < r_lift)) break;
+      for (const auto& [r_ring, OD] : od_pieces) {
+        ConvexRegion p = base.empty() ? ConvexRegion() : base.intersected(OD);
+        if (!p.empty() && p.area() < params_.min_piece_area) p = ConvexRegion();
+        if (trace) {
+          pt.piece = p;
+          trace->pieces.push_back(pt);
+        }
+        if (!p.empty()) {
+          a.vertices += static_cast<int>(p.vertices().size());
+          pieces.push_back(std::move(p));
+        }
+        if (!(r_ring < r_lift)) break;
       }
     }
     a.pieces = static_cast<int>(pieces.size());

@@ -36,11 +36,11 @@ ConvexRegion area_D(const StepContext& c, int disk_vertices, exact::FT& td_d, ex
 ConvexRegion area_O(const StepContext& c, const exact::FT& td);
 /// The lift instants s_L sampled for NLT; empty when NLT cannot make a minimal step in time.
 std::vector<exact::FT> lift_instants(const StepContext& c, LegId nlt, int samples);
-/// One piece of A ∩ B ∩ C at lift instant s_L, intersected with `od` (= O ∩ D):
+/// One piece of A ∩ B ∩ C at lift instant s_L, intersected with `od` (= O ∩ D) when given:
 /// {TD(P) ≤ s_L} ∩ {c(s_L), c(s_L + TD_min) ∈ T(P)} ∩ {P in reach over [s_L, s_L + k·TD_min]}.
 /// With `trace`, also records the piece's components (A, B, C, landed-by) clipped to `window`.
 ConvexRegion abc_piece(const StepContext& c, LegId nlt, const exact::FT& s_lift, int lookahead,
-                       const ConvexRegion& od, int disk_vertices, double arc_step,
+                       const ConvexRegion* od, int disk_vertices, double arc_step,
                        struct PieceTrace* trace = nullptr, const ConvexRegion* window = nullptr);
 
 /// Area C, second part (wave mode; docs/model.md): the leg after NLT in the wave sequence,
