@@ -141,6 +141,16 @@ TEST_CASE("the wave gait walks straight forward for 25 s at 0.3 m/s on the defau
   check_transfers(r, robot);
 }
 
+TEST_CASE("the wave gait holds a normal turn of radius 2 m at 0.1 m/s for 25 s", "[gait][run]") {
+  const RobotModel robot = default_robot().model;
+  const RunResult r = run(robot, MotionType::Turn, 0.1, GaitMode::Wave, 0.0, 2.0);
+  CHECK(r.success);
+  CHECK(r.distance == Approx(0.1 * 25));
+  const CheckStats st = check_timeline(r.timeline_csv, robot, r.end_time);
+  CHECK(st.rows == 2500);
+  check_transfers(r, robot);
+}
+
 TEST_CASE("whole-run invariants hold over runs of both modes and all motion types", "[gait][run]") {
   const RobotModel robot = default_robot().model;
   const std::vector<RunResult> runs{

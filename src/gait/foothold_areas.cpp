@@ -132,7 +132,8 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const FT& s_lift, int lo
   return clip_to_disk(piece, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
 }
 
-ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const FT& s_lift, const ConvexRegion& piece) {
+ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const FT& s_lift, const ConvexRegion& piece,
+                            double fraction) {
   LegId other = LegId::LF;
   for (LegId leg : kAllLegs)
     if (leg != c.lt && leg != nlt && leg != nlt2) other = leg;
@@ -140,6 +141,7 @@ ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const F
   const auto io = static_cast<std::size_t>(index(other));
   FT s2 = (c.km[i2] < c.km[io] ? c.km[i2] : c.km[io]) - c.td_min;
   if (s2 < s_lift + c.td_min) return ConvexRegion();
+  s2 = s_lift + c.td_min + (s2 - (s_lift + c.td_min)) * FT(fraction);
   const ConvexRegion reach = c.frame->area_at(nlt, s_lift);
   const exact::Vector u = c.frame->com_at(s_lift + 1) - c.frame->com_at(s_lift);
   const Point nominal = exact::to_exact(c.frame->motion().body_pose(c.frame->s0() + exact::to_double(s_lift))

@@ -166,8 +166,8 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
       if (params_.next_lift_check) {
         const LegId nlt2 = next_after(seq, c, lt, nlt);
         if (nlt2 != lt) {
-          if (trace) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window);
-          if (!base.empty()) base = clip_next_lift(c, nlt, nlt2, sl, base);
+          if (trace) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction);
+          if (!base.empty()) base = clip_next_lift(c, nlt, nlt2, sl, base, params_.next_lift_fraction);
         }
       }
       for (const auto& [r_ring, OD] : od_pieces) {

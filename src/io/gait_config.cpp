@@ -19,7 +19,7 @@ int read_count(const JsonNode& root, const std::string& key, int fallback, int m
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step"});
+                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step"});
   GaitParams g;
   g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
   if (root.has("duty_factor")) {
@@ -42,6 +42,12 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
           : AreaOTransfer::Minimal;
   g.o_rings = read_count(root, "o_rings", g.o_rings, 1);
   g.next_lift_check = root.boolean_or("next_lift_check", g.next_lift_check);
+  if (root.has("next_lift_fraction")) {
+    const JsonNode f = root.at("next_lift_fraction");
+    const double v = f.as_number(NumberRule::NonNegative);
+    if (v > 1.0) f.fail("must be between 0 and 1");
+    g.next_lift_fraction = v;
+  }
   g.strict_wave_nlt = root.boolean_or("strict_wave_nlt", g.strict_wave_nlt);
   g.min_piece_area = root.number_or("min_piece_area", g.min_piece_area, NumberRule::NonNegative);
   g.arc_sample_step = root.number_or("arc_sample_step", g.arc_sample_step, NumberRule::Positive);
@@ -60,6 +66,7 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"area_o_transfer", g.area_o_transfer == AreaOTransfer::Largest ? "largest" : "minimal"},
           {"o_rings", g.o_rings},
           {"next_lift_check", g.next_lift_check},
+          {"next_lift_fraction", g.next_lift_fraction},
           {"strict_wave_nlt", g.strict_wave_nlt},
           {"min_piece_area", g.min_piece_area},
           {"arc_sample_step", g.arc_sample_step}};

@@ -43,12 +43,12 @@ ConvexRegion abc_piece(const StepContext& c, LegId nlt, const exact::FT& s_lift,
                        const ConvexRegion* od, int disk_vertices, double arc_step,
                        struct PieceTrace* trace = nullptr, const ConvexRegion* window = nullptr);
 
-/// Area C, second part (wave mode; docs/model.md): the leg after NLT in the wave sequence,
-/// `nlt2`, can still be lifted at its latest instant s_L2 = min(KM_nlt2, KM_other) − TD_min:
+/// Area C, second part (docs/model.md): the leg after NLT, `nlt2`, can be lifted at
+/// s_L2 = s_L + TD_min + fraction·(latest − s_L − TD_min), latest = min(KM_nlt2, KM_other) − TD_min:
 /// c(s_L2) ∈ triangle(P, f_other, NLT's estimated foothold), NLT's foothold estimated at the
 /// front of its reach (along the motion) at s_L. Clips `piece`; empty when impossible.
 ConvexRegion clip_next_lift(const StepContext& c, LegId nlt, LegId nlt2, const exact::FT& s_lift,
-                            const ConvexRegion& piece);
+                            const ConvexRegion& piece, double fraction = 0.5);
 
 /// The two stance legs other than LT and NLT.
 std::array<LegId, 2> remaining_pair(LegId lt, LegId nlt);

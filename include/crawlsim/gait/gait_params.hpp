@@ -30,6 +30,9 @@ struct GaitParams {
   int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)
   int o_rings = 4;                 ///< O ∩ D as rings |P − f| ≤ r_i, each with its own TD bound
   bool next_lift_check = true;
+  /// Where in its window [s_L + TD_min, latest] the leg after NLT must be liftable: 1 = at the
+  /// latest instant (lets the gait fall behind), 0.5 = midway (docs/model.md).
+  double next_lift_fraction = 0.5;
   /// Pieces of the foothold area smaller than this are dropped [m²] (sound: an inner
   /// approximation may drop anything); slivers made decisions flip on 1e-12 m differences.
   double min_piece_area = 1e-6;
