@@ -289,3 +289,38 @@ TEST_CASE_METHOD(Fig14Forward, "every piece of A ∩ B ∩ C passes a direct che
   }
   CHECK(checked > 20);
 }
+
+TEST_CASE("on a circular path KM matches a brute-force march and area_over is an inner approximation", "[gait][areas]") {
+  // Default robot in a normal left turn of radius 1 m (yaw rate 1 rad/m), decision at s0 = 0.3 m.
+  const RobotModel robot = default_robot().model;
+  MotionSpec m;
+  m.type = MotionType::Turn;
+  m.radius = 1.0;
+  m.speed = 0.1;
+  const auto motion = make_motion(m, robot.com_B);
+  const double s0 = 0.3;
+  const PathFrame frame(robot, *motion, s0);
+  for (LegId leg : kAllLegs) {
+    const Vec2 foot = motion->body_pose(s0).to_world(robot.leg(leg).area.centroid_B());
+    double brute = 0.0;
+    for (int k = 1; k <= 200000; ++k) {
+      const double sigma = k * 1e-5;
+      if (!robot.leg(leg).area.contains_B(motion->body_pose(s0 + sigma).to_body(foot))) break;
+      brute = sigma;
+    }
+    INFO(leg_name(leg));
+    const double km = frame.km_double(leg, foot);
+    CHECK(km == Approx(brute).margin(2e-5));
+    CHECK(exact::to_double(frame.km(leg, exact::to_exact(foot))) <= brute + 1e-5);
+    // every vertex (and the centroid) of the area over [0.05, 0.25] stays in reach over that interval
+    const ConvexRegion over = frame.area_over(leg, exact::FT(0.05), exact::FT(0.25));
+    REQUIRE_FALSE(over.empty());
+    std::vector<Vec2> probes{over.centroid()};
+    for (const auto& v : over.vertices()) probes.push_back(exact::to_double(v));
+    for (const Vec2& p : probes)
+      for (int k = 0; k <= 400; ++k) {
+        const double sigma = 0.05 + 0.2 * k / 400;
+        CHECK(robot.leg(leg).area.inner_distance_B(motion->body_pose(s0 + sigma).to_body(p)) >= -1e-9);
+      }
+  }
+}
