@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <optional>
+#include <tuple>
 
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
@@ -23,16 +24,11 @@ StepContext StepContext::make(const PathFrame& frame, LegId lt, const std::array
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     c.feet[i] = exact::to_exact(feet_W[i]);
-    c.km[i] = frame.km(leg, c.feet[i]);
-    c.km_upper[i] = frame.straight() ? c.km[i] : frame.km(leg, c.feet[i], 0, true);
+    std::tie(c.km[i], c.km_upper[i]) = frame.km_bounds(leg, c.feet[i]);
     if (leg == lt) continue;
     if (first || c.km[i] < c.km_min) c.km_min = c.km[i];
-    if (first || c.km_upper[i] > c.km_min_upper) c.km_min_upper = c.km_upper[i];
+    if (first || c.km_upper[i] < c.km_min_upper) c.km_min_upper = c.km_upper[i];
     first = false;
-  }
-  for (LegId leg : kAllLegs) {
-    const auto i = static_cast<std::size_t>(index(leg));
-    if (leg != lt && c.km_upper[i] < c.km_min_upper) c.km_min_upper = c.km_upper[i];
   }
   c.foot_per_td = FT(r.transfer.foot_speed) / FT(frame.motion().speed());
   c.two_clearance = FT(2) * FT(r.transfer.clearance);

@@ -40,15 +40,21 @@ bool GaitGenerator::can_lift(double t, LegId lt, const std::array<Vec2, kLegCoun
   return supports(others, motion_.com_W(motion_.path_length(t)), robot_.safety_margin);
 }
 
-std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const {
+std::array<bool, kLegCount> GaitGenerator::liftable(double t, const std::array<Vec2, kLegCount>& feet_W) const {
+  std::array<bool, kLegCount> out{};
+  for (LegId leg : kAllLegs) out[static_cast<std::size_t>(index(leg))] = can_lift(t, leg, feet_W);
+  return out;
+}
+
+std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
+                                                 const std::array<bool, kLegCount>& lift_ok) const {
   const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
   const auto seq = wave_sequence(s);
   std::vector<std::tuple<FT, bool, int>> ranked;
-  const double t = s / motion_.speed();
   for (int pos = 0; pos < kLegCount; ++pos) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
     ranked.emplace_back(frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])),
-                        !can_lift(t, leg, feet_W), pos);
+                        !lift_ok[static_cast<std::size_t>(index(leg))], pos);
   }
   std::sort(ranked.begin(), ranked.end());
   std::vector<LegId> order;
@@ -63,12 +69,19 @@ std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2
 std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec2, kLegCount>& feet_W) {
   const double s = motion_.path_length(t);
   std::vector<FootholdDecision> out;
-  const std::vector<LegId> order =
-      params_.mode == GaitMode::Wave && priority_ ? std::vector<LegId>{*priority_} : leg_preference(s, feet_W);
+  if (params_.mode == GaitMode::Wave && priority_) {
+    if (can_lift(t, *priority_, feet_W)) {
+      out.push_back(calculate(t, *priority_, feet_W));
+      if (out.back().found) priority_ = out.back().nlt;
+    }
+    return out;
+  }
+  const auto lift_ok = liftable(t, feet_W);
+  const std::vector<LegId> order = leg_preference(s, feet_W, lift_ok);
   const std::size_t tries = params_.mode == GaitMode::Wave ? 1 : order.size();
   for (std::size_t i = 0; i < tries; ++i) {
     const LegId lt = order[i];
-    if (!can_lift(t, lt, feet_W)) continue;
+    if (!lift_ok[static_cast<std::size_t>(index(lt))]) continue;
     out.push_back(calculate(t, lt, feet_W));
     if (out.back().found) {
       priority_ = out.back().nlt;

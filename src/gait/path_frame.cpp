@@ -15,6 +15,7 @@ namespace {
 constexpr double kHorizon = 4.0;
 constexpr double kMinStep = 1e-4;
 constexpr double kRotationSlack = 1e-12;
+constexpr double kKmUpperSlack = 2e-9;
 
 ConvexRegion exact_polygon(const std::vector<Vec2>& pts) {
   std::vector<Point> p;
@@ -121,7 +122,16 @@ FT PathFrame::km(LegId leg, const Point& p, const FT& sigma_from, bool upper) co
     }
     return any ? best : FT(kHorizon);
   }
-  return FT(km_double(leg, exact::to_double(p), exact::to_double(sigma_from)) + (upper ? 2e-9 : 0.0));
+  return FT(km_double(leg, exact::to_double(p), exact::to_double(sigma_from)) + (upper ? kKmUpperSlack : 0.0));
+}
+
+std::pair<FT, FT> PathFrame::km_bounds(LegId leg, const Point& p) const {
+  if (straight_) {
+    const FT k = km(leg, p);
+    return {k, k};
+  }
+  const double k = km_double(leg, exact::to_double(p), 0.0);
+  return {FT(k), FT(k + kKmUpperSlack)};
 }
 
 double PathFrame::km_double(LegId leg, const Vec2& p, double sigma_from) const {

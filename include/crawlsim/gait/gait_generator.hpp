@@ -66,11 +66,14 @@ class GaitGenerator {
   /// S0's order: [priority leg], then legs by rising KM; equal KM (exact) goes to liftable
   /// legs first, then by position in the wave sequence (docs/model.md, "Leg preference").
   std::vector<LegId> preference(double t, const std::array<Vec2, kLegCount>& feet_W) const {
-    return leg_preference(motion_.path_length(t), feet_W);
+    return leg_preference(motion_.path_length(t), feet_W, liftable(t, feet_W));
   }
 
  private:
-  std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W) const;
+  /// T01 for every leg at once.
+  std::array<bool, kLegCount> liftable(double t, const std::array<Vec2, kLegCount>& feet_W) const;
+  std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
+                                    const std::array<bool, kLegCount>& lift_ok) const;
   /// The leg expected to follow NLT: next in the wave sequence (wave), else the lower-KM one of
   /// the two legs left (random mode's preference by rising KM).
   LegId next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const;

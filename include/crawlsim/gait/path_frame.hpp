@@ -47,6 +47,8 @@ class PathFrame {
   /// Exact on straight paths; on arcs the lower (`upper == false`) or upper end of a bracket.
   exact::FT km(LegId leg, const exact::Point& p, const exact::FT& sigma_from = 0, bool upper = false) const;
   double km_double(LegId leg, const Vec2& p, double sigma_from = 0.0) const;
+  /// Lower and upper bound of KM_j(p) from now, from one computation (equal on straight paths).
+  std::pair<exact::FT, exact::FT> km_bounds(LegId leg, const exact::Point& p) const;
   /// σ at which the CoM leaves a convex region it is in now (0 if outside). Conservative end.
   exact::FT exit_distance(const ConvexRegion& region, bool upper = false) const;
 
