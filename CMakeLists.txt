@@ -32,6 +32,7 @@ add_library(crawlsim_core STATIC
   src/geometry/convex_region.cpp
   src/geometry/inscribed_disk.cpp
   src/geometry/support_pattern.cpp
+  src/geometry/polygon_measure.cpp
   src/robot/reachable_area.cpp
   src/robot/three_dof_leg.cpp
   src/robot/robot_model.cpp

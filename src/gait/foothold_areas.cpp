@@ -8,6 +8,7 @@
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/core/angle.hpp"
 
 namespace crawlsim {
 
@@ -76,10 +77,10 @@ std::vector<FT> lift_instants(const StepContext& c, LegId nlt, int samples) {
 namespace {
 std::vector<Point> critical_points(const Point& com, double margin) {
   if (margin <= 0.0) return {com};
-  const double r = margin / std::cos(3.14159265358979323846 / 8.0) * (1.0 + 1e-9);
+  const double r = margin / std::cos(kPi / 8.0) * (1.0 + 1e-9);
   std::vector<Point> pts;
   for (int k = 0; k < 8; ++k) {
-    const double phi = 3.14159265358979323846 * k / 4.0;
+    const double phi = kPi * k / 4.0;
     pts.emplace_back(com.x() + FT(r * std::cos(phi)), com.y() + FT(r * std::sin(phi)));
   }
   return pts;

@@ -6,6 +6,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/geometry/polygon_measure.hpp"
 
 namespace crawlsim {
 
@@ -16,17 +17,7 @@ constexpr double kEdgeGuard = 1e-12;
 }  // namespace
 
 double chord_through(const std::vector<Vec2>& poly, const Vec2& p, const Vec2& u, Vec2* front) {
-  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& a = poly[i];
-    const Vec2 e = poly[(i + 1) % poly.size()] - a;
-    const Vec2 inward(-e.y(), e.x());
-    const double k = inward.dot(u), g = inward.dot(p - a);
-    if (std::abs(k) < 1e-15) continue;
-    const double t = -g / k;
-    if (k > 0) lo = std::max(lo, t);
-    else hi = std::min(hi, t);
-  }
+  const auto [lo, hi] = convex_line_interval(poly, p, u);
   if (front) *front = p + hi * u;
   return std::max(0.0, hi - lo);
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "crawlsim/geometry/polygon_measure.hpp"
+
 namespace crawlsim {
 
 ConvexRegion support_pattern(const std::vector<Vec2>& feet_W, double safety_margin) {
@@ -36,43 +38,29 @@ bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_ma
   return false;
 }
 
-double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W) {
+namespace {
+/// Convex hull (counter-clockwise) of the feet, selected with exact predicates on the doubles.
+std::vector<Vec2> hull_of(const std::vector<Vec2>& feet_W) {
   using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::vector<Epick::Point_2> pts, hull;
   for (const Vec2& f : feet_W) pts.emplace_back(f.x(), f.y());
   CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull), Epick());
+  std::vector<Vec2> out;
+  for (const auto& h : hull) out.emplace_back(h.x(), h.y());
+  return out;
+}
+}  // namespace
+
+double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W) {
+  const std::vector<Vec2> hull = hull_of(feet_W);
   if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Vec2 a(hull[i].x(), hull[i].y());
-    const Vec2 b(hull[(i + 1) % hull.size()].x(), hull[(i + 1) % hull.size()].y());
-    const Vec2 e = b - a;
-    best = std::min(best, (e.x() * (p_W.y() - a.y()) - e.y() * (p_W.x() - a.x())) / e.norm());
-  }
-  return best;
+  return convex_inner_distance(hull, p_W);
 }
 
 double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u) {
-  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<Epick::Point_2> pts, hull;
-  for (const Vec2& f : feet_W) pts.emplace_back(f.x(), f.y());
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull), Epick());
+  const std::vector<Vec2> hull = hull_of(feet_W);
   if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
-  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Vec2 a(hull[i].x(), hull[i].y());
-    const Vec2 b(hull[(i + 1) % hull.size()].x(), hull[(i + 1) % hull.size()].y());
-    const Vec2 e = b - a;
-    const Vec2 inward(-e.y(), e.x());
-    const double k = inward.dot(u), g = inward.dot(p_W - a);
-    if (std::abs(k) < 1e-300) {
-      if (g < 0) return -std::numeric_limits<double>::infinity();
-      continue;
-    }
-    const double t = -g / k;
-    if (k > 0) lo = std::max(lo, t);
-    else hi = std::min(hi, t);
-  }
+  const auto [lo, hi] = convex_line_interval(hull, p_W, u);
   return std::min(hi, -lo);
 }
 

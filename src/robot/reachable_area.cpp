@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "crawlsim/geometry/convex_region.hpp"
+#include "crawlsim/geometry/polygon_measure.hpp"
 
 namespace crawlsim {
 
@@ -65,15 +66,6 @@ bool ReachableArea::contains_B(const Vec2& p_B) const {
   return ConvexRegion::from_ccw_points(pts).contains(exact::to_exact(p_B));
 }
 
-double ReachableArea::inner_distance_B(const Vec2& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < vertices_B_.size(); ++i) {
-    const Vec2& a = vertices_B_[i];
-    const Vec2& b = vertices_B_[(i + 1) % vertices_B_.size()];
-    const Vec2 e = b - a;
-    best = std::min(best, (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x())) / e.norm());
-  }
-  return best;
-}
+double ReachableArea::inner_distance_B(const Vec2& p) const { return convex_inner_distance(vertices_B_, p); }
 
 }  // namespace crawlsim

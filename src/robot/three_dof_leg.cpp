@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/robot/three_dof_leg.hpp"
+#include "crawlsim/core/angle.hpp"
 
 #include <cmath>
 
@@ -62,7 +63,7 @@ std::vector<Vec2> ThreeDofLeg::inner_polygon_relative_B() const {
   if (!interval) return {};
   const double lo = p_.hip_yaw_limits.x(), hi = p_.hip_yaw_limits.y();
   const double half = 0.5 * (hi - lo);
-  if (!(half > 0.0) || half >= 0.5 * 3.14159265358979323846) return {};
+  if (!(half > 0.0) || half >= 0.5 * kPi) return {};
   const double inner = interval->x() / std::cos(half);
   const double outer = interval->y();
   if (inner >= outer) return {};

@@ -57,19 +57,20 @@ std::optional<Simulator::Violation> Simulator::violation(double t) const {
   return std::nullopt;
 }
 
-double Simulator::longitudinal_margin(double t) const {
+std::vector<Vec2> Simulator::stance_feet() const {
   std::vector<Vec2> stance;
   for (LegId leg : kAllLegs)
     if (contact_[static_cast<std::size_t>(index(leg))]) stance.push_back(feet_W_[static_cast<std::size_t>(index(leg))]);
+  return stance;
+}
+
+double Simulator::longitudinal_margin(double t) const {
   const double s = motion_->path_length(t);
-  return longitudinal_stability_margin(stance, motion_->com_W(s), motion_->tangent_W(s));
+  return longitudinal_stability_margin(stance_feet(), motion_->com_W(s), motion_->tangent_W(s));
 }
 
 double Simulator::margin(double t) const {
-  std::vector<Vec2> stance;
-  for (LegId leg : kAllLegs)
-    if (contact_[static_cast<std::size_t>(index(leg))]) stance.push_back(feet_W_[static_cast<std::size_t>(index(leg))]);
-  return support_margin(stance, motion_->com_W(motion_->path_length(t))) - robot_.safety_margin;
+  return support_margin(stance_feet(), motion_->com_W(motion_->path_length(t))) - robot_.safety_margin;
 }
 
 void Simulator::sample(double t, RunResult& out) const {

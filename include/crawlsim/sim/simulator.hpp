@@ -56,6 +56,7 @@ class Simulator {
   std::optional<Violation> violation(double t) const;
   double margin(double t) const;
   double longitudinal_margin(double t) const;
+  std::vector<Vec2> stance_feet() const;  ///< positions of the feet in contact
   std::array<Vec2, kLegCount> feet_at(double t) const;
   void sample(double t, RunResult& out) const;
 
