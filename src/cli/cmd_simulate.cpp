@@ -41,15 +41,11 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const RobotConfig robot = load_robot_option(vm);
   MotionSpec motion;
   const std::string m = vm["motion"].as<std::string>();
-  if (m == "crab") motion.type = MotionType::Crab;
-  else if (m == "turn") motion.type = MotionType::Turn;
-  else if (m == "crab-turn") motion.type = MotionType::CrabTurn;
+  if (const auto type = parse_motion_type(m)) motion.type = *type;
   else motion = load_motion_file(m);
   GaitParams gait;
   const std::string g = vm["gait"].as<std::string>();
-  if (g == "wave") gait.mode = GaitMode::Wave;
-  else if (g == "random") gait.mode = GaitMode::Random;
-  else if (g == "periodic") gait.mode = GaitMode::Periodic;
+  if (const auto mode = parse_gait_mode(g)) gait.mode = *mode;
   else gait = load_gait_file(g);
   auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
   positive("speed", motion.speed);

@@ -41,9 +41,7 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   SweepSpec spec;
   spec.motion = motion;
   const std::string g = vm["gait"].as<std::string>();
-  if (g == "wave") spec.gaits = {GaitMode::Wave};
-  else if (g == "random") spec.gaits = {GaitMode::Random};
-  else if (g == "periodic") spec.gaits = {GaitMode::Periodic};
+  if (const auto mode = parse_gait_mode(g)) spec.gaits = {*mode};
   else if (g == "all") spec.gaits = {GaitMode::Wave, GaitMode::Random, GaitMode::Periodic};
   else if (g != "both") spec.gait = load_gait_file(g);
   spec.params = Grid::parse(params, motion == MotionType::Crab, motion == MotionType::Crab ? "angles" : "radii").values();
@@ -75,10 +73,8 @@ SweepOptions make_options(const po::variables_map& vm, const std::string& out, c
   return o;
 }
 
-MotionType parse_motion_type(const std::string& m) {
-  if (m == "crab") return MotionType::Crab;
-  if (m == "turn") return MotionType::Turn;
-  if (m == "crab-turn") return MotionType::CrabTurn;
+MotionType motion_option(const std::string& m) {
+  if (const auto type = parse_motion_type(m)) return *type;
   throw UsageError("--motion: expected crab, turn or crab-turn, got '" + m + "'");
 }
 
@@ -111,7 +107,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
   }
   if (!vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
   if (!vm.count("out")) throw UsageError("crawlsim sweep: --out DIR is required (see --help)");
-  const MotionType motion = parse_motion_type(vm["motion"].as<std::string>());
+  const MotionType motion = motion_option(vm["motion"].as<std::string>());
   const RobotConfig robot = load_robot_option(vm);
   const SweepSpec spec = make_spec(motion, vm, robot,
                                    vm[motion == MotionType::Crab ? "angles" : "radii"].as<std::string>(),

@@ -221,7 +221,9 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   SweepSpec spec;
   const auto& b = *base;
   const std::string motion = b["motion"];
-  spec.motion = motion == "crab" ? MotionType::Crab : motion == "turn" ? MotionType::Turn : MotionType::CrabTurn;
+  const auto motion_type = parse_motion_type(motion);
+  if (!motion_type) throw UsageError(dirs.front() + "/sweep-spec.json: unknown motion \"" + motion + "\"");
+  spec.motion = *motion_type;
   spec.gaits.clear();
   for (const auto& g : b["gaits"]) spec.gaits.push_back(*parse_gait_mode(g.get<std::string>()));
   spec.params = b[spec.motion == MotionType::Crab ? "crab_angles" : "radii"].get<std::vector<double>>();

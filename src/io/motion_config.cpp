@@ -10,7 +10,7 @@ MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file) {
   root.allow_only({"$schema", "type", "speed", "crab_angle", "radius", "direction", "duration"});
   MotionSpec m;
   const std::string type = root.one_of("type", {"crab", "turn", "crab-turn"});
-  m.type = type == "crab" ? MotionType::Crab : type == "turn" ? MotionType::Turn : MotionType::CrabTurn;
+  m.type = *parse_motion_type(type);
   m.speed = root.number_or("speed", m.speed, NumberRule::Positive);
   m.crab_angle = root.angle_or("crab_angle", m.crab_angle);
   m.radius = root.number_or("radius", m.radius, NumberRule::Positive);

@@ -26,6 +26,12 @@ std::string motion_type_name(MotionType t) {
   return "crab";
 }
 
+std::optional<MotionType> parse_motion_type(const std::string& name) {
+  for (MotionType t : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn})
+    if (motion_type_name(t) == name) return t;
+  return std::nullopt;
+}
+
 Pose2 MotionProfile::body_pose(double s) const {
   Pose2 p;
   p.yaw = yaw(s);

@@ -27,6 +27,7 @@ constexpr const char* kLegColour[kLegCount] = {"#1f5fbf", "#c0392b", "#27ae60", 
 struct Sample {
   double t, com_x, com_y, margin;
   std::array<double, kLegCount> km;
+  std::array<Vec2, kLegCount> feet;
 };
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
@@ -43,7 +44,8 @@ std::vector<Sample> read_timeline(const std::string& path) {
     std::string c;
     while (std::getline(ss, c, ',')) f.push_back(c);
     while (f.size() < 23) f.emplace_back();
-    Sample s{std::stod(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[18]), {}};
+    Sample s{std::stod(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[18]), {}, {}};
+    for (std::size_t k = 0; k < kLegCount; ++k) s.feet[k] = Vec2(std::stod(f[6 + 3 * k]), std::stod(f[7 + 3 * k]));
     for (int k = 0; k < kLegCount; ++k)
       s.km[static_cast<std::size_t>(k)] = f[19 + static_cast<std::size_t>(k)].empty() ? std::nan("") : std::stod(f[19 + static_cast<std::size_t>(k)]);
     out.push_back(s);
@@ -72,19 +74,8 @@ void draw_run(const std::string& dir) {
   };
   for (const Sample& s : samples) grow(s.com_x, s.com_y);
   std::vector<std::pair<int, Vec2>> prints;
-  {
-    std::ifstream tl(dir + "/timeline.csv");
-    std::getline(tl, line);
-    std::getline(tl, line);
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) f.push_back(c);
-    for (int k = 0; k < kLegCount; ++k) {
-      feet[static_cast<std::size_t>(k)] = Vec2(std::stod(f[6 + 3 * static_cast<std::size_t>(k)]), std::stod(f[7 + 3 * static_cast<std::size_t>(k)]));
-      prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
-    }
-  }
+  feet = samples.front().feet;
+  for (int k = 0; k < kLegCount; ++k) prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
   std::vector<std::array<Vec2, 3>> supports;
   for (const auto& e : events) {
     const std::string kind = e["event"];

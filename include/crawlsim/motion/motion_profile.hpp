@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "crawlsim/core/leg_id.hpp"
@@ -19,6 +20,8 @@ struct Pose2 {
 /// Motion types of the paper's Fig. 12.
 enum class MotionType { Crab, Turn, CrabTurn };
 std::string motion_type_name(MotionType t);
+/// Parses "crab", "turn" or "crab-turn".
+std::optional<MotionType> parse_motion_type(const std::string& name);
 
 /// @brief Parameters of a motion (docs/configs.md, motion file), defaults in one place.
 struct MotionSpec {
