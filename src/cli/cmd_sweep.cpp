@@ -43,7 +43,8 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   const std::string g = vm["gait"].as<std::string>();
   if (const auto mode = parse_gait_mode(g)) spec.gaits = {*mode};
   else if (g == "all") spec.gaits = {GaitMode::Wave, GaitMode::Random, GaitMode::Periodic};
-  else if (g != "both") spec.gait = load_gait_file(g);
+  else if (g == "both") spec.gaits = {GaitMode::Wave, GaitMode::Random};
+  else spec.gait = load_gait_file(g);
   spec.params = Grid::parse(params, motion == MotionType::Crab, motion == MotionType::Crab ? "angles" : "radii").values();
   if (motion != MotionType::Crab)
     for (double r : spec.params)

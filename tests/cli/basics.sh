@@ -14,6 +14,7 @@ tmp=$(mktemp -d)
 check "simulate writes three files" '"$bin" simulate --speed 0.3 --duration 2 --out "$tmp/a" -q && [ -s "$tmp/a/timeline.csv" ] && [ -s "$tmp/a/summary.json" ] && [ -s "$tmp/a/events.jsonl" ]'
 check "simulate is byte-identical on rerun" '"$bin" simulate --speed 0.3 --duration 2 --out "$tmp/b" -q && cmp -s "$tmp/a/timeline.csv" "$tmp/b/timeline.csv" && cmp -s "$tmp/a/events.jsonl" "$tmp/b/events.jsonl" && cmp -s "$tmp/a/summary.json" "$tmp/b/summary.json"'
 check "failed run exits 1" '"$bin" simulate --speed 1.5 --duration 2 --out "$tmp/c" -q; [ $? -eq 1 ]'
+check "sweep --gait both runs the wave and random gaits only" '"$bin" sweep --motion crab --angles 0 --speeds 0.1 --duration 1 --gait both --quiet --out "$tmp/both" && [ "$(cut -d, -f3 "$tmp/both/runs.csv" | tail -n +2 | tr "\n" " ")" = "wave random " ]'
 check "no temporary files left" '[ -z "$(find "$tmp" -name "*.tmp.*")" ]'
 rm -rf "$tmp"
 echo "cli basics: $fails problems"
