@@ -27,7 +27,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
       ("quiet,q", "print nothing on success");
   const auto vm = parse_options("simulate", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim simulate [--robot R.json] --motion crab|turn|crab-turn|M.json [--gait wave|random|G.json]\n"
+    print_help("crawlsim simulate [--robot R.json] --motion crab|turn|crab-turn|M.json [--gait wave|random|periodic|G.json]\n"
                "                         [--speed v] [--crab-angle a] [--radius m] [--direction left|right]\n"
                "                         [--duration s] [--sample-period s] --out DIR",
                desc,
