@@ -52,6 +52,7 @@ add_library(crawlsim_core STATIC
   src/io/gait_config.cpp
   src/io/atomic_file.cpp
   src/theory/vmax.cpp
+  src/theory/directional_vmax.cpp
   src/experiment/sweep.cpp
   src/experiment/sweep_runner.cpp
   src/report/svg_writer.cpp

@@ -3,6 +3,7 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/theory/directional_vmax.hpp"
 #include "crawlsim/theory/vmax.hpp"
 
 namespace crawlsim::cli {
@@ -15,18 +16,30 @@ int cmd_vmax(const std::vector<std::string>& args) {
       ("t-step", po::value<double>(), "step time t_step [s] (default 0.14, or from --robot)")
       ("a", po::value<double>(), "CoM travel a while two legs move [m] (eq. 4; default 0.08)")
       ("d", po::value<double>(), "gap d between rear foremost and front rearmost foot [m] (solves eqs. 2+4)")
+      ("crab-angle", po::value<std::string>(), "V_max(α) along a crab angle (rad or e.g. 45deg) from the robot geometry")
       ("format", po::value<std::string>()->default_value("text"), "text | json");
   const auto vm = parse_options("vmax", desc, args);
   if (vm.count("help")) {
     print_help("crawlsim vmax [--robot R.json] [--l-step m] [--t-step s] [--a m | --d m] [--format text|json]", desc,
                "  crawlsim vmax                                  # paper eq. (5): 1.0238 m/s\n"
                "  crawlsim vmax --robot configs/robots/dresscher2014.json --format json\n"
-               "  crawlsim vmax --l-step 0.4 --t-step 0.12 --d 0.3\n");
+               "  crawlsim vmax --l-step 0.4 --t-step 0.12 --d 0.3\n"
+               "  crawlsim vmax --crab-angle 45deg [--robot R.json]     # stroke and gap measured along 45 deg\n"
+               "exit 1 when the inputs break the theory's assumptions (e.g. d > l): no bound is printed\n");
     return kExitOk;
   }
   const std::string format = vm["format"].as<std::string>();
   if (format != "text" && format != "json") throw UsageError("--format: expected text or json, got '" + format + "'");
   if (vm.count("a") && vm.count("d")) throw UsageError("--a and --d are alternatives: give one");
+  if (vm.count("crab-angle")) {
+    for (const char* other : {"l-step", "t-step", "a", "d"})
+      if (vm.count(other)) throw UsageError(std::string("--crab-angle derives everything from the robot; drop --") + other);
+    const RobotConfig robot = load_robot_option(vm);
+    const DirectionalVmax v = directional_vmax(robot.model, angle_option(vm, "crab-angle"));
+    if (format == "json") std::cout << directional_vmax_to_json(v).dump(2) << "\n";
+    else std::cout << format_directional_vmax_text(v, robot.file);
+    return v.vmax ? kExitOk : kExitFailed;
+  }
   VmaxInputs in;
   if (vm.count("robot")) {
     const RobotConfig robot = load_robot_option(vm);
@@ -55,7 +68,7 @@ int cmd_vmax(const std::vector<std::string>& args) {
   const VmaxResult r = compute_vmax(in);
   if (format == "json") std::cout << vmax_to_json(r).dump(2) << "\n";
   else std::cout << format_vmax_text(r);
-  return kExitOk;
+  return r.violation.empty() ? kExitOk : kExitFailed;
 }
 
 }  // namespace crawlsim::cli

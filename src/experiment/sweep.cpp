@@ -152,7 +152,8 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
 }
 
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, double vmax) {
+                             const std::vector<RunRecord>& records, double vmax,
+                             const std::vector<std::optional<double>>& vmax_alpha) {
   struct Key {
     int gait_index;
     std::size_t param_index;
@@ -170,7 +171,7 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
   }
   std::string out = "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
                     ",direction,max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
-                    "ratio_to_vmax,vmax_eq4_mps\n";
+                    "ratio_to_vmax,vmax_eq4_mps" + std::string(vmax_alpha.empty() ? "" : ",vmax_alpha_mps") + "\n";
   for (auto& [key, list] : groups) {
     std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     double best = 0.0, contiguous = 0.0;
@@ -190,11 +191,17 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
       }
     }
     const double param = spec.params[key.param_index];
+    std::string ratio = fmt(best / vmax), alpha_col;
+    if (!vmax_alpha.empty()) {
+      const auto& va = vmax_alpha[key.param_index];
+      ratio = va ? fmt(best / *va) : std::string();
+      alpha_col = "," + (va ? fmt(*va) : std::string());
+    }
     out += motion_type_name(spec.motion) + "," + gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]) + "," +
            fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
            (key.direction > 0 ? "left" : "right") + "," + fmt(best) + "," + fmt(contiguous) + "," +
-           (any_fail ? fmt(first_fail) : std::string()) + "," + csv_text(first_reason) + "," + fmt(best / vmax) + "," +
-           fmt(vmax) + "\n";
+           (any_fail ? fmt(first_fail) : std::string()) + "," + csv_text(first_reason) + "," + ratio + "," +
+           fmt(vmax) + alpha_col + "\n";
   }
   return out;
 }

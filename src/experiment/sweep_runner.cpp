@@ -20,6 +20,7 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/theory/directional_vmax.hpp"
 #include "crawlsim/theory/vmax.hpp"
 
 namespace crawlsim {
@@ -62,7 +63,10 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
   const auto runs = enumerate_runs(spec);
   const double vmax = sweep_vmax(robot);
   write_file_atomic(dir + "/runs.csv", runs_csv(spec, runs, records));
-  write_file_atomic(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax));
+  std::vector<std::optional<double>> vmax_alpha;
+  if (spec.motion == MotionType::Crab)
+    for (double alpha : spec.params) vmax_alpha.push_back(directional_vmax(robot, alpha).vmax);
+  write_file_atomic(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax, vmax_alpha));
   nlohmann::json sweep{{"crawlsim_version", std::string(version())},
                        {"inputs", spec.to_json()},
                        {"vmax_eq4", vmax},

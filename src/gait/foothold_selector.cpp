@@ -48,6 +48,51 @@ Point nearest_on_segment(const Point& a, const Point& b, const Point& q) {
   return a + d * t;
 }
 
+std::optional<Point> nearest_in_region(const ConvexRegion& r, const Point& q) {
+  if (r.empty()) return std::nullopt;
+  if (r.contains(q)) return q;
+  const auto& v = r.vertices();
+  std::optional<Point> best;
+  FT best_d2 = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Point p = nearest_on_segment(v[i], v[(i + 1) % v.size()], q);
+    const FT d2 = (p - q).squared_length();
+    if (!best || d2 < best_d2 || (d2 == best_d2 && lex_less(p, *best))) {
+      best = p;
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
+std::optional<Point> nearest_in_superlevel(const StepContext& c, const ConvexRegion& piece, const FT& floor_km,
+                                           const Point& q) {
+  const ConvexRegion area = c.frame->area_at(c.lt, 0);
+  const exact::Vector u = c.frame->com_at(1) - c.frame->com_at(0);
+  ConvexRegion r = piece;
+  for (const Line& l : area.edge_lines()) {
+    const FT k = l.a() * u.x() + l.b() * u.y();
+    if (k > 0) r = r.clipped(Line(l.a(), l.b(), l.c() - floor_km * k));
+    if (r.empty()) return std::nullopt;
+  }
+  return nearest_in_region(r, q);
+}
+
+std::optional<Point> nearest_candidate(const std::vector<Candidate>& cands, std::size_t piece, const FT& floor_km,
+                                       const Point& q) {
+  std::optional<Point> best;
+  FT best_d2 = 0;
+  for (const Candidate& cd : cands) {
+    if (cd.piece != piece || cd.km < floor_km) continue;
+    const FT d2 = (cd.p - q).squared_length();
+    if (!best || d2 < best_d2 || (d2 == best_d2 && lex_less(cd.p, *best))) {
+      best = cd.p;
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
 std::optional<Vec2> representable_inside(const ConvexRegion& piece, const Point& p) {
   const Vec2 d = exact::to_double(p);
   if (piece.contains(exact::to_exact(d))) return d;
@@ -62,7 +107,7 @@ std::optional<Vec2> representable_inside(const ConvexRegion& piece, const Point&
 }  // namespace
 
 std::optional<SelectedFoothold> select_foothold(const StepContext& c, const std::vector<ConvexRegion>& pieces,
-                                                const Vec2& nominal_W, TieBreak rule) {
+                                                const Vec2& nominal_W, TieBreak rule, double tolerance) {
   const std::vector<Line> cuts = c.frame->straight() ? switch_lines(c) : std::vector<Line>{};
   std::vector<Candidate> cands;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
@@ -88,37 +133,32 @@ std::optional<SelectedFoothold> select_foothold(const StepContext& c, const std:
   }
   std::vector<Candidate> near;
   for (std::size_t i = 0; i < cands.size(); ++i)
-    if (approx[i] >= approx_best - 1e-9) near.push_back(cands[i]);
+    if (approx[i] >= approx_best - tolerance - 1e-9) near.push_back(cands[i]);
   cands.swap(near);
   for (Candidate& cd : cands) cd.km = c.frame->km(c.lt, cd.p, c.td_min);
   FT best = cands.front().km;
   for (const Candidate& cd : cands)
     if (cd.km > best) best = cd.km;
-  std::vector<Candidate> tied;
-  for (const Candidate& cd : cands)
-    if (cd.km == best) tied.push_back(cd);
-
+  const FT floor_km = best - FT(tolerance);
   std::optional<Candidate> chosen;
   if (rule == TieBreak::Lexicographic) {
-    for (const Candidate& cd : tied)
-      if (!chosen || lex_less(cd.p, chosen->p)) chosen = cd;
+    for (const Candidate& cd : cands)
+      if (cd.km == best && (!chosen || lex_less(cd.p, chosen->p))) chosen = cd;
   } else {
     const Point q = exact::to_exact(nominal_W);
     FT best_d2 = 0;
     for (std::size_t k = 0; k < pieces.size(); ++k) {
-      std::vector<Point> own;
-      for (const Candidate& cd : tied)
-        if (cd.piece == k) own.push_back(cd.p);
-      if (own.empty()) continue;
-      std::sort(own.begin(), own.end(), lex_less);
-      const Point p = nearest_on_segment(own.front(), own.back(), q);
-      const FT d2 = (p - q).squared_length();
-      if (!chosen || d2 < best_d2 || (d2 == best_d2 && lex_less(p, chosen->p))) {
-        chosen = Candidate{p, best, k};
+      const auto p = c.frame->straight() ? nearest_in_superlevel(c, pieces[k], floor_km, q)
+                                         : nearest_candidate(cands, k, floor_km, q);
+      if (!p) continue;
+      const FT d2 = (*p - q).squared_length();
+      if (!chosen || d2 < best_d2 || (d2 == best_d2 && lex_less(*p, chosen->p))) {
+        chosen = Candidate{*p, best, k};
         best_d2 = d2;
       }
     }
   }
+  if (!chosen) return std::nullopt;
   const auto rounded = representable_inside(pieces[chosen->piece], chosen->p);
   if (!rounded) return std::nullopt;
   SelectedFoothold out;

@@ -10,6 +10,7 @@
 #include "crawlsim/gait/foothold_selector.hpp"
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
+#include "crawlsim/geometry/polygon_measure.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 
 namespace crawlsim {
@@ -22,12 +23,45 @@ int crab_sector(double angle) {
   return static_cast<int>(((k % 4) + 4) % 4);
 }
 
+namespace {
+/// (KM, blocked, key) triples by rising KM; KMs within `tolerance` [m] of the lowest remaining
+/// one count as equal and go by (blocked, key). Returns the keys in order.
+std::vector<int> rank_with_tolerance(std::vector<std::tuple<FT, bool, int>> items, double tolerance) {
+  std::vector<int> out;
+  const FT tol(tolerance);
+  while (!items.empty()) {
+    FT lowest = std::get<0>(items.front());
+    for (const auto& it : items)
+      if (std::get<0>(it) < lowest) lowest = std::get<0>(it);
+    auto best = items.end();
+    for (auto it = items.begin(); it != items.end(); ++it) {
+      if (std::get<0>(*it) > lowest + tol) continue;
+      if (best == items.end() || std::make_pair(std::get<1>(*it), std::get<2>(*it)) < std::make_pair(std::get<1>(*best), std::get<2>(*best)))
+        best = it;
+    }
+    out.push_back(std::get<2>(*best));
+    items.erase(best);
+  }
+  return out;
+}
+}  // namespace
+
+double sequence_angle(const RobotModel& robot, double angle) {
+  const auto c = [&](LegId leg) { return robot.leg(leg).area.centroid_B(); };
+  const double lx = 0.5 * ((c(LegId::LF) - c(LegId::LR)).x() + (c(LegId::RF) - c(LegId::RR)).x());
+  const double ly = 0.5 * ((c(LegId::LF) - c(LegId::RF)).y() + (c(LegId::LR) - c(LegId::RR)).y());
+  if (!(lx > 0.0) || !(ly > 0.0) || lx == ly) return angle;
+  return std::atan2(lx * std::sin(angle), ly * std::cos(angle));
+}
+
+int crawl_sector(const RobotModel& robot, double angle) { return crab_sector(sequence_angle(robot, angle)); }
+
 GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
     : robot_(robot), motion_(motion), params_(params), areas_(std::make_shared<ExactAreas>(robot)) {}
 
 std::array<LegId, kLegCount> GaitGenerator::wave_sequence(double s) const {
   static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
-  const auto k = static_cast<std::size_t>(crab_sector(motion_.crab_angle_B(s)));
+  const auto k = static_cast<std::size_t>(crawl_sector(robot_, motion_.crab_angle_B(s)));
   const LegId front_left = ccw[k], rear_left = ccw[(k + 1) % 4], rear_right = ccw[(k + 2) % 4],
               front_right = ccw[(k + 3) % 4];
   return {front_left, rear_right, front_right, rear_left};
@@ -56,10 +90,9 @@ std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2
     ranked.emplace_back(frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])),
                         !lift_ok[static_cast<std::size_t>(index(leg))], pos);
   }
-  std::sort(ranked.begin(), ranked.end());
   std::vector<LegId> order;
   if (priority_) order.push_back(*priority_);
-  for (const auto& [km, blocked, pos] : ranked) {
+  for (int pos : rank_with_tolerance(ranked, params_.km_tolerance)) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
     if (std::find(order.begin(), order.end(), leg) == order.end()) order.push_back(leg);
   }
@@ -89,6 +122,16 @@ std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec
     }
   }
   return out;
+}
+
+Vec2 GaitGenerator::nominal_B(LegId leg, double s) const {
+  const auto& area = robot_.leg(leg).area;
+  const Vec2 c = area.centroid_B();
+  if (!params_.nominal_stroke_front) return c;
+  const Pose2 pose = motion_.body_pose(s);
+  const Vec2 u_B = pose.to_body(pose.origin_W + motion_.tangent_W(s));
+  const auto [lo, hi] = convex_line_interval(area.vertices_B(), c, u_B);
+  return c + hi * u_B;
 }
 
 LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const {
@@ -155,16 +198,19 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
   const auto seq = wave_sequence(s);
   const auto pos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), lt) - seq.begin());
   std::vector<LegId> nlts{seq[(pos + 1) % 4]};
-  std::vector<std::pair<FT, int>> ranked;
-  for (LegId leg : kAllLegs)
-    if (leg != lt) ranked.emplace_back(c.km[static_cast<std::size_t>(index(leg))], index(leg));
-  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::tuple<FT, bool, int>> ranked;
+  for (int p = 0; p < kLegCount; ++p) {
+    const LegId leg = seq[static_cast<std::size_t>(p)];
+    if (leg != lt) ranked.emplace_back(c.km[static_cast<std::size_t>(index(leg))], false, (p - static_cast<int>(pos) + 4) % 4);
+  }
   if (!(params_.mode == GaitMode::Wave && params_.strict_wave_nlt))
-    for (const auto& [km, i] : ranked)
-      if (static_cast<LegId>(i) != nlts.front()) nlts.push_back(static_cast<LegId>(i));
+    for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {
+      const LegId leg = seq[(pos + static_cast<std::size_t>(k)) % 4];
+      if (leg != nlts.front()) nlts.push_back(leg);
+    }
 
   const int lookahead = params_.mode == GaitMode::Wave ? params_.wave_lookahead : 1;
-  const Vec2 nominal_W = motion_.body_pose(s).to_world(robot_.leg(lt).area.centroid_B());
+  const Vec2 nominal_W = motion_.body_pose(s).to_world(nominal_B(lt, s));
   for (LegId nlt : nlts) {
     NltAttempt a;
     a.nlt = nlt;
@@ -203,7 +249,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     } else if (pieces.empty()) {
       a.rejected = "A ∩ B ∩ C ∩ O ∩ D empty";
     } else {
-      const auto sel = select_foothold(c, pieces, nominal_W, params_.tie_break);
+      const auto sel = select_foothold(c, pieces, nominal_W, params_.tie_break, params_.km_tolerance);
       if (!sel) {
         a.rejected = "no representable foothold";
       } else {

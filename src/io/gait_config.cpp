@@ -19,7 +19,7 @@ int read_count(const JsonNode& root, const std::string& key, int fallback, int m
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step"});
+                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step", "km_tolerance", "nominal"});
   GaitParams g;
   g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
   if (root.has("duty_factor")) {
@@ -51,6 +51,9 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   g.strict_wave_nlt = root.boolean_or("strict_wave_nlt", g.strict_wave_nlt);
   g.min_piece_area = root.number_or("min_piece_area", g.min_piece_area, NumberRule::NonNegative);
   g.arc_sample_step = root.number_or("arc_sample_step", g.arc_sample_step, NumberRule::Positive);
+  g.nominal_stroke_front = root.one_of("nominal", {"centre", "stroke-front"}, std::string(g.nominal_stroke_front ? "stroke-front" : "centre")) == "stroke-front";
+  g.km_tolerance = root.number_or("km_tolerance", g.km_tolerance, NumberRule::NonNegative);
+  if (g.km_tolerance > 0.1) root.at("km_tolerance").fail("must be at most 0.1 m");
   return g;
 }
 
@@ -60,6 +63,8 @@ nlohmann::json gait_to_json(const GaitParams& g) {
   nlohmann::json j = {{"mode", gait_mode_name(g.mode)},
           {"control_period", g.control_period},
           {"tie_break", tie_break_name(g.tie_break)},
+          {"km_tolerance", g.km_tolerance},
+          {"nominal", g.nominal_stroke_front ? "stroke-front" : "centre"},
           {"disk_vertices", g.disk_vertices},
           {"lift_samples", g.lift_samples},
           {"wave_lookahead", g.wave_lookahead},

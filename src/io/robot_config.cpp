@@ -93,12 +93,50 @@ LegModel read_leg(const JsonNode& leg) {
   return m;
 }
 
+
+/// Initial stance (Fig. 14): feet at the area centres, optionally all shifted by one vector so
+/// that the CoM starts at `com_offset` from the centroid of the feet; or explicit feet.
+void read_initial_stance(const JsonNode& root, RobotModel& r) {
+  std::optional<JsonNode> feet_node;
+  std::optional<Vec2> com_offset;
+  if (root.has("initial_stance")) {
+    const JsonNode s = root.at("initial_stance");
+    s.allow_only({"feet", "com_offset"});
+    if (s.has("com_offset")) com_offset = s.vec2("com_offset");
+    if (s.has("feet")) {
+      feet_node = s.at("feet");
+      if (feet_node->raw().is_string()) {
+        if (feet_node->as_string() != "centre") feet_node->fail("expected \"centre\" or an object {\"LF\": [x, y], ...}");
+        feet_node.reset();
+      } else {
+        feet_node->allow_only({"LF", "RF", "RR", "LR"});
+        if (com_offset) s.at("com_offset").fail("com_offset shifts the area centres; it cannot be combined with explicit feet");
+      }
+    }
+  }
+  Vec2 centres(0.0, 0.0);
+  for (const LegModel& m : r.legs) centres += m.area.centroid_B() / 4.0;
+  const Vec2 shift = com_offset ? Vec2(r.com_B - *com_offset - centres) : Vec2(0.0, 0.0);
+  for (LegModel& m : r.legs) {
+    if (feet_node) {
+      const JsonNode f = feet_node->at(std::string(leg_name(m.id)));
+      m.initial_foot_B = f.as_vec2();
+      if (!m.area.contains_B(m.initial_foot_B)) f.fail("initial foot is outside the leg's reachable area");
+    } else {
+      m.initial_foot_B = m.area.centroid_B() + shift;
+      if (!m.area.contains_B(m.initial_foot_B))
+        root.at("initial_stance").at("com_offset").fail("shifting the feet by this offset puts " + std::string(leg_name(m.id)) +
+                                                        "'s initial foot outside its reachable area");
+    }
+  }
+}
+
 }  // namespace
 
 RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
-  root.allow_only({"$schema", "name", "description", "legs", "transfer", "safety_margin", "initial_stance"});
+  root.allow_only({"$schema", "name", "description", "legs", "body", "transfer", "safety_margin", "initial_stance"});
   RobotConfig cfg;
   cfg.source = doc;
   cfg.file = file;
@@ -122,42 +160,20 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   }
   r.safety_margin = root.number_or("safety_margin", 0.0, NumberRule::NonNegative);
 
-  Vec2 com_offset(0.0, 0.0);
-  std::string feet_mode = "centre";
-  std::optional<JsonNode> feet_node;
-  if (root.has("initial_stance")) {
-    const JsonNode s = root.at("initial_stance");
-    s.allow_only({"feet", "com_offset"});
-    if (s.has("com_offset")) com_offset = s.vec2("com_offset");
-    if (s.has("feet")) {
-      feet_node = s.at("feet");
-      if (feet_node->raw().is_string()) {
-        feet_mode = feet_node->as_string();
-        if (feet_mode != "centre") feet_node->fail("expected \"centre\" or an object {\"LF\": [x, y], ...}");
-      } else {
-        feet_mode = "given";
-        feet_node->allow_only({"LF", "RF", "RR", "LR"});
-      }
-    }
+  if (root.has("body")) {
+    const JsonNode b = root.at("body");
+    b.allow_only({"com"});
+    if (b.has("com")) r.com_B = b.vec2("com");
   }
-  Vec2 centroid(0.0, 0.0);
-  for (LegModel& m : r.legs) {
-    if (feet_mode == "centre") {
-      m.initial_foot_B = m.area.centroid_B();
-    } else {
-      const JsonNode f = feet_node->at(std::string(leg_name(m.id)));
-      m.initial_foot_B = f.as_vec2();
-      if (!m.area.contains_B(m.initial_foot_B)) f.fail("initial foot is outside the leg's reachable area");
-    }
-    centroid += m.initial_foot_B / 4.0;
-  }
-  r.com_B = centroid + com_offset;
+  read_initial_stance(root, r);
   std::vector<Vec2> feet;
   for (const LegModel& m : r.legs) feet.push_back(m.initial_foot_B);
   const ConvexRegion sp = support_pattern(feet, r.safety_margin);
   if (!sp.contains(exact::to_exact(r.com_B))) {
-    const std::string where = root.has("initial_stance") ? "/initial_stance" : "";
-    throw ConfigError(file, where.empty() ? "/safety_margin" : where + "/com_offset",
+    const std::string where = root.has("initial_stance") ? "/initial_stance"
+                              : root.has("body")         ? "/body/com"
+                                                         : "/safety_margin";
+    throw ConfigError(file, where,
                       "initial CoM is outside the support pattern of the initial feet (eroded by the safety margin)");
   }
   return cfg;

@@ -21,11 +21,18 @@ VmaxResult compute_vmax(const VmaxInputs& in) {
     r.a_used = 0.5 * (r.l_actual - *in.d);
     r.equations.push_back({"(2)+(4)", "V = (l_step + d) / (7 t_step)", r.vmax,
                            "a = (l - d)/2 solved with l = l_step + t_step V"});
+    if (r.a_used < 0.0) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "d = %.4f m exceeds the step l = %.4f m, so a = (l - d)/2 = %.4f m < 0", *in.d,
+                    r.l_actual, r.a_used);
+      r.violation = buf;
+    }
   } else {
     r.a_used = in.a.value_or(0.08);
     r.vmax = (ls - r.a_used) / (3.0 * t);
     r.l_actual = ls + t * r.vmax;
     r.equations.push_back({"(4)", "V = (l_step - a) / (3 t_step)", r.vmax, "a given"});
+    if (!(r.a_used < ls)) r.violation = "a must be smaller than l_step (the CoM cannot travel a full stroke while two legs move)";
   }
   return r;
 }
@@ -65,6 +72,10 @@ std::string format_vmax_text(const VmaxResult& r) {
     std::snprintf(buf, sizeof buf, "  %-8s %-34s %10.4f\n", e.label.c_str(), e.formula.c_str(), e.value);
     os << buf;
   }
+  if (!r.violation.empty()) {
+    os << "\nthe theory does not apply: " << r.violation << "\n";
+    return os.str();
+  }
   std::snprintf(buf, sizeof buf, "\nV_max = %.4f m/s (l = l_step + t_step V = %.4f m)\n", r.vmax, r.l_actual);
   os << buf;
   return os.str();
@@ -82,6 +93,10 @@ nlohmann::json vmax_to_json(const VmaxResult& r) {
   j["a"] = r.a_used;
   j["l"] = r.l_actual;
   j["V"] = r.vmax;
+  if (!r.violation.empty()) {
+    j["V"] = nullptr;
+    j["violation"] = r.violation;
+  }
   nlohmann::json eqs = nlohmann::json::array();
   for (const auto& e : r.equations) eqs.push_back({{"equation", e.label}, {"formula", e.formula}, {"V", e.value}, {"note", e.note}});
   j["equations"] = eqs;

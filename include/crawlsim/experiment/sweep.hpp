@@ -71,7 +71,10 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
 std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);
 /// max_velocity.csv: per gait and parameter, the highest successful speed, the highest speed
 /// below which every grid speed succeeds, the first failure and the ratio to eq. (4)'s V_max.
+/// `vmax_alpha` holds V_max(α) per crab angle of spec.params (empty for turns; nullopt where the
+/// theory does not apply); the ratio is taken to it for crab sweeps, to eq. (4)'s V_max otherwise.
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, double vmax);
+                             const std::vector<RunRecord>& records, double vmax,
+                             const std::vector<std::optional<double>>& vmax_alpha = {});
 
 }  // namespace crawlsim

@@ -24,6 +24,6 @@ struct SelectedFoothold {
 /// over a convex piece lies at a vertex of the piece cut by the lines where two of them are
 /// equal; these candidates are compared exactly. On arcs the piece vertices are ranked in double.
 std::optional<SelectedFoothold> select_foothold(const StepContext& c, const std::vector<ConvexRegion>& pieces,
-                                                const Vec2& nominal_W, TieBreak rule);
+                                                const Vec2& nominal_W, TieBreak rule, double tolerance = 0.0);
 
 }  // namespace crawlsim

@@ -58,9 +58,9 @@ class GaitGenerator {
                              DecisionTrace* trace = nullptr) const;
   /// T01: the CoM is inside SP of the three other feet (exact, eroded by the safety margin).
   bool can_lift(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const;
-  /// Crawl sequence FL–RR–FR–RL relabelled for the crab-angle sector at path length s
-  /// (DESIGN.md §4; sectors centred on 0, π/2, π, 3π/2; a border angle belongs to the sector
-  /// counter-clockwise of it).
+  /// Crawl sequence FL–RR–FR–RL relabelled for the crawl sector of the crab angle at path
+  /// length s (docs/model.md; sectors centred on 0, π/2, π, 3π/2 of sequence_angle(); a border
+  /// angle, within 1e-9 of a quarter turn, belongs to the sector counter-clockwise of it).
   std::array<LegId, kLegCount> wave_sequence(double s) const;
   std::optional<LegId> priority() const { return priority_; }
   /// S0's order: [priority leg], then legs by rising KM; equal KM (exact) goes to liftable
@@ -74,6 +74,8 @@ class GaitGenerator {
   std::array<bool, kLegCount> liftable(double t, const std::array<Vec2, kLegCount>& feet_W) const;
   std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
                                     const std::array<bool, kLegCount>& lift_ok) const;
+  /// The nominal foothold of `leg` in B at path length s (GaitParams::nominal_stroke_front).
+  Vec2 nominal_B(LegId leg, double s) const;
   /// The leg expected to follow NLT: next in the wave sequence (wave), else the lower-KM one of
   /// the two legs left (random mode's preference by rising KM).
   LegId next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const;
@@ -87,5 +89,12 @@ class GaitGenerator {
 
 /// Crab-angle sector 0..3 of an angle [rad] (border angles go counter-clockwise).
 int crab_sector(double angle);
+/// The angle whose crab sector picks the crawl sequence for motion along `angle` [rad]:
+/// atan2(l_x sin α, l_y cos α), l_x the front–rear and l_y the left–right distance of the
+/// reachable areas' centroids. Its sector borders are the directions of the nominal stance's
+/// diagonals (α = ±atan(l_y/l_x), …): the sequence changes where the CoM path runs parallel to a
+/// support diagonal (docs/model.md, "Wave sequence"). Equal to α for a square layout.
+double sequence_angle(const RobotModel& robot, double angle);
+int crawl_sector(const RobotModel& robot, double angle);
 
 }  // namespace crawlsim

@@ -25,6 +25,13 @@ struct GaitParams {
   GaitMode mode = GaitMode::Wave;
   double control_period = 0.005;  ///< period of the S0/S1 state machine [s]
   TieBreak tie_break = TieBreak::NearestNominal;
+  /// Kinematic margins closer than this are ties [m] (docs/model.md, "Ties"): in S0's leg
+  /// preference, the NLT preference and the selection (a foothold within this of the maximum KM
+  /// and nearest the nominal foothold is taken), so that no decision hangs on an exact equality.
+  double km_tolerance = 0.005;
+  /// The nominal foothold that ties are broken towards: the area's centroid, or the front end of
+  /// the area's chord through the centroid along the motion (where a periodic wave gait lands).
+  bool nominal_stroke_front = false;
   int disk_vertices = 16;          ///< vertices of inscribed disks (D, landed-by pieces)
   int lift_samples = 7;            ///< sampled NLT lift instants s_L for A ∩ B ∩ C
   int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)

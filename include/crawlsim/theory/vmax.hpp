@@ -38,6 +38,9 @@ struct VmaxResult {
   double vmax = 0.0;      ///< the bound for the inputs' case (eq. 4)
   double a_used = 0.0;    ///< a [m], given or solved
   double l_actual = 0.0;  ///< l = l_step + t_step·V [m] (eq. 2)
+  /// Non-empty when the inputs break the theory's assumptions (a < 0, i.e. d > l; or a ≥ l_step):
+  /// then `vmax` is not a bound and is not printed.
+  std::string violation;
 };
 
 VmaxResult compute_vmax(const VmaxInputs& in);
