@@ -28,14 +28,32 @@ TEST_CASE("the embedded default robot is the shipped config file, byte for byte"
   CHECK(std::string(embedded_default_robot_json()) == read_text(kSource + "/configs/robots/dresscher2014.json"));
 }
 
-TEST_CASE("the default robot has the DESIGN.md geometry and the Fig. 14 stance", "[config]") {
+TEST_CASE("the default robot reads Fig. 14 as the initial condition: CoM at the body origin, feet 0.1 m forward",
+          "[config]") {
   const RobotModel r = default_robot().model;
   CHECK(r.stroke_x() == Approx(0.51));
   CHECK(r.gap_d() == Approx(0.49));
-  CHECK(r.leg(LegId::LF).initial_foot_B.x() == Approx((0.245 + 0.755) / 2));
+  CHECK(r.com_B.x() == 0.0);
+  CHECK(r.com_B.y() == 0.0);
+  CHECK(r.leg(LegId::LF).initial_foot_B.x() == Approx((0.245 + 0.755) / 2 + 0.1));
+  CHECK(r.leg(LegId::RR).initial_foot_B.x() == Approx((-0.755 - 0.245) / 2 + 0.1));
   CHECK(r.leg(LegId::LF).initial_foot_B.y() == Approx((0.40 + 0.70) / 2));
+  Vec2 centroid(0.0, 0.0);
+  for (const LegModel& m : r.legs) centroid += m.initial_foot_B / 4.0;
+  CHECK(r.com_B.x() - centroid.x() == Approx(-0.1));
+}
+
+TEST_CASE("the rear-CoM robot keeps the earlier reading: CoM 0.1 m behind, feet at the area centres", "[config]") {
+  const RobotModel r = load_robot_file(kSource + "/configs/robots/dresscher2014-rear-com.json").model;
   CHECK(r.com_B.x() == Approx(-0.1));
-  CHECK(r.com_B.y() == Approx(0.0).margin(1e-15));
+  CHECK(r.leg(LegId::LF).initial_foot_B.x() == Approx((0.245 + 0.755) / 2));
+  CHECK(r.leg(LegId::LR).initial_foot_B.y() == Approx((0.40 + 0.70) / 2));
+}
+
+TEST_CASE("com_offset cannot be combined with explicit feet", "[config]") {
+  auto doc = nlohmann::json::parse(embedded_default_robot_json());
+  doc["initial_stance"]["feet"] = {{"LF", {0.5, 0.55}}, {"RF", {0.5, -0.55}}, {"RR", {-0.5, -0.55}}, {"LR", {-0.5, 0.55}}};
+  CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("/initial_stance/com_offset"));
 }
 
 TEST_CASE("a clockwise polygon is accepted and normalised to counter-clockwise", "[config]") {

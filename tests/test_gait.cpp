@@ -112,6 +112,8 @@ RunResult run(const RobotModel& robot, MotionType type, double speed, GaitMode m
 
 /// Shared fixture: the default robot at the Fig. 14 stance (feet at area centres, CoM 0.1 m
 /// to the rear), t = 0, moving straight forward at 0.3 m/s, deciding for LT = LF.
+/// The default robot at its Fig. 14 stance (feet 0.1 m forward of their area centres, CoM at
+/// the body origin), walking forward at 0.3 m/s, LF about to be transferred.
 struct Fig14Forward {
   RobotModel robot = default_robot().model;
   std::unique_ptr<MotionProfile> motion = make_motion(MotionSpec{MotionType::Crab, 0.3}, robot.com_B);
@@ -198,8 +200,8 @@ TEST_CASE_METHOD(Fig14Forward, "area D is sound and covers most of its exact set
   FT td_d, exit_sp;
   const ConvexRegion D = area_D(c, 16, td_d, exit_sp);
   REQUIRE_FALSE(D.empty());
-  // Every stance foot sits at its area's centre x, 0.5 - 0.245 m ahead of the area's rear edge.
-  CHECK(exact::to_double(c.km_min) == Approx(0.5 - 0.245));
+  // Every stance foot sits 0.1 m forward of its area's centre x, 0.5 + 0.1 - 0.245 m ahead of the rear edge.
+  CHECK(exact::to_double(c.km_min) == Approx(0.5 + 0.1 - 0.245));
   const Vec2 f = feet[0];
   const double v = 0.3, vf = 5.0, h = 0.1;
   // Independent brute force: step the CoM forward in 0.1 mm and find how far it can travel with
@@ -237,10 +239,11 @@ TEST_CASE_METHOD(Fig14Forward, "area O is an exact translate intersection for a 
   const ConvexRegion O = area_O(c, td);
   // in reach for sigma in [TD_min, KM_min + td]: x in [0.245 + KM_min + td, 0.755 + TD_min]
   const double td_min = 0.3 * 0.2 / 5;
-  CHECK(O.area() == Approx((0.755 + td_min - (0.245 + 0.255 + 0.1)) * 0.30));
+  const double km_min = 0.5 + 0.1 - 0.245;
+  CHECK(O.area() == Approx((0.755 + td_min - (0.245 + km_min + 0.1)) * 0.30));
   for (const auto& p : O.vertices()) {
     const Vec2 q = exact::to_double(p);
-    CHECK((q.x() == Approx(0.755 + td_min) || q.x() == Approx(0.245 + 0.255 + 0.1)));
+    CHECK((q.x() == Approx(0.755 + td_min) || q.x() == Approx(0.245 + km_min + 0.1)));
   }
 }
 

@@ -89,8 +89,21 @@ TEST_CASE("the periodic gait on the default robot walks and keeps the whole-run 
   g.mode = GaitMode::Periodic;
   const RunResult r = Simulator(robot, m, g).run();
   CHECK(r.success);
+  // The CoM at the centre of the foot rectangle: McGhee and Frank's margin lambda (beta - 3/4).
+  const double beta = r.periodic.at("duty_factor").get<double>(), lambda = r.periodic.at("stride").get<double>();
+  CHECK(r.min_longitudinal_margin == Approx(lambda * (beta - 0.75)).margin(1e-9));
+  for (std::size_t i = 0; i + 4 < r.sequence.size(); ++i) CHECK(r.sequence[i] == r.sequence[i + 4]);
+}
+
+TEST_CASE("the periodic gait loses the CoM offset from its margin on the rear-CoM robot", "[periodic][run]") {
+  const RobotModel robot = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/dresscher2014-rear-com.json").model;
+  MotionSpec m;
+  m.speed = 0.1;
+  GaitParams g;
+  g.mode = GaitMode::Periodic;
+  const RunResult r = Simulator(robot, m, g).run();
+  CHECK(r.success);
   // With the CoM 0.1 m behind the feet's centre the margin is lambda (beta - 3/4) - 0.1.
   const double beta = r.periodic.at("duty_factor").get<double>(), lambda = r.periodic.at("stride").get<double>();
   CHECK(r.min_longitudinal_margin == Approx(lambda * (beta - 0.75) - 0.1).margin(1e-9));
-  for (std::size_t i = 0; i + 4 < r.sequence.size(); ++i) CHECK(r.sequence[i] == r.sequence[i + 4]);
 }

@@ -5,12 +5,14 @@
 #include <thread>
 
 #include "cli_common.hpp"
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/experiment/sweep_runner.hpp"
 #include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/report/report.hpp"
+#include "crawlsim/theory/directional_vmax.hpp"
 #include "crawlsim/theory/vmax.hpp"
 
 namespace crawlsim::cli {
@@ -177,9 +179,22 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   const VmaxResult geom = compute_vmax(vmax_inputs_from_robot(robot.model, robot.file));
   const double stroke = robot.model.stroke_x();
   const double periodic_top = PeriodicGait::top_speed(stroke, robot.model.transfer.foot_speed, robot.model.transfer.clearance);
-  write_file_atomic(out + "/vmax.json", nlohmann::json{{"paper_eq5", vmax_to_json(paper)},
-                                                       {"robot", vmax_to_json(geom)},
-                                                       {"periodic_top_speed", periodic_top}}.dump(2) + "\n");
+  nlohmann::json curve = nlohmann::json::array();
+  for (int deg = 0; deg < 360; ++deg) {
+    const auto v = directional_vmax(robot.model, deg * kPi / 180.0).vmax;
+    nlohmann::json point{{"crab_angle_deg", deg}};
+    point["V"] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    curve.push_back(point);
+  }
+  write_file_atomic(out + "/vmax.json",
+                    nlohmann::json{{"paper_eq5", vmax_to_json(paper)},
+                                   {"robot", vmax_to_json(geom)},
+                                   {"robot_file", robot.file},
+                                   {"robot_name", robot.model.name},
+                                   {"robot_description", robot.source.value("description", std::string())},
+                                   {"crab_angle_curve", curve},
+                                   {"periodic_top_speed", periodic_top}}
+                            .dump(2) + "\n");
   for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
     const SweepSpec spec = make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left");
     SweepOptions opt = make_options(vm, out + "/" + motion_type_name(m), "fig13 " + motion_type_name(m), joined("reproduce", args));

@@ -89,6 +89,9 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
   const std::size_t c_gait = col("gait"), c_dir = col("direction"), c_max = col("max_success_speed_mps"),
                     c_cont = col("max_contiguous_speed_mps"), c_reason = col("first_failure_reason"),
                     c_motion = col("motion"), c_vmax = col("vmax_eq4_mps");
+  std::optional<std::size_t> c_alpha;
+  if (const auto it = std::find(header.begin(), header.end(), "vmax_alpha_mps"); it != header.end())
+    c_alpha = static_cast<std::size_t>(it - header.begin());
   std::vector<MaxVelocityRow> rows;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -102,12 +105,13 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
     r.max_contiguous = std::stod(f[c_cont]);
     r.first_failure_reason = f[c_reason];
     r.vmax = std::stod(f[c_vmax]);
+    if (c_alpha && *c_alpha < f.size() && !f[*c_alpha].empty()) r.vmax_alpha = std::stod(f[*c_alpha]);
     rows.push_back(r);
   }
   return rows;
 }
 
-std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax) {
+std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax, const VmaxCurve& curve) {
   const double W = 640, H = 600, cx = 300, cy = 310, R = 240;
   const double vscale = std::max(1.1, std::ceil(vmax * 4.0 + 0.01) / 4.0);
   SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
@@ -125,7 +129,27 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   svg.text(cx + R + 18, cy + 20, "forward (+x)", 10, "middle", "#777");
   svg.end_group();
   svg.begin_group("vmax");
-  svg.circle(cx, cy, R * vmax / vscale, SvgWriter::kTheory, "none", 1.5, "6,4");
+  if (curve.empty()) {
+    svg.circle(cx, cy, R * vmax / vscale, SvgWriter::kTheory, "none", 1.5, "6,4");
+  } else {
+    std::vector<std::pair<double, double>> seg;
+    auto flush = [&] {
+      if (seg.size() > 1) svg.polyline(seg, SvgWriter::kTheory, 1.5, false, "none", "6,4");
+      seg.clear();
+    };
+    for (std::size_t i = 0; i <= curve.size(); ++i) {
+      const auto& [a, v] = curve[i % curve.size()];
+      if (!v) {
+        flush();
+        continue;
+      }
+      const double rr = R * std::min(*v, vscale) / vscale;
+      seg.emplace_back(cx + rr * std::cos(a), cy - rr * std::sin(a));
+    }
+    flush();
+    svg.text(W - 20, H - 120, "dashed: V_max(α), eqs. (2)+(4) along α", 10, "end", SvgWriter::kTheory);
+    svg.text(W - 20, H - 106, "(gaps: the theory does not apply)", 10, "end", SvgWriter::kTheory);
+  }
   svg.end_group();
   for (const std::string gait : {"periodic", "wave", "random"}) {
     const auto g = of_gait(rows, gait);
@@ -211,11 +235,20 @@ std::string write_report(const std::string& dir) {
     if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv");
   if (panels.empty()) throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn}/max_velocity.csv)");
   double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14), periodic_top = 0.0;
+  std::string robot_line;
+  VmaxCurve curve;
   if (fs::exists(dir + "/vmax.json")) {
     const auto j = load_json_file(dir + "/vmax.json");
-    vmax_geom = j["robot"]["V"].get<double>();
+    if (j["robot"]["V"].is_number()) vmax_geom = j["robot"]["V"].get<double>();
     vmax_paper = j["paper_eq5"]["V"].get<double>();
     periodic_top = j.value("periodic_top_speed", 0.0);
+    if (j.contains("robot_file"))
+      robot_line = "Robot: `" + j.value("robot_name", std::string("robot")) + "` from `" + j["robot_file"].get<std::string>() +
+                   "`" + (j.value("robot_description", std::string()).empty() ? "" : " — " + j["robot_description"].get<std::string>());
+    if (j.contains("crab_angle_curve"))
+      for (const auto& p : j["crab_angle_curve"])
+        curve.emplace_back(p["crab_angle_deg"].get<double>() * kPi / 180.0,
+                           p["V"].is_number() ? std::optional<double>(p["V"].get<double>()) : std::nullopt);
   } else {
     for (const auto& [m, rows] : panels)
       if (!rows.empty()) vmax_geom = rows.front().vmax;
@@ -245,7 +278,14 @@ std::string write_report(const std::string& dir) {
     return from < 0 ? std::string("never (no radius holds 0.1 m/s up to the largest)") : "r >= " + f2(from) + " m";
   };
   std::string md = "# crawlsim reproduction of Dresscher et al. (SIMPAR 2014), Fig. 13 and eq. (5)\n\n";
-  md += "Robot: the embedded default robot of DESIGN.md §2 unless the sweeps say otherwise. Maximum speed = the highest grid "
+  if (robot_line.empty() && fs::exists(dir + "/crab/sweep.json")) {
+    const auto j = load_json_file(dir + "/crab/sweep.json");
+    const auto& r = j["inputs"]["robot"];
+    robot_line = "Robot: `" + r.value("name", std::string("robot")) + "`" +
+                 (r.value("description", std::string()).empty() ? "" : " — " + r["description"].get<std::string>());
+  }
+  md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line + ".") + "\n\n";
+  md += "Maximum speed = the highest grid "
         "speed whose 25-s run succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
         "speed below which every grid speed succeeded).\n\n";
   md += "| quantity | paper | crawlsim |\n|---|---|---|\n";
@@ -270,7 +310,7 @@ std::string write_report(const std::string& dir) {
             f2(100 * v0 / vmax_geom) + " % of V_max)" +
             (periodic_top > 0 ? "; its β = 3/4 limit with the CoM centred is " + f2(periodic_top) + " m/s" : std::string()) + " |\n";
     }
-    write_file_atomic(dir + "/fig13a.svg", polar_speed_figure(c, vmax_geom));
+    write_file_atomic(dir + "/fig13a.svg", polar_speed_figure(c, vmax_geom, curve));
     figs += "fig13a.svg ";
   }
   if (panels.count("turn")) {

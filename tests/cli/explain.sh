@@ -27,14 +27,14 @@ p_explain=$(tr -d ' \n' < "$tmp/ex1/explain.json" | grep -o '"P":\[[^]]*\]')
 v_event=$(echo "$first" | grep -o '"rejected":"","vertices":[0-9]*' | grep -o '[0-9]*$')
 v_explain=$(tr -d ' \n' < "$tmp/ex1/explain.json" | sed 's/.*"combined":\[//; s/\],"pieces".*//' | grep -o '"exact"' | wc -l)
 [ "$v_event" = "$v_explain" ] || fail "combined area has $v_explain vertices in explain.json, $v_event in events.jsonl"
-"$bin" simulate --speed 0.1 --crab-angle 45deg --duration 8 --out "$tmp/c45" -q
+"$bin" simulate --speed 1.0 --duration 8 --out "$tmp/c45" -q
 n=$(grep '"event":"decision"' "$tmp/c45/events.jsonl" | grep -n '"found":false' | head -1 | cut -d: -f1)
 if [ -n "$n" ]; then
   "$bin" explain --run "$tmp/c45" --decision "$n" --out "$tmp/ex2" >/dev/null; [ $? -eq 1 ] || fail "a failing decision exits 1"
   grep -q "why: " "$tmp/ex2/explain.svg" || fail "failing decision's figure says why"
   grep -q '"found": false' "$tmp/ex2/explain.json" || fail "explain.json of a failing decision"
 else
-  fail "the 45 deg run had no failing decision"
+  fail "the 1.0 m/s run had no failing decision"
 fi
 "$bin" explain --run "$tmp/fwd" --decision 100000 --out "$tmp/ex3" >/dev/null 2>&1; [ $? -eq 2 ] || fail "a missing decision exits 2"
 echo "explain: $fails problems"

@@ -9,7 +9,7 @@
 
 namespace crawlsim {
 
-/// @brief Everything one S1 attempt for leg LT knows (paper Sec. 3.1, DESIGN.md §4):
+/// @brief Everything one S1 attempt for leg LT knows (paper Sec. 3.1; docs/model.md):
 /// feet as exact points, the stance legs' kinematic margins, TD_min and the exact factor
 /// turning a transfer distance into a foot travel: |P − f| ≤ (v_f / v)·TD − 2h.
 struct StepContext {

@@ -13,11 +13,11 @@ std::string gait_mode_name(GaitMode m);
 /// Parses "wave", "random" or "periodic".
 std::optional<GaitMode> parse_gait_mode(const std::string& name);
 
-/// Exact tie-break among footholds of equal (maximum) KM (DESIGN.md §4, "Selection").
+/// Exact tie-break among footholds of equal (maximum) KM (docs/model.md, "Selection").
 enum class TieBreak { NearestNominal, Lexicographic };
 std::string tie_break_name(TieBreak t);
 
-/// Which transfer distance area O adds to KM_min (DESIGN.md §4, area O).
+/// Which transfer distance area O adds to KM_min (docs/model.md, area O).
 enum class AreaOTransfer { Largest, Minimal };
 
 /// @brief Gait-generator settings (docs/configs.md, gait file); every default lives here.

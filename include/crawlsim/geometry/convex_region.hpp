@@ -11,7 +11,7 @@ namespace crawlsim {
 /// (counter-clockwise) together with the supporting line of each edge.
 ///
 /// Clipping keeps construction depth at one: a new vertex is always the intersection of two
-/// stored lines, and lines come from input data (DESIGN.md §4). A region of zero area is
+/// stored lines, and lines come from input data (docs/model.md). A region of zero area is
 /// empty: foothold areas are inner approximations, so dropping measure-zero sets is sound.
 class ConvexRegion {
  public:

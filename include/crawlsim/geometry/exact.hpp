@@ -22,7 +22,7 @@ Vec2 to_double(const Point& p);
 double to_double(const FT& x);
 
 /// Intersection of two non-parallel lines, computed directly from their coefficients so that
-/// the construction depth stays one (DESIGN.md §4, "keep constructions shallow").
+/// the construction depth stays one (docs/model.md, "Performance notes").
 Point intersect(const Line& l1, const Line& l2);
 
 /// A rational number not smaller than the non-negative double `x` times (1 + rel) — used where

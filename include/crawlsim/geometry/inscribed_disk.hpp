@@ -7,7 +7,7 @@ namespace crawlsim {
 
 /// @brief A regular n-gon inscribed in the closed disk |P − centre| ≤ radius, with rational
 /// vertices proven (exactly) to lie inside the circle: an inner approximation of the disk
-/// (DESIGN.md §4, soundness rule). Used for area D and the "landed by s_L" pieces.
+/// (docs/model.md, soundness rule). Used for area D and the "landed by s_L" pieces.
 /// `radius_squared` is the exact square of the radius; a negative radius gives the empty region.
 ConvexRegion inscribed_disk(const exact::Point& centre, const exact::FT& radius_squared, int vertex_count);
 

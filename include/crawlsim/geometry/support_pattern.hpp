@@ -10,7 +10,7 @@
 namespace crawlsim {
 
 /// @brief SP(·): the convex hull of the stance feet, eroded by the safety margin [m]
-/// (paper Sec. 2, Fig. 2a; DESIGN.md §4). Exact: the hull and its erosion are built from the
+/// (paper Sec. 2, Fig. 2a; docs/model.md). Exact: the hull and its erosion are built from the
 /// feet as rationals, the erosion rounded so that it removes at least the margin.
 ConvexRegion support_pattern(const std::vector<Vec2>& feet_W, double safety_margin);
 
@@ -28,7 +28,7 @@ double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W);
 double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u);
 
 /// @brief The wedge {P : c ∈ triangle(P, a, b)} as two half-planes through c
-/// (DESIGN.md §4: c ∈ T(P) ⇔ P ∈ c + cone(c − a, c − b)). Clip a bounded region by both
+/// (docs/model.md: c ∈ T(P) ⇔ P ∈ c + cone(c − a, c − b)). Clip a bounded region by both
 /// lines (positive sides) to intersect with the wedge. Nothing when the cone is degenerate
 /// (c, a, b collinear): then the set has empty interior, and dropping it is sound.
 std::optional<std::pair<exact::Line, exact::Line>> lift_wedge(const exact::Point& c, const exact::Point& a,

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crawlsim {
@@ -13,12 +15,17 @@ struct MaxVelocityRow {
   double max_success = 0.0, max_contiguous = 0.0;
   std::string first_failure_reason;
   double vmax = 0.0;
+  std::optional<double> vmax_alpha;  ///< crab sweeps: V_max(α) when the theory applies
 };
+
+/// V_max(α) [m/s] sampled over crab angles [rad] (nullopt where the theory does not apply).
+using VmaxCurve = std::vector<std::pair<double, std::optional<double>>>;
 
 std::vector<MaxVelocityRow> read_max_velocity(const std::string& path);
 
 /// Fig. 13a: maximum speed against crab angle, polar, both gaits, V_max circle, paper values.
-std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax);
+/// With a non-empty `curve` the theory is drawn as V_max(α), else as eq. (4)'s circle.
+std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax, const VmaxCurve& curve = {});
 /// Fig. 13b/c: maximum speed against turn radius, both gaits, the paper's finding marked.
 std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns);
 
