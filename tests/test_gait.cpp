@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/foothold_areas.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/robot_config.hpp"
@@ -325,5 +326,46 @@ TEST_CASE("on a circular path KM matches a brute-force march and area_over is an
         const double sigma = 0.05 + 0.2 * k / 400;
         CHECK(robot.leg(leg).area.inner_distance_B(motion->body_pose(s0 + sigma).to_body(p)) >= -1e-9);
       }
+  }
+}
+
+namespace {
+RunResult quiet_run(const RobotModel& robot, double speed, double crab_angle) {
+  MotionSpec m;
+  m.speed = speed;
+  m.crab_angle = crab_angle;
+  SimOptions o;
+  o.record = false;
+  return Simulator(robot, m, GaitParams{}, o).run();
+}
+
+double max_speed(const RobotModel& robot, double crab_angle) {
+  double best = 0.0;
+  for (int k = 1; k <= 22; ++k)
+    if (quiet_run(robot, 0.05 * k, crab_angle).success) best = 0.05 * k;
+  return best;
+}
+}  // namespace
+
+TEST_CASE("the same direction gives the same answer, and a 1e-15 rad nudge does not change it", "[gait][continuity]") {
+  const RobotModel robot = default_robot().model;
+  for (double v : {0.3, 0.5, 0.7}) {
+    const RunResult ref = quiet_run(robot, v, 0.0);
+    for (double alpha : {2 * kPi, 1e-15, -1e-15, 1e-3, -1e-3}) {
+      INFO("speed " << v << ", crab angle " << alpha << " rad");
+      const RunResult r = quiet_run(robot, v, alpha);
+      CHECK(r.success == ref.success);
+      if (std::abs(alpha) < 1e-9 || alpha == 2 * kPi) CHECK(r.transfers == ref.transfers);
+    }
+  }
+}
+
+TEST_CASE("a 4-fold symmetric robot walks as fast at a crab angle as 90 deg further", "[gait][symmetry][slow]") {
+  const RobotModel square = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/square-diagonal.json").model;
+  for (double deg : {0.0, 30.0}) {
+    INFO("crab angle " << deg << " deg");
+    const double a = max_speed(square, deg * kPi / 180.0);
+    CHECK(a > 0.0);
+    CHECK(max_speed(square, (deg + 90.0) * kPi / 180.0) == Approx(a));
   }
 }

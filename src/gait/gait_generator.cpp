@@ -24,22 +24,28 @@ int crab_sector(double angle) {
 }
 
 namespace {
-/// (KM, blocked, key) triples by rising KM; KMs within `tolerance` [m] of the lowest remaining
-/// one count as equal and go by (blocked, key). Returns the keys in order.
-std::vector<int> rank_with_tolerance(std::vector<std::tuple<FT, bool, int>> items, double tolerance) {
+/// One leg to rank: its KM [m], a tie rank (lower first) and its id.
+struct Ranked {
+  FT km;
+  int tie_rank;
+  int id;
+};
+
+/// By rising KM; KMs within `tolerance` [m] of the lowest remaining one count as equal and go by
+/// (tie_rank, id). Returns the ids in order.
+std::vector<int> rank_with_tolerance(std::vector<Ranked> items, double tolerance) {
   std::vector<int> out;
   const FT tol(tolerance);
   while (!items.empty()) {
-    FT lowest = std::get<0>(items.front());
-    for (const auto& it : items)
-      if (std::get<0>(it) < lowest) lowest = std::get<0>(it);
+    FT lowest = items.front().km;
+    for (const Ranked& it : items)
+      if (it.km < lowest) lowest = it.km;
     auto best = items.end();
     for (auto it = items.begin(); it != items.end(); ++it) {
-      if (std::get<0>(*it) > lowest + tol) continue;
-      if (best == items.end() || std::make_pair(std::get<1>(*it), std::get<2>(*it)) < std::make_pair(std::get<1>(*best), std::get<2>(*best)))
-        best = it;
+      if (it->km > lowest + tol) continue;
+      if (best == items.end() || std::tie(it->tie_rank, it->id) < std::tie(best->tie_rank, best->id)) best = it;
     }
-    out.push_back(std::get<2>(*best));
+    out.push_back(best->id);
     items.erase(best);
   }
   return out;
@@ -84,11 +90,13 @@ std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2
                                                  const std::array<bool, kLegCount>& lift_ok) const {
   const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
   const auto seq = wave_sequence(s);
-  std::vector<std::tuple<FT, bool, int>> ranked;
+  std::vector<Ranked> ranked;
+  const auto ok = [&](LegId leg) { return lift_ok[static_cast<std::size_t>(index(leg))]; };
   for (int pos = 0; pos < kLegCount; ++pos) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
-    ranked.emplace_back(frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])),
-                        !lift_ok[static_cast<std::size_t>(index(leg))], pos);
+    const LegId next = seq[static_cast<std::size_t>((pos + 1) % kLegCount)];
+    const int tie_rank = (ok(leg) ? 0 : 2) + (ok(next) ? 0 : 1);
+    ranked.push_back({frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])), tie_rank, pos});
   }
   std::vector<LegId> order;
   if (priority_) order.push_back(*priority_);
@@ -198,10 +206,10 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
   const auto seq = wave_sequence(s);
   const auto pos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), lt) - seq.begin());
   std::vector<LegId> nlts{seq[(pos + 1) % 4]};
-  std::vector<std::tuple<FT, bool, int>> ranked;
+  std::vector<Ranked> ranked;
   for (int p = 0; p < kLegCount; ++p) {
     const LegId leg = seq[static_cast<std::size_t>(p)];
-    if (leg != lt) ranked.emplace_back(c.km[static_cast<std::size_t>(index(leg))], false, (p - static_cast<int>(pos) + 4) % 4);
+    if (leg != lt) ranked.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, (p - static_cast<int>(pos) + 4) % 4});
   }
   if (!(params_.mode == GaitMode::Wave && params_.strict_wave_nlt))
     for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {

@@ -64,7 +64,8 @@ class GaitGenerator {
   std::array<LegId, kLegCount> wave_sequence(double s) const;
   std::optional<LegId> priority() const { return priority_; }
   /// S0's order: [priority leg], then legs by rising KM; equal KM (exact) goes to liftable
-  /// legs first, then by position in the wave sequence (docs/model.md, "Leg preference").
+  /// legs first, among those legs whose successor in the wave sequence is liftable too, then by
+  /// position in the wave sequence; KMs within km_tolerance count as equal (docs/model.md, "Ties").
   std::vector<LegId> preference(double t, const std::array<Vec2, kLegCount>& feet_W) const {
     return leg_preference(motion_.path_length(t), feet_W, liftable(t, feet_W));
   }

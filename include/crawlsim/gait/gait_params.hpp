@@ -31,7 +31,7 @@ struct GaitParams {
   double km_tolerance = 0.005;
   /// The nominal foothold that ties are broken towards: the area's centroid, or the front end of
   /// the area's chord through the centroid along the motion (where a periodic wave gait lands).
-  bool nominal_stroke_front = false;
+  bool nominal_stroke_front = true;
   int disk_vertices = 16;          ///< vertices of inscribed disks (D, landed-by pieces)
   int lift_samples = 7;            ///< sampled NLT lift instants s_L for A ∩ B ∩ C
   int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)
