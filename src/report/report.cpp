@@ -63,7 +63,7 @@ void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& p
   svg.line(x, y + 36, x + 24, y + 36, SvgWriter::kPeriodic, 2.5);
   svg.text(x + 30, y + 40, "periodic wave gait (baseline)");
   svg.line(x, y + 54, x + 24, y + 54, SvgWriter::kTheory, 1.5, "6,4");
-  svg.text(x + 30, y + 58, "eq. (4) V_max");
+  svg.text(x + 30, y + 58, "V_max, eqs. (2)+(4)");
   if (paper) {
     svg.circle(x + 12, y + 72, 5, SvgWriter::kPaper, "#f1c40f", 1.5);
     svg.text(x + 30, y + 76, paper_label);
@@ -147,8 +147,8 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
       seg.emplace_back(cx + rr * std::cos(a), cy - rr * std::sin(a));
     }
     flush();
-    svg.text(W - 20, H - 120, "dashed: V_max(α), eqs. (2)+(4) along α", 10, "end", SvgWriter::kTheory);
-    svg.text(W - 20, H - 106, "(gaps: the theory does not apply)", 10, "end", SvgWriter::kTheory);
+    svg.text(12, H - 6, "dashed: V_max(α), eqs. (2)+(4) along α; gaps where the theory does not apply", 10, "start",
+             SvgWriter::kTheory);
   }
   svg.end_group();
   for (const std::string gait : {"periodic", "wave", "random"}) {
@@ -284,7 +284,8 @@ std::string write_report(const std::string& dir) {
     robot_line = "Robot: `" + r.value("name", std::string("robot")) + "`" +
                  (r.value("description", std::string()).empty() ? "" : " — " + r["description"].get<std::string>());
   }
-  md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line + ".") + "\n\n";
+  if (!robot_line.empty() && robot_line.back() != '.') robot_line += ".";
+  md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line) + "\n\n";
   md += "Maximum speed = the highest grid "
         "speed whose 25-s run succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
         "speed below which every grid speed succeeded).\n\n";
