@@ -81,13 +81,19 @@ TEST_CASE("the periodic gait's top speed is the beta = 3/4 limit v = c v_f / (4c
   CHECK(c * (vf - v) / (2 * h * v + c * vf) == Approx(0.75));
 }
 
-TEST_CASE("the periodic gait on the default robot walks and keeps the whole-run invariants", "[periodic][run]") {
-  const RobotModel robot = default_robot().model;
+namespace {
+/// A periodic forward run at 0.1 m/s for 25 s.
+RunResult periodic_forward(const RobotModel& robot) {
   MotionSpec m;
   m.speed = 0.1;
   GaitParams g;
   g.mode = GaitMode::Periodic;
-  const RunResult r = Simulator(robot, m, g).run();
+  return Simulator(robot, m, g).run();
+}
+}  // namespace
+
+TEST_CASE("the periodic gait on the default robot walks and keeps the whole-run invariants", "[periodic][run]") {
+  const RunResult r = periodic_forward(default_robot().model);
   CHECK(r.success);
   // The CoM at the centre of the foot rectangle: McGhee and Frank's margin lambda (beta - 3/4).
   const double beta = r.periodic.at("duty_factor").get<double>(), lambda = r.periodic.at("stride").get<double>();
@@ -96,12 +102,8 @@ TEST_CASE("the periodic gait on the default robot walks and keeps the whole-run 
 }
 
 TEST_CASE("the periodic gait loses the CoM offset from its margin on the rear-CoM robot", "[periodic][run]") {
-  const RobotModel robot = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/dresscher2014-rear-com.json").model;
-  MotionSpec m;
-  m.speed = 0.1;
-  GaitParams g;
-  g.mode = GaitMode::Periodic;
-  const RunResult r = Simulator(robot, m, g).run();
+  const RunResult r = periodic_forward(
+      load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/dresscher2014-rear-com.json").model);
   CHECK(r.success);
   // With the CoM 0.1 m behind the feet's centre the margin is lambda (beta - 3/4) - 0.1.
   const double beta = r.periodic.at("duty_factor").get<double>(), lambda = r.periodic.at("stride").get<double>();
