@@ -43,6 +43,12 @@ add_library(crawlsim_core STATIC
   src/gait/foothold_selector.cpp
   src/gait/gait_generator.cpp
   src/gait/periodic_gait.cpp
+  src/statics/body_wrench.cpp
+  src/statics/force_distribution.cpp
+  src/statics/step_profile.cpp
+  src/statics/leg_joints.cpp
+  src/statics/actuator_sampler.cpp
+  src/statics/actuator_peaks.cpp
   src/sim/simulator.cpp
   src/sim/run_writer.cpp
   src/io/config_error.cpp
@@ -58,6 +64,7 @@ add_library(crawlsim_core STATIC
   src/report/report.cpp
   src/report/explain.cpp
   src/report/run_drawing.cpp
+  src/report/actuator_table.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
@@ -76,6 +83,8 @@ add_executable(crawlsim
   src/cli/cmd_simulate.cpp
   src/cli/cmd_sweep.cpp
   src/cli/cmd_explain.cpp
+  src/cli/run_options.cpp
+  src/cli/cmd_actuators.cpp
 )
 target_link_libraries(crawlsim PRIVATE crawlsim_core Boost::program_options)
 target_compile_options(crawlsim PRIVATE -Wall -Wextra)

@@ -25,7 +25,7 @@ po::variables_map parse_options(const std::string& command, const po::options_de
 
 void print_help(const std::string& usage, const po::options_description& desc, const std::string& examples) {
   std::cout << "usage: " << usage << "\n\n" << desc << "\nexamples:\n" << examples;
-  std::cout << "\nexit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
+  std::cout << "\nexit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input, 3 internal error\n";
 }
 
 RobotConfig load_robot_option(const po::variables_map& vm) {

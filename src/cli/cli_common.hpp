@@ -14,6 +14,7 @@ namespace crawlsim::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
 
 namespace po = boost::program_options;
 
@@ -36,5 +37,6 @@ int cmd_reproduce(const std::vector<std::string>& args);
 int cmd_report(const std::vector<std::string>& args);
 int cmd_explain(const std::vector<std::string>& args);
 int cmd_draw(const std::vector<std::string>& args);
+int cmd_actuators(const std::vector<std::string>& args);
 
 }  // namespace crawlsim::cli

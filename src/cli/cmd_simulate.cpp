@@ -3,26 +3,17 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/io/config_error.hpp"
-#include "crawlsim/io/gait_config.hpp"
-#include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/sim/run_writer.hpp"
+#include "run_options.hpp"
 
 namespace crawlsim::cli {
 
 int cmd_simulate(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim simulate options");
-  desc.add_options()("help,h", "show this help")
-      ("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
-      ("motion", po::value<std::string>()->default_value("crab"), "crab | turn | crab-turn | M.json")
-      ("gait", po::value<std::string>()->default_value("wave"), "wave | random | periodic | G.json")
-      ("speed", po::value<double>(), "CoM speed [m/s] (default 0.3)")
-      ("crab-angle", po::value<std::string>(), "crab angle, radians or e.g. 45deg (default 0)")
-      ("radius", po::value<double>(), "turn radius [m] (default 2)")
-      ("direction", po::value<std::string>(), "left | right (turns; default left)")
-      ("duration", po::value<double>(), "run length [s] (default 25)")
-      ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
-      ("out", po::value<std::string>(), "output folder (required)")
+  desc.add_options()("help,h", "show this help");
+  add_run_options(desc);
+  desc.add_options()("out", po::value<std::string>(), "output folder (required)")
       ("svg", "also draw DIR/run.svg and DIR/gait.svg (as crawlsim draw DIR)")
       ("quiet,q", "print nothing on success");
   const auto vm = parse_options("simulate", desc, args);
@@ -34,35 +25,18 @@ int cmd_simulate(const std::vector<std::string>& args) {
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45\n"
                "  crawlsim simulate --motion turn --radius 2 --speed 0.1 --direction right --out runs/turn2\n"
-               "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json; exit 1 when the run fails\n");
+               "  crawlsim simulate --robot configs/robots/three-dof-leg.json --speed 0.3 --out runs/3dof --svg\n"
+               "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json; exit 1 when the run fails.\n"
+               "With body.mass in the robot: leg forces (and for three-dof legs torques) in the timeline and summary;\n"
+               "crawlsim actuators prints them as a table.\n");
     return kExitOk;
   }
   if (!vm.count("out")) throw UsageError("crawlsim simulate: --out DIR is required (see --help)");
-  const RobotConfig robot = load_robot_option(vm);
-  MotionSpec motion;
-  const std::string m = vm["motion"].as<std::string>();
-  if (const auto type = parse_motion_type(m)) motion.type = *type;
-  else motion = load_motion_file(m);
-  GaitParams gait;
-  const std::string g = vm["gait"].as<std::string>();
-  if (const auto mode = parse_gait_mode(g)) gait.mode = *mode;
-  else gait = load_gait_file(g);
-  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
-  positive("speed", motion.speed);
-  positive("radius", motion.radius);
-  positive("duration", motion.duration);
-  if (vm.count("crab-angle")) motion.crab_angle = angle_option(vm, "crab-angle");
-  if (vm.count("direction")) {
-    const std::string d = vm["direction"].as<std::string>();
-    if (d != "left" && d != "right") throw UsageError("--direction: expected left or right, got '" + d + "'");
-    motion.direction = d == "left" ? 1 : -1;
-  }
-  SimOptions opts;
-  positive("sample-period", opts.sample_period);
-  Simulator sim(robot.model, motion, gait, opts);
+  const RunInputs in = read_run_inputs(vm);
+  const MotionSpec& motion = in.motion;
+  Simulator sim(in.robot.model, motion, in.gait, in.options);
   const RunResult r = sim.run();
-  const nlohmann::json config{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
-                              {"gait", gait_to_json(gait)}, {"sample_period", opts.sample_period}};
+  const nlohmann::json config = in.config();
   write_run(vm["out"].as<std::string>(), r, config);
   if (vm.count("svg")) draw_run(vm["out"].as<std::string>());
   if (!vm.count("quiet")) {
@@ -70,6 +44,9 @@ int cmd_simulate(const std::vector<std::string>& args) {
               << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";
     if (!r.success) std::cout << " — " << r.failure_reason << (r.failure_leg ? " (" + std::string(leg_name(*r.failure_leg)) + ")" : "");
     std::cout << "\nwrote " << vm["out"].as<std::string>() << "/{timeline.csv,events.jsonl,summary.json}\n";
+    if (r.actuators && r.actuators->envelope().limit_excursions > 0)
+      std::cerr << "crawlsim: warning: " << r.actuators->envelope().limit_excursions
+                << " joint-limit excursions of the feet (joint_limit events in events.jsonl)\n";
   }
   return r.success ? kExitOk : kExitFailed;
 }

@@ -21,9 +21,10 @@ void print_usage() {
                "  reproduce  the paper's Fig. 13 and eq. (5) on the default robot, into a report folder\n"
                "  explain    draw one foothold decision: areas O, D, A, B, C and the chosen foothold\n"
                "  draw       draw a simulate folder: run.svg (top view) and gait.svg (gait diagram)\n"
-               "  report     render report.html / report.md with SVG figures from sweep results\n\n"
+               "  report     render report.html / report.md with SVG figures from sweep results\n"
+               "  actuators  one run's actuator requirements: leg forces, joint torques, speeds, power\n\n"
                "options: --help, --version\n"
-               "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
+               "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input, 3 internal error\n";
 }
 
 }  // namespace
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     if (command == "report") return cli::cmd_report(args);
     if (command == "explain") return cli::cmd_explain(args);
     if (command == "draw") return cli::cmd_draw(args);
+    if (command == "actuators") return cli::cmd_actuators(args);
     std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
     return cli::kExitBadInput;
   } catch (const ConfigError& e) {

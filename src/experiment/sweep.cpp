@@ -23,6 +23,15 @@ std::string csv_text(const std::string& s) {
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
+std::string actuator_columns(const RunRecord* r) {
+  if (!r || !r->actuators) return std::string(7, ',');
+  const ActuatorEnvelope& a = *r->actuators;
+  const bool f = a.forces, j = a.joints, fj = a.forces && a.joints;
+  auto col = [](bool on, double v) { return "," + (on ? fmt(v) : std::string()); };
+  return col(f, a.peak_normal_force_N) + col(f, a.max_friction_coefficient) + col(fj, a.peak_torque_Nm[0]) +
+         col(fj, a.peak_torque_Nm[1]) + col(fj, a.peak_torque_Nm[2]) + col(j, a.peak_joint_speed_rad_s) +
+         col(fj, a.peak_power_W);
+}
 }  // namespace
 
 std::vector<double> Grid::values() const {
@@ -80,8 +89,18 @@ nlohmann::json SweepSpec::to_json() const {
 }
 
 nlohmann::json RunRecord::to_json() const {
-  return {{"id", id},           {"success", success},     {"end_time", end_time},   {"reason", reason},
-          {"leg", leg},         {"transfers", transfers}, {"distance", distance}, {"min_margin", min_margin}};
+  nlohmann::json j{{"id", id},           {"success", success},     {"end_time", end_time},   {"reason", reason},
+                   {"leg", leg},         {"transfers", transfers}, {"distance", distance}, {"min_margin", min_margin}};
+  if (actuators)
+    j["actuators"] = {{"forces", actuators->forces},
+                      {"joints", actuators->joints},
+                      {"peak_normal_force_N", actuators->peak_normal_force_N},
+                      {"max_friction_coefficient", actuators->max_friction_coefficient},
+                      {"peak_torque_Nm", actuators->peak_torque_Nm},
+                      {"peak_joint_speed_rad_s", actuators->peak_joint_speed_rad_s},
+                      {"peak_power_W", actuators->peak_power_W},
+                      {"limit_excursions", actuators->limit_excursions}};
+  return j;
 }
 
 std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
@@ -96,6 +115,19 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
     r.transfers = j.at("transfers").get<int>();
     r.distance = j.at("distance").get<double>();
     r.min_margin = j.at("min_margin").get<double>();
+    if (j.contains("actuators")) {
+      const auto& a = j.at("actuators");
+      ActuatorEnvelope e;
+      e.forces = a.at("forces").get<bool>();
+      e.joints = a.at("joints").get<bool>();
+      e.peak_normal_force_N = a.at("peak_normal_force_N").get<double>();
+      e.max_friction_coefficient = a.at("max_friction_coefficient").get<double>();
+      e.peak_torque_Nm = a.at("peak_torque_Nm").get<std::array<double, 3>>();
+      e.peak_joint_speed_rad_s = a.at("peak_joint_speed_rad_s").get<double>();
+      e.peak_power_W = a.at("peak_power_W").get<double>();
+      e.limit_excursions = a.at("limit_excursions").get<int>();
+      r.actuators = e;
+    }
     return r;
   } catch (const std::exception&) {
     return std::nullopt;
@@ -135,6 +167,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   rec.transfers = r.transfers;
   rec.distance = r.distance;
   rec.min_margin = std::isfinite(r.min_margin) ? r.min_margin : 0.0;
+  if (r.actuators) rec.actuators = r.actuators->envelope();
   return rec;
 }
 
@@ -170,7 +203,8 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
   }
   std::string out = "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
                     ",direction,max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
-                    "ratio_to_vmax,vmax_eq4_mps\n";
+                    "ratio_to_vmax,vmax_eq4_mps,peak_normal_force_N,max_friction_coefficient,peak_torque_hip_yaw_Nm,"
+                    "peak_torque_hip_pitch_Nm,peak_torque_knee_Nm,peak_joint_speed_rad_s,peak_power_W\n";
   for (auto& [key, list] : groups) {
     std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     double best = 0.0, contiguous = 0.0;
@@ -178,9 +212,11 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
     std::string first_reason;
     double first_fail = 0.0;
     bool any_fail = false;
+    const RunRecord* fastest = nullptr;
     for (const auto& [v, r] : list) {
       if (r->success) {
         best = v;
+        fastest = r;
         if (!broken) contiguous = v;
       } else if (!broken) {
         broken = true;
@@ -194,7 +230,7 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
            fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
            (key.direction > 0 ? "left" : "right") + "," + fmt(best) + "," + fmt(contiguous) + "," +
            (any_fail ? fmt(first_fail) : std::string()) + "," + csv_text(first_reason) + "," + fmt(best / vmax) + "," +
-           fmt(vmax) + "\n";
+           fmt(vmax) + actuator_columns(fastest) + "\n";
   }
   return out;
 }

@@ -51,7 +51,7 @@ std::vector<Vec2> read_rectangle(const JsonNode& area) {
   return {Vec2(x[0], y[0]), Vec2(x[1], y[0]), Vec2(x[1], y[1]), Vec2(x[0], y[1])};
 }
 
-std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B) {
+std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B, std::optional<ThreeDofLegParams>& kept) {
   area.allow_only({"type", "coxa", "femur", "tibia", "height", "mount_yaw", "hip_yaw_limits", "hip_pitch_limits",
                    "knee_limits", "arc_segments"});
   ThreeDofLegParams p;
@@ -67,7 +67,28 @@ std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B) {
   std::vector<Vec2> rel = ThreeDofLeg(p).inner_polygon_relative_B();
   if (rel.empty()) area.fail("the leg cannot reach the ground at this height within its joint limits");
   for (Vec2& v : rel) v += pivot_B;
+  kept = p;
   return rel;
+}
+
+void read_body(const JsonNode& body, RobotModel& r) {
+  body.allow_only({"mass", "com_height"});
+  if (body.has("mass")) r.body.mass_kg = body.number("mass", NumberRule::Positive);
+  if (body.has("com_height")) {
+    r.body.com_height_m = body.number("com_height", NumberRule::Positive);
+    return;
+  }
+  double height = 0.0;
+  int n = 0;
+  for (const LegModel& l : r.legs)
+    if (l.three_dof) {
+      height += l.three_dof->height;
+      ++n;
+    }
+  if (n > 0) r.body.com_height_m = height / n;
+  else if (r.body.mass_kg)
+    throw ConfigError(body.file(), body.pointer() + "/com_height",
+                      "missing: with body.mass and no three-dof leg the CoM height above the ground must be given");
 }
 
 LegModel read_leg(const JsonNode& leg) {
@@ -87,7 +108,7 @@ LegModel read_leg(const JsonNode& leg) {
   } else if (type == "rectangle") {
     pts = read_rectangle(area);
   } else {
-    pts = read_three_dof(area, m.pivot_B);
+    pts = read_three_dof(area, m.pivot_B, m.three_dof);
   }
   m.area = ReachableArea(pts);
   return m;
@@ -98,7 +119,7 @@ LegModel read_leg(const JsonNode& leg) {
 RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
-  root.allow_only({"$schema", "name", "description", "legs", "transfer", "safety_margin", "initial_stance"});
+  root.allow_only({"$schema", "name", "description", "legs", "transfer", "safety_margin", "initial_stance", "body"});
   RobotConfig cfg;
   cfg.source = doc;
   cfg.file = file;
@@ -121,6 +142,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
     if (t.has("theory_t_step")) r.transfer.theory_t_step = t.number("theory_t_step", NumberRule::Positive);
   }
   r.safety_margin = root.number_or("safety_margin", 0.0, NumberRule::NonNegative);
+  if (root.has("body")) read_body(root.at("body"), r);
 
   Vec2 com_offset(0.0, 0.0);
   std::string feet_mode = "centre";

@@ -45,6 +45,44 @@ std::vector<std::string> split_csv(const std::string& line) {
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
 
+constexpr std::array<const char*, 7> kActuatorColumns{
+    "peak_normal_force_N",   "max_friction_coefficient", "peak_torque_hip_yaw_Nm", "peak_torque_hip_pitch_Nm",
+    "peak_torque_knee_Nm",   "peak_joint_speed_rad_s",   "peak_power_W"};
+
+std::string actuator_section(const std::string& motion, const std::vector<MaxVelocityRow>& rows) {
+  std::string out;
+  for (const std::string gait : {"wave", "random", "periodic"}) {
+    std::array<double, 7> env;
+    env.fill(std::nan(""));
+    int curves = 0;
+    double fastest = 0.0, fastest_param = 0.0;
+    for (const auto& r : rows) {
+      if (r.gait != gait || std::isnan(r.actuators[0])) continue;
+      ++curves;
+      if (r.max_success > fastest) {
+        fastest = r.max_success;
+        fastest_param = r.param;
+      }
+      for (std::size_t k = 0; k < env.size(); ++k)
+        if (!std::isnan(r.actuators[k]) && !(r.actuators[k] <= env[k])) env[k] = r.actuators[k];
+    }
+    if (curves == 0) continue;
+    auto cell = [&](std::size_t k, const char* fmt) { return std::isnan(env[k]) ? std::string("—") : format_double(env[k], fmt); };
+    const std::string param = motion == "crab" ? f2(fastest_param * 180.0 / kPi) + "°" : "r = " + f2(fastest_param) + " m";
+    out += "| " + gait + " | " + std::to_string(curves) + " | " + f2(fastest) + " m/s (" + param + ") | " + cell(0, "%.1f") +
+           " | " + cell(1, "%.3f") + " | " + cell(2, "%.2f") + " | " + cell(3, "%.2f") + " | " + cell(4, "%.2f") + " | " +
+           cell(5, "%.2f") + " | " + cell(6, "%.1f") + " |\n";
+  }
+  if (out.empty()) return out;
+  return "\n## Actuator requirements — " + motion +
+         "\n\nLargest value over the fastest successful run of every curve (crab angle or radius) of the sweep; the "
+         "robot's body.mass is an example value unless the robot file says otherwise. Torques need three-dof legs.\n\n"
+         "| gait | curves | fastest run | peak normal force [N] | friction coefficient needed | peak hip-yaw torque [N·m] | "
+         "peak hip-pitch torque [N·m] | peak knee torque [N·m] | peak joint speed [rad/s] | peak joint power [W] |\n"
+         "|---|---|---|---|---|---|---|---|---|---|\n" +
+         out;
+}
+
 std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
   std::vector<MaxVelocityRow> out;
   for (const auto& r : rows)
@@ -102,6 +140,11 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
     r.max_contiguous = std::stod(f[c_cont]);
     r.first_failure_reason = f[c_reason];
     r.vmax = std::stod(f[c_vmax]);
+    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k) {
+      const auto c = std::find(header.begin(), header.end(), kActuatorColumns[k]);
+      const std::size_t i = static_cast<std::size_t>(c - header.begin());
+      r.actuators[k] = c == header.end() || i >= f.size() || f[i].empty() ? std::nan("") : std::stod(f[i]);
+    }
     rows.push_back(r);
   }
   return rows;
@@ -292,6 +335,8 @@ std::string write_report(const std::string& dir) {
     write_file_atomic(dir + "/fig13c.svg", radius_speed_figure(t, "Fig. 13c — crab turn: maximum stable speed against radius", false));
     figs += "fig13c.svg ";
   }
+  for (const std::string m : {"crab", "turn", "crab-turn"})
+    if (panels.count(m)) md += actuator_section(m, panels[m]);
   md += "\nFigures: " + figs + "\n\nThe per-run results are in `*/runs.csv`, the per-curve maxima in `*/max_velocity.csv`.\n";
   for (const std::string f : {"fig13a.svg", "fig13b.svg", "fig13c.svg"})
     if (figs.find(f) != std::string::npos) md += "\n![" + f + "](" + f + ")\n";
@@ -322,6 +367,7 @@ std::string write_report(const std::string& dir) {
     }
     if (in_table) { html += "</table>\n"; in_table = false; }
     if (l.rfind("# ", 0) == 0) html += "<h1>" + xml_escape(l.substr(2)) + "</h1>\n";
+    else if (l.rfind("## ", 0) == 0) html += "<h2>" + xml_escape(l.substr(3)) + "</h2>\n";
     else if (l.rfind("![", 0) == 0) {
       const auto p = l.find("](");
       const std::string src = l.substr(p + 2, l.size() - p - 3);

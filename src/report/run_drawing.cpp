@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -28,27 +30,66 @@ struct Sample {
   double t, com_x, com_y, margin;
   std::array<double, kLegCount> km;
   std::array<Vec2, kLegCount> feet;
+  std::array<double, kLegCount> fz;                  ///< NaN when the run has no forces
+  std::array<std::array<double, 3>, kLegCount> tau;  ///< NaN when absent
+};
+
+struct Timeline {
+  std::vector<Sample> samples;
+  bool forces = false, torques = false;
 };
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
 
-std::vector<Sample> read_timeline(const std::string& path) {
+double field(const std::vector<std::string>& f, std::optional<std::size_t> i) {
+  if (!i || *i >= f.size() || f[*i].empty()) return std::nan("");
+  return std::stod(f[*i]);
+}
+
+Timeline read_timeline(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path, "", "cannot open file");
   std::string line;
   std::getline(in, line);
-  std::vector<Sample> out;
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) header.push_back(c);
+  }
+  auto column = [&](const std::string& name) -> std::optional<std::size_t> {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  std::array<std::optional<std::size_t>, kLegCount> c_fz;
+  std::array<std::array<std::optional<std::size_t>, 3>, kLegCount> c_tau;
+  Timeline out;
+  for (LegId leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    const std::string n(leg_name(leg));
+    c_fz[i] = column(n + "_fz");
+    out.forces = out.forces || c_fz[i].has_value();
+    for (std::size_t k = 0; k < 3; ++k) {
+      c_tau[i][k] = column(n + "_tau" + std::to_string(k + 1));
+      out.torques = out.torques || c_tau[i][k].has_value();
+    }
+  }
   while (std::getline(in, line)) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     std::string c;
     while (std::getline(ss, c, ',')) f.push_back(c);
-    while (f.size() < 23) f.emplace_back();
-    Sample s{std::stod(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[18]), {}, {}};
+    while (f.size() < std::max<std::size_t>(23, header.size())) f.emplace_back();
+    Sample s{std::stod(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[18]), {}, {}, {}, {}};
     for (std::size_t k = 0; k < kLegCount; ++k) s.feet[k] = Vec2(std::stod(f[6 + 3 * k]), std::stod(f[7 + 3 * k]));
     for (int k = 0; k < kLegCount; ++k)
       s.km[static_cast<std::size_t>(k)] = f[19 + static_cast<std::size_t>(k)].empty() ? std::nan("") : std::stod(f[19 + static_cast<std::size_t>(k)]);
-    out.push_back(s);
+    for (std::size_t k = 0; k < kLegCount; ++k) {
+      s.fz[k] = field(f, c_fz[k]);
+      for (std::size_t j = 0; j < 3; ++j) s.tau[k][j] = field(f, c_tau[k][j]);
+    }
+    out.samples.push_back(s);
   }
   return out;
 }
@@ -56,7 +97,8 @@ std::vector<Sample> read_timeline(const std::string& path) {
 }  // namespace
 
 void draw_run(const std::string& dir) {
-  const auto samples = read_timeline(dir + "/timeline.csv");
+  const Timeline timeline = read_timeline(dir + "/timeline.csv");
+  const auto& samples = timeline.samples;
   const nlohmann::json summary = load_json_file(dir + "/summary.json");
   std::ifstream ev(dir + "/events.jsonl");
   if (!ev) throw ConfigError(dir + "/events.jsonl", "", "cannot open file");
@@ -148,14 +190,19 @@ void draw_run(const std::string& dir) {
   run.end_group();
   write_file_atomic(dir + "/run.svg", run.str());
 
-  // --- gait.svg: gait diagram, margin and KM
+  // --- gait.svg: gait diagram, margin and KM; with a body mass the normal forces and, for
+  // three-dof legs, the joint torques
   const double W = 900, x0 = 70, pw = 780;
+  const double panels_bottom = 500 + (timeline.forces ? 150 : 0) + (timeline.torques ? 3 * 130 : 0);
   auto T = [&](double t) { return x0 + pw * t / std::max(t_end, 1e-9); };
-  SvgWriter g(W, 560, "crawlsim run: gait diagram");
+  SvgWriter g(W, panels_bottom + 60, "crawlsim run: gait diagram");
   g.begin_group("scale");
   g.text(W - 20, 44, "scale: time axis below, 0 to " + f2(t_end) + " s", 10, "end", "#666");
   g.end_group();
-  g.text(W / 2, 26, "Gait diagram — lifted intervals per leg (bars), stability margin and KM", 15, "middle", "#222", true);
+  g.text(W / 2, 26,
+         std::string("Gait diagram — lifted intervals per leg (bars), stability margin and KM") +
+             (timeline.forces ? ", normal forces" : "") + (timeline.torques ? ", joint torques" : ""),
+         15, "middle", "#222", true);
   g.begin_group("gait-diagram");
   const std::array<LegId, kLegCount> rows{LegId::LF, LegId::RF, LegId::LR, LegId::RR};
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -169,12 +216,14 @@ void draw_run(const std::string& dir) {
     }
   }
   g.end_group();
-  auto plot = [&](const std::string& id, double top_y, double h, const std::string& label, int series) {
+  using Series = std::function<double(const Sample&, int)>;
+  auto plot = [&](const std::string& id, double top_y, double h, const std::string& label, bool per_leg, const Series& value) {
     double lo = 0.0, hi = 0.0;
-    for (const Sample& s : samples) {
-      if (series < 0) { lo = std::min(lo, s.margin); hi = std::max(hi, s.margin); }
-      else for (double k : s.km) if (!std::isnan(k)) { lo = std::min(lo, k); hi = std::max(hi, k); }
-    }
+    for (const Sample& s : samples)
+      for (int k = per_leg ? 0 : -1; k < (per_leg ? kLegCount : 0); ++k) {
+        const double v = value(s, k);
+        if (!std::isnan(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+      }
     hi = std::max(hi, lo + 1e-3);
     auto V = [&](double v) { return top_y + h - h * (v - lo) / (hi - lo); };
     g.begin_group(id);
@@ -183,10 +232,10 @@ void draw_run(const std::string& dir) {
     g.text(x0 - 6, top_y + 10, f2(hi), 10, "end");
     g.text(x0 - 6, top_y + h, f2(lo), 10, "end");
     g.vertical_text(20, top_y + h / 2, label, 11);
-    for (int k = series < 0 ? -1 : 0; k < (series < 0 ? 0 : kLegCount); ++k) {
+    for (int k = per_leg ? 0 : -1; k < (per_leg ? kLegCount : 0); ++k) {
       std::vector<std::pair<double, double>> pts;
       for (const Sample& s : samples) {
-        const double v = k < 0 ? s.margin : s.km[static_cast<std::size_t>(k)];
+        const double v = value(s, k);
         if (std::isnan(v)) {
           g.polyline(pts, k < 0 ? "#222" : kLegColour[k], 1.2);
           pts.clear();
@@ -198,17 +247,29 @@ void draw_run(const std::string& dir) {
     }
     g.end_group();
   };
-  plot("stability-margin", 190, 130, "margin [m]", -1);
-  plot("kinematic-margins", 350, 150, "KM [m]", 0);
+  plot("stability-margin", 190, 130, "margin [m]", false, [](const Sample& s, int) { return s.margin; });
+  plot("kinematic-margins", 350, 130, "KM [m]", true, [](const Sample& s, int k) { return s.km[static_cast<std::size_t>(k)]; });
+  double y = 500;
+  if (timeline.forces) {
+    plot("normal-forces", y, 120, "f_z [N]", true, [](const Sample& s, int k) { return s.fz[static_cast<std::size_t>(k)]; });
+    y += 150;
+  }
+  if (timeline.torques)
+    for (std::size_t j = 0; j < 3; ++j) {
+      static const std::array<const char*, 3> id{"torque-hip-yaw", "torque-hip-pitch", "torque-knee"};
+      static const std::array<const char*, 3> label{"hip yaw τ1 [N·m]", "hip pitch τ2 [N·m]", "knee τ3 [N·m]"};
+      plot(id[j], y, 100, label[j], true, [j](const Sample& s, int k) { return s.tau[static_cast<std::size_t>(k)][j]; });
+      y += 130;
+    }
   g.begin_group("time-axis");
   for (int i = 0; i <= 10; ++i) {
     const double t = t_end * i / 10.0;
-    g.text(T(t), 520, f2(t), 10, "middle");
+    g.text(T(t), panels_bottom + 20, f2(t), 10, "middle");
   }
-  g.text(x0 + pw / 2, 544, "time [s]", 12, "middle");
+  g.text(x0 + pw / 2, panels_bottom + 44, "time [s]", 12, "middle");
   for (int k = 0; k < kLegCount; ++k) {
     g.line(x0 + 200.0 * k, 170, x0 + 200.0 * k + 20, 170, kLegColour[k], 3.0);
-    g.text(x0 + 200.0 * k + 26, 174, "KM " + std::string(leg_name(static_cast<LegId>(k))), 11);
+    g.text(x0 + 200.0 * k + 26, 174, std::string(leg_name(static_cast<LegId>(k))) + " (KM, forces, torques)", 11);
   }
   g.end_group();
   write_file_atomic(dir + "/gait.svg", g.str());

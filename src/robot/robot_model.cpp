@@ -12,6 +12,10 @@ double RobotModel::stroke_x() const {
   return s;
 }
 
+bool RobotModel::has_three_dof_legs() const {
+  return std::any_of(legs.begin(), legs.end(), [](const LegModel& l) { return l.three_dof.has_value(); });
+}
+
 double RobotModel::gap_d() const {
   const Vec2 x = Vec2::UnitX();
   const double left = leg(LegId::LF).area.min_along(x) - leg(LegId::LR).area.max_along(x);

@@ -34,6 +34,37 @@ std::optional<Eigen::Vector3d> ThreeDofLeg::inverse(const Eigen::Vector3d& foot)
   return std::nullopt;
 }
 
+std::optional<Eigen::Vector3d> ThreeDofLeg::inverse_ignoring_limits(const Eigen::Vector3d& foot) const {
+  if (auto q = inverse(foot)) return q;
+  if (std::hypot(foot.x(), foot.y()) == 0.0) return std::nullopt;
+  const double yaw = std::atan2(foot.y(), foot.x());
+  const double rho = std::hypot(foot.x(), foot.y()) - p_.coxa;
+  const double down = -foot.z();
+  const double cos_knee = (rho * rho + down * down - p_.femur * p_.femur - p_.tibia * p_.tibia) / (2.0 * p_.femur * p_.tibia);
+  if (cos_knee < -1.0 || cos_knee > 1.0) return std::nullopt;
+  const double q3 = std::acos(cos_knee);
+  const double q2 = std::atan2(down, rho) - std::atan2(p_.tibia * std::sin(q3), p_.femur + p_.tibia * std::cos(q3));
+  return Eigen::Vector3d(yaw, q2, q3);
+}
+
+std::array<bool, 3> ThreeDofLeg::outside_limits(const Eigen::Vector3d& q) const {
+  return {!within(q[0], p_.hip_yaw_limits), !within(q[1], p_.hip_pitch_limits), !within(q[2], p_.knee_limits)};
+}
+
+Eigen::Matrix3d ThreeDofLeg::jacobian(const Eigen::Vector3d& q) const {
+  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
+  const double r = p_.coxa + p_.femur * std::cos(q[1]) + p_.tibia * std::cos(q[1] + q[2]);
+  const double dr2 = -p_.femur * std::sin(q[1]) - p_.tibia * std::sin(q[1] + q[2]);
+  const double dz2 = -p_.femur * std::cos(q[1]) - p_.tibia * std::cos(q[1] + q[2]);
+  const double dr3 = -p_.tibia * std::sin(q[1] + q[2]);
+  const double dz3 = -p_.tibia * std::cos(q[1] + q[2]);
+  Eigen::Matrix3d j;
+  j << -r * s1, c1 * dr2, c1 * dr3,
+        r * c1, s1 * dr2, s1 * dr3,
+        0.0, dz2, dz3;
+  return j;
+}
+
 std::optional<Eigen::Vector2d> ThreeDofLeg::radial_interval() const {
   const double max_r = p_.coxa + p_.femur + p_.tibia;
   const int n = 4000;

@@ -10,6 +10,7 @@
 #include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/statics/step_profile.hpp"
 
 namespace crawlsim {
 
@@ -27,6 +28,25 @@ Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const Ga
     feet_W_[i] = robot.leg(leg).initial_foot_B;
     contact_[i] = true;
   }
+  const bool forces = robot.body.mass_kg.has_value();
+  if (options_.actuators && (forces || (options_.record && robot.has_three_dof_legs())))
+    actuators_ = std::make_unique<ActuatorSampler>(robot, *motion_);
+}
+
+std::array<FootInput, kLegCount> Simulator::foot_inputs(double t) const {
+  std::array<FootInput, kLegCount> in;
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    in[i].contact = contact_[i];
+    in[i].p_W = Eigen::Vector3d(feet_W_[i].x(), feet_W_[i].y(), 0.0);
+  }
+  if (transfer_) {
+    const StepProfile step(transfer_->from_W, transfer_->to_W, transfer_->t_lift, robot_.transfer.clearance,
+                           robot_.transfer.foot_speed);
+    FootInput& f = in[static_cast<std::size_t>(index(transfer_->leg))];
+    f.p_W = step.position_W(t);
+    f.v_W = step.velocity_W(t);
+  }
+  return in;
 }
 
 std::array<Vec2, kLegCount> Simulator::feet_at(double t) const {
@@ -74,6 +94,14 @@ double Simulator::margin(double t) const {
 }
 
 void Simulator::sample(double t, RunResult& out) const {
+  std::string extra;
+  if (actuators_) {
+    const ActuatorSample a = actuators_->sample(t, foot_inputs(t));
+    for (const JointLimitExcursion& e : out.actuators->add(a))
+      if (options_.record) out.events.push_back(e.to_json());
+    if (options_.record) extra = actuators_->csv_fields(a);
+  }
+  if (!options_.record) return;
   const double s = motion_->path_length(t);
   const Vec2 com = motion_->com_W(s);
   const auto feet = feet_at(t);
@@ -90,7 +118,7 @@ void Simulator::sample(double t, RunResult& out) const {
     const auto i = static_cast<std::size_t>(index(leg));
     row += "," + (contact_[i] ? num(frame.km_double(leg, feet_W_[i])) : std::string());
   }
-  out.timeline_csv += row + "\n";
+  out.timeline_csv += row + extra + "\n";
 }
 
 RunResult Simulator::run() {
@@ -102,8 +130,13 @@ RunResult Simulator::run() {
       const std::string n(leg_name(leg));
       out.timeline_csv += "," + n + "_x," + n + "_y," + n + "_contact";
     }
-    out.timeline_csv += ",stability_margin,KM_LF,KM_RF,KM_RR,KM_LR\n";
+    out.timeline_csv += ",stability_margin,KM_LF,KM_RF,KM_RR,KM_LR";
+    if (actuators_) out.timeline_csv += actuators_->csv_header();
+    out.timeline_csv += "\n";
   }
+  if (actuators_)
+    out.actuators.emplace(actuators_->has_forces(), actuators_->has_joints(), robot_.body.mass_kg.value_or(0.0),
+                          robot_.body.com_height_m, options_.sample_period);
   const double dt = gait_.control_period;
   const double duration = spec_.duration;
   out.min_margin = std::numeric_limits<double>::infinity();
@@ -112,7 +145,7 @@ RunResult Simulator::run() {
   double t = 0.0;
   auto next_sample = [&]() { return static_cast<double>(sample_index) * options_.sample_period; };
   auto record_until = [&](double t_end) {
-    if (!options_.record) return;
+    if (!options_.record && !actuators_) return;
     while (next_sample() <= t_end + 1e-12 && next_sample() <= duration + 1e-12) {
       sample(next_sample(), out);
       ++sample_index;

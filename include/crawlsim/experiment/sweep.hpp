@@ -10,6 +10,7 @@
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/statics/actuator_peaks.hpp"
 
 namespace crawlsim {
 
@@ -58,6 +59,7 @@ struct RunRecord {
   int transfers = 0;
   double distance = 0.0;
   double min_margin = 0.0;
+  std::optional<ActuatorEnvelope> actuators;  ///< when the robot has a body mass
 
   nlohmann::json to_json() const;
   static std::optional<RunRecord> from_line(const std::string& line);
@@ -70,7 +72,8 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
 /// runs.csv text for complete records (sorted by id).
 std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);
 /// max_velocity.csv: per gait and parameter, the highest successful speed, the highest speed
-/// below which every grid speed succeeds, the first failure and the ratio to eq. (4)'s V_max.
+/// below which every grid speed succeeds, the first failure and the ratio to eq. (4)'s V_max,
+/// then the actuator peaks of the fastest successful run (empty without a body mass).
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
                              const std::vector<RunRecord>& records, double vmax);
 

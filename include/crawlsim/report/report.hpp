@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ struct MaxVelocityRow {
   double max_success = 0.0, max_contiguous = 0.0;
   std::string first_failure_reason;
   double vmax = 0.0;
+  /// Actuator peaks of the curve's fastest successful run (NaN when not computed): peak normal
+  /// force [N], friction coefficient needed, peak |τ| hip yaw, hip pitch, knee [N·m], peak |q̇|
+  /// [rad/s], peak |τ·q̇| [W].
+  std::array<double, 7> actuators{};
 };
 
 std::vector<MaxVelocityRow> read_max_velocity(const std::string& path);

@@ -7,6 +7,7 @@
 
 #include "crawlsim/core/leg_id.hpp"
 #include "crawlsim/robot/reachable_area.hpp"
+#include "crawlsim/robot/three_dof_leg.hpp"
 
 namespace crawlsim {
 
@@ -29,6 +30,16 @@ struct LegModel {
   Vec2 pivot_B{0.0, 0.0};
   ReachableArea area;
   Vec2 initial_foot_B{0.0, 0.0};  ///< initial stance (Fig. 14)
+  /// The 3-DOF leg of Fig. 2b when the area was derived from one (kept for the joint
+  /// kinematics along a run, docs/model.md "Actuator requirements").
+  std::optional<ThreeDofLegParams> three_dof;
+};
+
+/// @brief The body's mass properties for the statics of Fig. 4 (`body` in the robot config).
+/// The paper gives none; without a mass no forces or torques are computed.
+struct BodyMass {
+  std::optional<double> mass_kg;  ///< [kg]
+  double com_height_m = 0.0;      ///< height of the CoM above the ground [m]
 };
 
 /// @brief The robot of paper Sec. 2: a rigid body plate with four massless legs.
@@ -39,6 +50,9 @@ struct RobotModel {
   Vec2 com_B{0.0, 0.0};
   TransferProfile transfer;
   double safety_margin = 0.0;  ///< erodes every support polygon [m]
+  BodyMass body;
+
+  bool has_three_dof_legs() const;
 
   const LegModel& leg(LegId id) const { return legs[static_cast<std::size_t>(index(id))]; }
   /// Stroke: the reachable area's extent along body x [m] (l_step of eq. 2–5; same for all legs

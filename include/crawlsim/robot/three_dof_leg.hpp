@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -37,6 +38,13 @@ class ThreeDofLeg {
   Eigen::Vector3d forward(const Eigen::Vector3d& q) const;
   /// Joint angles reaching `foot_L` (leg frame, relative to the pivot) within the limits.
   std::optional<Eigen::Vector3d> inverse(const Eigen::Vector3d& foot_L) const;
+  /// Joint angles reaching `foot_L` whatever the joint limits (the knee branch of `inverse`,
+  /// q3 ≥ 0 first); nothing if the point is out of the links' reach or on the yaw axis.
+  std::optional<Eigen::Vector3d> inverse_ignoring_limits(const Eigen::Vector3d& foot_L) const;
+  /// Per joint: true when q_i lies outside its limits.
+  std::array<bool, 3> outside_limits(const Eigen::Vector3d& q) const;
+  /// J(q) = ∂forward/∂q [m/rad], columns hip yaw, hip pitch, knee.
+  Eigen::Matrix3d jacobian(const Eigen::Vector3d& q) const;
   /// Radial interval [rho_min, rho_max] (from the yaw axis) reachable at z = −height,
   /// shrunk inward slightly; nothing if no foot position is reachable at that height.
   std::optional<Eigen::Vector2d> radial_interval() const;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/statics/actuator_peaks.hpp"
 
 namespace crawlsim {
 
@@ -17,6 +18,9 @@ struct SimOptions {
   double sample_period = 0.01;  ///< timeline sampling [s]
   bool record = true;           ///< build timeline and events (off in sweeps)
   bool time_decisions = false;  ///< measure each S1 attempt's wall time (benchmarks)
+  /// Fig. 4's forces, joint angles, speeds and torques at every sample: forces when the robot
+  /// has a body mass, joints for its three-dof legs (unrecorded runs: only with a mass).
+  bool actuators = true;
 };
 
 /// @brief How a run ended and what happened in it.
@@ -37,6 +41,7 @@ struct RunResult {
   /// event, where it is extremal) of the CoM's distance to the support boundary along the motion [m].
   double min_longitudinal_margin = 0.0;
   nlohmann::json periodic;          ///< periodic mode: duty factor, period, stride, stroke, chord
+  std::optional<ActuatorPeaks> actuators;  ///< when SimOptions::actuators applied
 };
 
 /// @brief The simulator of paper Sec. 5 / Fig. 11: the body follows its motion exactly, feet
@@ -59,6 +64,7 @@ class Simulator {
   std::vector<Vec2> stance_feet() const;  ///< positions of the feet in contact
   std::array<Vec2, kLegCount> feet_at(double t) const;
   void sample(double t, RunResult& out) const;
+  std::array<FootInput, kLegCount> foot_inputs(double t) const;
 
   const RobotModel& robot_;
   MotionSpec spec_;
@@ -74,6 +80,7 @@ class Simulator {
     double t_lift, t_touchdown;
   };
   std::optional<Transfer> transfer_;
+  std::unique_ptr<ActuatorSampler> actuators_;
 };
 
 }  // namespace crawlsim

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#include "run_options.hpp"
+
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/motion_config.hpp"
+
+namespace crawlsim::cli {
+
+nlohmann::json RunInputs::config() const {
+  return {{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
+          {"gait", gait_to_json(gait)}, {"sample_period", options.sample_period}};
+}
+
+void add_run_options(po::options_description& desc) {
+  desc.add_options()("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
+      ("motion", po::value<std::string>()->default_value("crab"), "crab | turn | crab-turn | M.json")
+      ("gait", po::value<std::string>()->default_value("wave"), "wave | random | periodic | G.json")
+      ("speed", po::value<double>(), "CoM speed [m/s] (default 0.3)")
+      ("crab-angle", po::value<std::string>(), "crab angle, radians or e.g. 45deg (default 0)")
+      ("radius", po::value<double>(), "turn radius [m] (default 2)")
+      ("direction", po::value<std::string>(), "left | right (turns; default left)")
+      ("duration", po::value<double>(), "run length [s] (default 25)")
+      ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]");
+}
+
+RunInputs read_run_inputs(const po::variables_map& vm) {
+  RunInputs in{load_robot_option(vm), {}, {}, {}};
+  const std::string m = vm["motion"].as<std::string>();
+  if (const auto type = parse_motion_type(m)) in.motion.type = *type;
+  else in.motion = load_motion_file(m);
+  const std::string g = vm["gait"].as<std::string>();
+  if (const auto mode = parse_gait_mode(g)) in.gait.mode = *mode;
+  else in.gait = load_gait_file(g);
+  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
+  positive("speed", in.motion.speed);
+  positive("radius", in.motion.radius);
+  positive("duration", in.motion.duration);
+  if (vm.count("crab-angle")) in.motion.crab_angle = angle_option(vm, "crab-angle");
+  if (vm.count("direction")) {
+    const std::string d = vm["direction"].as<std::string>();
+    if (d != "left" && d != "right") throw UsageError("--direction: expected left or right, got '" + d + "'");
+    in.motion.direction = d == "left" ? 1 : -1;
+  }
+  positive("sample-period", in.options.sample_period);
+  return in;
+}
+
+}  // namespace crawlsim::cli

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "crawlsim/gait/gait_params.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/sim/simulator.hpp"
+
+namespace crawlsim::cli {
+
+/// The inputs of one run as `simulate` and `actuators` take them from the command line.
+struct RunInputs {
+  RobotConfig robot;
+  MotionSpec motion;
+  GaitParams gait;
+  SimOptions options;
+  /// The `config` object of summary.json.
+  nlohmann::json config() const;
+};
+
+/// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period.
+void add_run_options(po::options_description& desc);
+RunInputs read_run_inputs(const po::variables_map& vm);
+
+}  // namespace crawlsim::cli

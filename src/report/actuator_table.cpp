@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/report/actuator_table.hpp"
+
+#include <array>
+
+#include "crawlsim/core/format.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+constexpr std::array<const char*, 3> kJoints{"hip_yaw", "hip_pitch", "knee"};
+
+std::string value(const nlohmann::json& peak, const char* fmt) {
+  if (!peak.is_object()) return "-";
+  return format_double(peak.at("value").get<double>(), fmt);
+}
+
+std::string where(const nlohmann::json& peak) {
+  if (!peak.is_object()) return "";
+  std::string s = peak.contains("leg") ? peak["leg"].get<std::string>() + ", " : std::string();
+  return "(" + s + "t = " + format_double(peak.at("t").get<double>(), "%.2f") + " s)";
+}
+
+std::string pad(const std::string& s, std::size_t w, bool right) {
+  if (s.size() >= w) return s;
+  return right ? std::string(w - s.size(), ' ') + s : s + std::string(w - s.size(), ' ');
+}
+
+struct Row {
+  std::string leg, joint, torque, speed, power;
+};
+
+}  // namespace
+
+std::string actuator_table(const nlohmann::json& a, const std::string& title, TableFormat format) {
+  const bool md = format == TableFormat::Markdown;
+  const bool forces = a.contains("mass_kg");
+  std::string out = md ? "#### " + title + "\n\n" : title + "\n";
+  if (forces)
+    out += "body " + format_double(a["mass_kg"].get<double>(), "%g") + " kg, CoM " +
+           format_double(a["com_height_m"].get<double>(), "%.3f") + " m above the ground, g = " +
+           format_double(a["gravity_mps2"].get<double>(), "%g") + " m/s²; ";
+  out += "peaks over " + std::to_string(a.value("samples", 0L)) + " samples, every " +
+         format_double(a.value("sample_period_s", 0.0), "%g") + " s\n" + (md ? "\n" : "");
+  if (a.contains("joints")) {
+    std::vector<Row> rows;
+    for (const auto& [leg, joints] : a["legs"].items())
+      for (const char* jn : kJoints) {
+        const auto& j = joints.at(jn);
+        rows.push_back({leg, jn, forces ? value(j.at("peak_abs_torque_Nm"), "%.2f") : "-",
+                        value(j.at("peak_abs_speed_rad_s"), "%.2f"), forces ? value(j.at("peak_abs_power_W"), "%.1f") : "-"});
+      }
+    for (const char* jn : kJoints) {
+      const auto& j = a["joints"].at(jn);
+      rows.push_back({"all", jn, forces ? value(j.at("peak_abs_torque_Nm"), "%.2f") : "-",
+                      value(j.at("peak_abs_speed_rad_s"), "%.2f"), forces ? value(j.at("peak_abs_power_W"), "%.1f") : "-"});
+    }
+    const std::array<std::string, 5> head{"leg", "joint", "peak |τ| [N·m]", "peak |q̇| [rad/s]", "peak |τ·q̇| [W]"};
+    if (md) {
+      out += "| " + head[0] + " | " + head[1] + " | " + head[2] + " | " + head[3] + " | " + head[4] + " |\n|---|---|---|---|---|\n";
+      for (const Row& r : rows)
+        out += "| " + r.leg + " | " + r.joint + " | " + r.torque + " | " + r.speed + " | " + r.power + " |\n";
+    } else {
+      out += "  leg  joint        peak |tau| [N m]  peak |qd| [rad/s]  peak |tau qd| [W]\n";
+      for (const Row& r : rows)
+        out += "  " + pad(r.leg, 4, false) + " " + pad(r.joint, 10, false) + pad(r.torque, 18, true) + pad(r.speed, 19, true) +
+               pad(r.power, 19, true) + "\n";
+    }
+    out += md ? "\n" : "";
+    for (const char* jn : kJoints) {
+      const auto& j = a["joints"].at(jn);
+      if (forces && j["peak_abs_torque_Nm"].is_object())
+        out += std::string(md ? "- " : "") + "peak " + jn + " torque " + where(j["peak_abs_torque_Nm"]) + "; peak speed " +
+               where(j["peak_abs_speed_rad_s"]) + "\n";
+    }
+  } else {
+    out += std::string(md ? "- " : "") + "no three-dof legs: joint angles, speeds and torques need legs of type three-dof\n";
+  }
+  if (forces) {
+    const auto& neg = a["negative_normal_force"];
+    out += std::string(md ? "- " : "") + "peak normal force " + value(a["peak_normal_force_N"], "%.2f") + " N " +
+           where(a["peak_normal_force_N"]) + "; friction coefficient needed " + value(a["max_friction_coefficient"], "%.4f") +
+           " " + where(a["max_friction_coefficient"]) + "; negative normal forces: " +
+           (neg["samples"].get<long>() == 0 ? std::string("none")
+                                            : std::to_string(neg["samples"].get<long>()) + " samples, first " +
+                                                  neg["first"]["leg"].get<std::string>() + " at t = " +
+                                                  format_double(neg["first"]["t"].get<double>(), "%.2f") + " s") +
+           "\n";
+  } else {
+    out += std::string(md ? "- " : "") + "no body.mass: forces, torques and power need the body mass\n";
+  }
+  if (a.contains("joint_limits")) {
+    const auto& l = a["joint_limits"];
+    if (l["inside"].get<bool>()) {
+      out += std::string(md ? "- " : "") + "joint limits: every foot, on the ground and on the swing profile, stays inside\n";
+    } else {
+      const auto& f = l["first"];
+      out += std::string(md ? "- " : "") + "joint limits: WARNING — " + std::to_string(l["excursions"].get<long>()) +
+             " excursions (" + std::to_string(l["samples_outside"].get<long>()) + " samples); first at t = " +
+             format_double(f["t"].get<double>(), "%.2f") + " s: " + f["leg"].get<std::string>() + " " +
+             f["joint"].get<std::string>() + " (" + f["phase"].get<std::string>() + ")\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace crawlsim

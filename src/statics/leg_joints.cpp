@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/statics/leg_joints.hpp"
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+namespace crawlsim {
+
+LegJoints::LegJoints(const ThreeDofLegParams& params, const Vec2& pivot_B) : leg_(params), pivot_B_(pivot_B) {}
+
+Eigen::Vector3d LegJoints::rotate_to_leg(const Eigen::Vector3d& v_W, double yaw) const {
+  const double a = -(yaw + leg_.params().mount_yaw);
+  const double c = std::cos(a), s = std::sin(a);
+  return Eigen::Vector3d(c * v_W.x() - s * v_W.y(), s * v_W.x() + c * v_W.y(), v_W.z());
+}
+
+Eigen::Vector3d LegJoints::to_leg_frame(const Eigen::Vector3d& foot_W, const Vec2& body_origin_W, double yaw) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Vec2 d = foot_W.head<2>() - body_origin_W;
+  const Vec2 foot_B(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  const Vec2 rel = foot_B - pivot_B_;
+  const double m = leg_.params().mount_yaw;
+  const double cm = std::cos(m), sm = std::sin(m);
+  return Eigen::Vector3d(cm * rel.x() + sm * rel.y(), -sm * rel.x() + cm * rel.y(), foot_W.z() - leg_.params().height);
+}
+
+JointState LegJoints::solve(const Eigen::Vector3d& foot_L, const Eigen::Vector3d& foot_velocity_L,
+                            const Eigen::Vector3d& ground_force_L) const {
+  JointState j;
+  const auto q = leg_.inverse_ignoring_limits(foot_L);
+  if (!q) return j;
+  j.reachable = true;
+  j.q = *q;
+  j.outside_limits = leg_.outside_limits(j.q);
+  const Eigen::Matrix3d jac = leg_.jacobian(j.q);
+  j.tau = -jac.transpose() * ground_force_L;
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(jac);
+  if (lu.isInvertible()) {
+    j.qd = lu.solve(foot_velocity_L);
+    j.speed_valid = j.qd.allFinite();
+  }
+  return j;
+}
+
+}  // namespace crawlsim
