@@ -70,8 +70,10 @@ struct Run {
   Table table;
 };
 
-Run simulate(const RobotModel& robot, const MotionSpec& m) {
-  Simulator sim(robot, m, GaitParams{}, SimOptions{});
+Run simulate(const RobotModel& robot, const MotionSpec& m, double sample_period = 0.01) {
+  SimOptions options;
+  options.sample_period = sample_period;
+  Simulator sim(robot, m, GaitParams{}, options);
   Run r{sim.run(), {}};
   r.table = parse(r.result.timeline_csv);
   return r;
@@ -253,7 +255,7 @@ TEST_CASE("joint torques are the finite-difference Jacobian of the forward kinem
 TEST_CASE("joint speeds of stance legs match the finite difference of the joint angles between samples", "[statics][kinematics]") {
   const RobotModel robot = three_dof_robot().model;
   for (MotionType type : {MotionType::Crab, MotionType::Turn}) {
-    const Run run = simulate(robot, motion(type, type == MotionType::Crab ? 0.3 : 0.1, 4.0));
+    const Run run = simulate(robot, motion(type, type == MotionType::Crab ? 0.3 : 0.1, 2.0), 0.001);
     int checked = 0;
     for (std::size_t r = 1; r + 1 < run.table.rows.size(); ++r) {
       const double dt = run.table.at(r + 1, "t") - run.table.at(r - 1, "t");
@@ -265,7 +267,7 @@ TEST_CASE("joint speeds of stance legs match the finite difference of the joint 
         for (int j = 1; j <= 3; ++j) {
           const std::string qj = n + "_q" + std::to_string(j);
           const double fd = (run.table.at(r + 1, qj) - run.table.at(r - 1, qj)) / dt;
-          CHECK(std::abs(run.table.at(r, n + "_qd" + std::to_string(j)) - fd) <= 1e-3 * (1.0 + std::abs(fd)));
+          CHECK(std::abs(run.table.at(r, n + "_qd" + std::to_string(j)) - fd) <= 1e-4 * (1.0 + std::abs(fd)));
         }
         ++checked;
       }
@@ -342,4 +344,26 @@ TEST_CASE("body.com_height is required with a mass when no leg is three-dof", "[
   CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("/body/com_height"));
   doc["body"] = {{"mass", -1.0}, {"com_height", 0.3}};
   CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("/body/mass: must be positive"));
+}
+
+TEST_CASE("on a straight path a stance leg does no net work: hip pitch and knee powers cancel", "[statics][kinematics]") {
+  // Σ τ_i q̇_i = (−f)·ṗ_L; on a straight path f is vertical and the stance foot moves
+  // horizontally relative to the body, so the sum is zero while each term is not.
+  const RobotModel robot = three_dof_robot().model;
+  const Run run = simulate(robot, motion(MotionType::Crab, 0.3, 3.0));
+  int checked = 0;
+  for (std::size_t r = 0; r < run.table.rows.size(); ++r)
+    for (LegId leg : kAllLegs) {
+      const std::string n(leg_name(leg));
+      if (run.table.at(r, n + "_contact") == 0.0 || run.table.empty(r, n + "_qd1")) continue;
+      double sum = 0.0, scale = 0.0;
+      for (int j = 1; j <= 3; ++j) {
+        const double p = run.table.at(r, n + "_tau" + std::to_string(j)) * run.table.at(r, n + "_qd" + std::to_string(j));
+        sum += p;
+        scale = std::max(scale, std::abs(p));
+      }
+      CHECK(std::abs(sum) <= 1e-9 * (1.0 + scale));
+      checked += scale > 0.1;
+    }
+  CHECK(checked > 100);
 }

@@ -71,13 +71,7 @@ std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B, std:
   return rel;
 }
 
-void read_body(const JsonNode& body, RobotModel& r) {
-  body.allow_only({"mass", "com_height"});
-  if (body.has("mass")) r.body.mass_kg = body.number("mass", NumberRule::Positive);
-  if (body.has("com_height")) {
-    r.body.com_height_m = body.number("com_height", NumberRule::Positive);
-    return;
-  }
+void read_body(const JsonNode& root, RobotModel& r) {
   double height = 0.0;
   int n = 0;
   for (const LegModel& l : r.legs)
@@ -86,7 +80,12 @@ void read_body(const JsonNode& body, RobotModel& r) {
       ++n;
     }
   if (n > 0) r.body.com_height_m = height / n;
-  else if (r.body.mass_kg)
+  if (!root.has("body")) return;
+  const JsonNode body = root.at("body");
+  body.allow_only({"mass", "com_height"});
+  if (body.has("mass")) r.body.mass_kg = body.number("mass", NumberRule::Positive);
+  if (body.has("com_height")) r.body.com_height_m = body.number("com_height", NumberRule::Positive);
+  else if (r.body.mass_kg && n == 0)
     throw ConfigError(body.file(), body.pointer() + "/com_height",
                       "missing: with body.mass and no three-dof leg the CoM height above the ground must be given");
 }
@@ -142,7 +141,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
     if (t.has("theory_t_step")) r.transfer.theory_t_step = t.number("theory_t_step", NumberRule::Positive);
   }
   r.safety_margin = root.number_or("safety_margin", 0.0, NumberRule::NonNegative);
-  if (root.has("body")) read_body(root.at("body"), r);
+  read_body(root, r);
 
   Vec2 com_offset(0.0, 0.0);
   std::string feet_mode = "centre";

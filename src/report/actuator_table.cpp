@@ -17,7 +17,7 @@ std::string value(const nlohmann::json& peak, const char* fmt) {
 }
 
 std::string where(const nlohmann::json& peak) {
-  if (!peak.is_object()) return "";
+  if (!peak.is_object() || !(peak.at("value").get<double>() > 1e-9)) return "";
   std::string s = peak.contains("leg") ? peak["leg"].get<std::string>() + ", " : std::string();
   return "(" + s + "t = " + format_double(peak.at("t").get<double>(), "%.2f") + " s)";
 }
@@ -70,9 +70,11 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
     out += md ? "\n" : "";
     for (const char* jn : kJoints) {
       const auto& j = a["joints"].at(jn);
-      if (forces && j["peak_abs_torque_Nm"].is_object())
-        out += std::string(md ? "- " : "") + "peak " + jn + " torque " + where(j["peak_abs_torque_Nm"]) + "; peak speed " +
-               where(j["peak_abs_speed_rad_s"]) + "\n";
+      const std::string at_torque = forces ? where(j["peak_abs_torque_Nm"]) : "";
+      const std::string at_speed = where(j["peak_abs_speed_rad_s"]);
+      if (!at_torque.empty() || !at_speed.empty())
+        out += std::string(md ? "- " : "") + jn + ": peak torque " + (at_torque.empty() ? "0" : at_torque) + ", peak speed " +
+               (at_speed.empty() ? "0" : at_speed) + "\n";
     }
   } else {
     out += std::string(md ? "- " : "") + "no three-dof legs: joint angles, speeds and torques need legs of type three-dof\n";
@@ -81,7 +83,8 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
     const auto& neg = a["negative_normal_force"];
     out += std::string(md ? "- " : "") + "peak normal force " + value(a["peak_normal_force_N"], "%.2f") + " N " +
            where(a["peak_normal_force_N"]) + "; friction coefficient needed " + value(a["max_friction_coefficient"], "%.4f") +
-           " " + where(a["max_friction_coefficient"]) + "; negative normal forces: " +
+           (where(a["max_friction_coefficient"]).empty() ? std::string(" (no horizontal force)")
+                                                         : " " + where(a["max_friction_coefficient"])) + "; negative normal forces: " +
            (neg["samples"].get<long>() == 0 ? std::string("none")
                                             : std::to_string(neg["samples"].get<long>()) + " samples, first " +
                                                   neg["first"]["leg"].get<std::string>() + " at t = " +
