@@ -103,6 +103,11 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
              " excursions (" + std::to_string(l["samples_outside"].get<long>()) + " samples); first at t = " +
              format_double(f["t"].get<double>(), "%.2f") + " s: " + f["leg"].get<std::string>() + " " +
              f["joint"].get<std::string>() + " (" + f["phase"].get<std::string>() + ")\n";
+      for (const char* jn : kJoints) {
+        const auto& w = l["largest_excess_rad"][jn];
+        if (w.is_object())
+          out += std::string(md ? "  - " : "    ") + jn + " beyond its limits by up to " + value(w, "%.3f") + " rad " + where(w) + "\n";
+      }
     }
   }
   return out;

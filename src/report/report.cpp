@@ -77,7 +77,7 @@ std::string actuator_section(const std::string& motion, const std::vector<MaxVel
   return "\n## Actuator requirements — " + motion +
          "\n\nLargest value over the fastest successful run of every curve (crab angle or radius) of the sweep; the "
          "robot's body.mass is an example value unless the robot file says otherwise. Torques need three-dof legs.\n\n"
-         "| gait | curves | fastest run | peak normal force [N] | friction coefficient needed | peak hip-yaw torque [N·m] | "
+         "| gait | curves with a success | fastest run | peak normal force [N] | friction coefficient needed | peak hip-yaw torque [N·m] | "
          "peak hip-pitch torque [N·m] | peak knee torque [N·m] | peak joint speed [rad/s] | peak joint power [W] |\n"
          "|---|---|---|---|---|---|---|---|---|---|\n" +
          out;

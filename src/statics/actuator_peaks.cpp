@@ -63,6 +63,8 @@ std::vector<JointLimitExcursion> ActuatorPeaks::add(const ActuatorSample& s) {
       any_outside = any_outside || out[static_cast<std::size_t>(k)];
     }
     if (!j.reachable) continue;
+    for (std::size_t k = 0; k < 3; ++k)
+      if (j.excess[static_cast<Eigen::Index>(k)] > 0.0) worst_excess_[k].offer(j.excess[static_cast<Eigen::Index>(k)], s.t, leg);
     if (!j.speed_valid) ++singular_samples_;
     for (int k = 0; k < 3; ++k) {
       JointPeaks& p = legs_[i][static_cast<std::size_t>(k)];
@@ -135,10 +137,13 @@ nlohmann::json ActuatorPeaks::to_json() const {
   j["joints"] = envelope;
   j["legs"] = legs;
   j["singular_samples"] = singular_samples_;
+  nlohmann::json worst = nlohmann::json::object();
+  for (std::size_t k = 0; k < 3; ++k) worst[kJointNames[k]] = worst_excess_[k].to_json();
   j["joint_limits"] = {{"inside", excursions_.empty()},
                        {"excursions", excursions_.size()},
                        {"samples_outside", samples_outside_},
-                       {"first", excursions_.empty() ? nlohmann::json(nullptr) : excursions_.front().to_json()}};
+                       {"first", excursions_.empty() ? nlohmann::json(nullptr) : excursions_.front().to_json()},
+                       {"largest_excess_rad", worst}};
   return j;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/statics/leg_joints.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -33,6 +34,9 @@ JointState LegJoints::solve(const Eigen::Vector3d& foot_L, const Eigen::Vector3d
   j.reachable = true;
   j.q = *q;
   j.outside_limits = leg_.outside_limits(j.q);
+  const std::array<const Eigen::Vector2d*, 3> lim{&leg_.params().hip_yaw_limits, &leg_.params().hip_pitch_limits,
+                                                  &leg_.params().knee_limits};
+  for (int k = 0; k < 3; ++k) j.excess[k] = std::max({lim[k]->x() - j.q[k], j.q[k] - lim[k]->y(), 0.0});
   const Eigen::Matrix3d jac = leg_.jacobian(j.q);
   j.tau = -jac.transpose() * ground_force_L;
   const Eigen::FullPivLU<Eigen::Matrix3d> lu(jac);

@@ -72,6 +72,7 @@ class ActuatorPeaks {
   std::array<std::array<JointPeaks, 3>, kLegCount> legs_{};
   std::array<std::array<bool, 4>, kLegCount> outside_{};
   long samples_outside_ = 0;
+  std::array<Peak, 3> worst_excess_;  ///< per joint, over legs [rad]
   long singular_samples_ = 0;
   std::vector<JointLimitExcursion> excursions_;
 };

@@ -21,6 +21,7 @@ struct JointState {
   Eigen::Vector3d qd = Eigen::Vector3d::Zero();
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();
   std::array<bool, 3> outside_limits{false, false, false};
+  Eigen::Vector3d excess = Eigen::Vector3d::Zero();  ///< how far q_i is beyond its limits [rad], 0 inside
 };
 
 /// @brief Fig. 4, component 5 ("Jacobian relations") for one 3-DOF leg of Fig. 2b on a level
