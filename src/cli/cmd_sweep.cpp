@@ -103,7 +103,9 @@ int cmd_sweep(const std::vector<std::string>& args) {
                "  crawlsim sweep --motion turn --radii 0.5:4:0.5 --direction both --out sweeps/turn\n"
                "  crawlsim sweep --motion crab --shard 2/4 --out shards/2          # then: crawlsim merge shards/* --out all\n"
                "  crawlsim sweep --motion crab --out sweeps/crab --resume          # after an interruption\n"
-               "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json)\n");
+               "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json);\n"
+               "with body.mass in the robot, max_velocity.csv also gives the peak forces and joint torques of each\n"
+               "curve's fastest successful run\n");
     return kExitOk;
   }
   if (!vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
