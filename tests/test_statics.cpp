@@ -367,3 +367,25 @@ TEST_CASE("on a straight path a stance leg does no net work: hip pitch and knee 
     }
   CHECK(checked > 100);
 }
+
+TEST_CASE("a stance foot whose normal force turns negative is flagged, exactly where the timeline shows it", "[statics]") {
+  // Crab turn r = 1 m at 0.3 m/s: the centripetal force at CoM height shifts the zero-moment
+  // point by h v²/(r g) ≈ 2.8 mm outwards, more than the support margin at some lift-offs.
+  const RobotModel robot = three_dof_robot().model;
+  MotionSpec spec = motion(MotionType::CrabTurn, 0.3, 6.0);
+  spec.radius = 1.0;
+  const Run run = simulate(robot, spec);
+  const double eps = 1e-9 * *robot.body.mass_kg * g0;
+  long negative = 0;
+  for (std::size_t r = 0; r < run.table.rows.size(); ++r)
+    for (LegId leg : kAllLegs) {
+      const std::string n(leg_name(leg));
+      negative += run.table.at(r, n + "_contact") == 1.0 && run.table.at(r, n + "_fz") < -eps;
+    }
+  long events = 0;
+  for (const auto& e : run.result.events) events += e.at("event") == "negative_normal_force";
+  REQUIRE(run.result.actuators.has_value());
+  CHECK(negative > 0);
+  CHECK(events > 0);
+  CHECK(run.result.actuators->to_json()["negative_normal_force"]["samples"].get<long>() == negative);
+}

@@ -90,6 +90,13 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
                                                   neg["first"]["leg"].get<std::string>() + " at t = " +
                                                   format_double(neg["first"]["t"].get<double>(), "%.2f") + " s") +
            "\n";
+    if (a.contains("feet")) {
+      std::string per;
+      for (const auto& [leg, f] : a["feet"].items())
+        per += (per.empty() ? "" : ", ") + leg + " " + value(f["peak_normal_force_N"], "%.1f") + " N / μ " +
+               value(f["max_friction_coefficient"], "%.3f");
+      out += std::string(md ? "- " : "") + "per foot, peak normal force / friction coefficient needed: " + per + "\n";
+    }
   } else {
     out += std::string(md ? "- " : "") + "no body.mass: forces, torques and power need the body mass\n";
   }

@@ -97,8 +97,8 @@ void Simulator::sample(double t, RunResult& out) const {
   std::string extra;
   if (actuators_) {
     const ActuatorSample a = actuators_->sample(t, foot_inputs(t));
-    for (const JointLimitExcursion& e : out.actuators->add(a))
-      if (options_.record) out.events.push_back(e.to_json());
+    for (nlohmann::json& e : out.actuators->add(a))
+      if (options_.record) out.events.push_back(std::move(e));
     if (options_.record) extra = actuators_->csv_fields(a);
   }
   if (!options_.record) return;

@@ -34,7 +34,8 @@ nlohmann::json JointLimitExcursion::to_json() const {
 ActuatorPeaks::ActuatorPeaks(bool forces, bool joints, double mass_kg, double com_height_m, double sample_period)
     : forces_(forces), joints_(joints), mass_kg_(mass_kg), com_height_m_(com_height_m), sample_period_(sample_period) {}
 
-std::vector<JointLimitExcursion> ActuatorPeaks::add(const ActuatorSample& s) {
+std::vector<nlohmann::json> ActuatorPeaks::add(const ActuatorSample& s) {
+  std::vector<nlohmann::json> events;
   std::vector<JointLimitExcursion> started;
   ++samples_;
   const double eps = 1e-9 * mass_kg_ * kGravity;
@@ -45,11 +46,22 @@ std::vector<JointLimitExcursion> ActuatorPeaks::add(const ActuatorSample& s) {
     if (forces_ && l.contact) {
       const double fn = l.force_W.z();
       normal_force_.offer(fn, s.t, leg);
-      if (fn < -eps) {
-        if (negative_samples_++ == 0) first_negative_ = nlohmann::json{{"t", s.t}, {"leg", std::string(leg_name(leg))}, {"fz", fn}};
+      leg_normal_force_[i].offer(fn, s.t, leg);
+      const bool negative = fn < -eps;
+      if (negative) {
+        const nlohmann::json where{{"t", s.t}, {"leg", std::string(leg_name(leg))}, {"fz", fn}};
+        if (negative_samples_++ == 0) first_negative_ = where;
+        if (!negative_[i]) {
+          nlohmann::json e = where;
+          e["event"] = "negative_normal_force";
+          events.push_back(e);
+        }
       } else if (fn > eps) {
-        friction_.offer(l.force_W.head<2>().norm() / fn, s.t, leg);
+        const double mu = l.force_W.head<2>().norm() / fn;
+        friction_.offer(mu, s.t, leg);
+        leg_friction_[i].offer(mu, s.t, leg);
       }
+      negative_[i] = negative;
     }
     if (!l.joints) continue;
     has_leg_[i] = true;
@@ -77,7 +89,8 @@ std::vector<JointLimitExcursion> ActuatorPeaks::add(const ActuatorSample& s) {
   }
   samples_outside_ += any_outside;
   excursions_.insert(excursions_.end(), started.begin(), started.end());
-  return started;
+  for (const JointLimitExcursion& e : started) events.push_back(e.to_json());
+  return events;
 }
 
 ActuatorEnvelope ActuatorPeaks::envelope() const {
@@ -108,6 +121,13 @@ nlohmann::json ActuatorPeaks::to_json() const {
     j["max_friction_coefficient"] = friction_.to_json();
     j["negative_normal_force"] = {{"samples", negative_samples_},
                                   {"first", first_negative_ ? *first_negative_ : nlohmann::json(nullptr)}};
+    nlohmann::json feet = nlohmann::json::object();
+    for (LegId leg : kAllLegs) {
+      const auto i = static_cast<std::size_t>(index(leg));
+      feet[std::string(leg_name(leg))] = {{"peak_normal_force_N", leg_normal_force_[i].to_json()},
+                                          {"max_friction_coefficient", leg_friction_[i].to_json()}};
+    }
+    j["feet"] = feet;
   }
   if (!joints_) return j;
   nlohmann::json legs = nlohmann::json::object(), envelope = nlohmann::json::object();

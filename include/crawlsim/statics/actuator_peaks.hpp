@@ -51,8 +51,10 @@ class ActuatorPeaks {
  public:
   ActuatorPeaks(bool forces, bool joints, double mass_kg, double com_height_m, double sample_period);
 
-  /// Folds in one sample; returns the joint-limit excursions that start at it.
-  std::vector<JointLimitExcursion> add(const ActuatorSample& s);
+  /// Folds in one sample; returns the events that start at it (events.jsonl): `joint_limit`
+  /// (a joint of a leg leaves its limits) and `negative_normal_force` (a stance foot would
+  /// have to be pulled by the ground).
+  std::vector<nlohmann::json> add(const ActuatorSample& s);
 
   ActuatorEnvelope envelope() const;
   /// The `actuators` object of summary.json (docs/outputs.md).
@@ -68,6 +70,8 @@ class ActuatorPeaks {
   Peak normal_force_, friction_;
   long negative_samples_ = 0;
   std::optional<nlohmann::json> first_negative_;
+  std::array<bool, kLegCount> negative_{};
+  std::array<Peak, kLegCount> leg_normal_force_, leg_friction_;
   std::array<bool, kLegCount> has_leg_{};
   std::array<std::array<JointPeaks, 3>, kLegCount> legs_{};
   std::array<std::array<bool, 4>, kLegCount> outside_{};
