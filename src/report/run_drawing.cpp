@@ -39,7 +39,7 @@ struct Timeline {
   bool forces = false, torques = false;
 };
 
-std::string f2(double v) { return format_double(v, "%.2f"); }
+std::string f2(double v) { return format_double(std::abs(v) < 0.005 ? 0.0 : v, "%.2f"); }
 
 double field(const std::vector<std::string>& f, std::optional<std::size_t> i) {
   if (!i || *i >= f.size() || f[*i].empty()) return std::nan("");
