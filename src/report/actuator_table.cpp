@@ -56,9 +56,8 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
       rows.push_back({"all", jn, forces ? value(j.at("peak_abs_torque_Nm"), "%.2f") : "-",
                       value(j.at("peak_abs_speed_rad_s"), "%.2f"), forces ? value(j.at("peak_abs_power_W"), "%.1f") : "-"});
     }
-    const std::array<std::string, 5> head{"leg", "joint", "peak |τ| [N·m]", "peak |q̇| [rad/s]", "peak |τ·q̇| [W]"};
     if (md) {
-      out += "| " + head[0] + " | " + head[1] + " | " + head[2] + " | " + head[3] + " | " + head[4] + " |\n|---|---|---|---|---|\n";
+      out += "| leg | joint | peak \\|τ\\| [N·m] | peak \\|q̇\\| [rad/s] | peak \\|τ·q̇\\| [W] |\n|---|---|---|---|---|\n";
       for (const Row& r : rows)
         out += "| " + r.leg + " | " + r.joint + " | " + r.torque + " | " + r.speed + " | " + r.power + " |\n";
     } else {

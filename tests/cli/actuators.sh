@@ -9,7 +9,8 @@ check() { if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 robot=$src/configs/robots/three-dof-leg.json
 check "actuators --help has examples and exit codes" '"$bin" actuators --help | grep -q "examples:" && "$bin" actuators --help | grep -q "3 internal error"'
 check "the table prints the knee's peak torque" '"$bin" actuators --robot "$robot" --speed 0.3 --duration 3 > "$tmp/t.txt" && grep -q "^  all  knee" "$tmp/t.txt" && grep -q "friction coefficient needed" "$tmp/t.txt"'
-check "markdown table" '"$bin" actuators --robot "$robot" --speed 0.3 --duration 2 --format markdown | grep -q "^| all | knee |"'
+check "markdown table" '"$bin" actuators --robot "$robot" --speed 0.3 --duration 2 --format markdown > "$tmp/t.md" && grep -q "^| all | knee |" "$tmp/t.md"'
+check "markdown header has five cells (pipes in |tau| escaped)" '[ "$(grep "^| leg | joint" "$tmp/t.md" | sed "s/\\\\|//g" | tr -cd "|" | wc -c)" -eq 6 ]'
 check "json is valid" '"$bin" actuators --robot "$robot" --speed 0.3 --duration 2 --format json | python3 -c "import json,sys; j=json.load(sys.stdin); assert j[\"actuators\"][\"joints\"][\"knee\"][\"peak_abs_torque_Nm\"][\"value\"] > 0"'
 python3 - "$robot" "$tmp/nomass.json" <<'PY'
 import json, sys
