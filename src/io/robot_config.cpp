@@ -51,7 +51,7 @@ std::vector<Vec2> read_rectangle(const JsonNode& area) {
   return {Vec2(x[0], y[0]), Vec2(x[1], y[0]), Vec2(x[1], y[1]), Vec2(x[0], y[1])};
 }
 
-std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B) {
+std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B, std::optional<ThreeDofLegParams>& kept) {
   area.allow_only({"type", "coxa", "femur", "tibia", "height", "mount_yaw", "hip_yaw_limits", "hip_pitch_limits",
                    "knee_limits", "arc_segments"});
   ThreeDofLegParams p;
@@ -67,7 +67,28 @@ std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B) {
   std::vector<Vec2> rel = ThreeDofLeg(p).inner_polygon_relative_B();
   if (rel.empty()) area.fail("the leg cannot reach the ground at this height within its joint limits");
   for (Vec2& v : rel) v += pivot_B;
+  kept = p;
   return rel;
+}
+
+void read_body(const JsonNode& root, RobotModel& r) {
+  double height = 0.0;
+  int n = 0;
+  for (const LegModel& l : r.legs)
+    if (l.three_dof) {
+      height += l.three_dof->height;
+      ++n;
+    }
+  if (n > 0) r.body.com_height_m = height / n;
+  if (!root.has("body")) return;
+  const JsonNode body = root.at("body");
+  body.allow_only({"com", "mass", "com_height"});
+  if (body.has("com")) r.com_B = body.vec2("com");
+  if (body.has("mass")) r.body.mass_kg = body.number("mass", NumberRule::Positive);
+  if (body.has("com_height")) r.body.com_height_m = body.number("com_height", NumberRule::Positive);
+  else if (r.body.mass_kg && n == 0)
+    throw ConfigError(body.file(), body.pointer() + "/com_height",
+                      "missing: with body.mass and no three-dof leg the CoM height above the ground must be given");
 }
 
 LegModel read_leg(const JsonNode& leg) {
@@ -87,7 +108,7 @@ LegModel read_leg(const JsonNode& leg) {
   } else if (type == "rectangle") {
     pts = read_rectangle(area);
   } else {
-    pts = read_three_dof(area, m.pivot_B);
+    pts = read_three_dof(area, m.pivot_B, m.three_dof);
   }
   m.area = ReachableArea(pts);
   return m;
@@ -159,12 +180,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
     if (t.has("theory_t_step")) r.transfer.theory_t_step = t.number("theory_t_step", NumberRule::Positive);
   }
   r.safety_margin = root.number_or("safety_margin", 0.0, NumberRule::NonNegative);
-
-  if (root.has("body")) {
-    const JsonNode b = root.at("body");
-    b.allow_only({"com"});
-    if (b.has("com")) r.com_B = b.vec2("com");
-  }
+  read_body(root, r);
   read_initial_stance(root, r);
   std::vector<Vec2> feet;
   for (const LegModel& m : r.legs) feet.push_back(m.initial_foot_B);

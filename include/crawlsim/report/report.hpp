@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -16,6 +17,10 @@ struct MaxVelocityRow {
   std::string first_failure_reason;
   double vmax = 0.0;
   std::optional<double> vmax_alpha;  ///< crab sweeps: V_max(α) when the theory applies
+  /// Actuator peaks of the curve's fastest successful run (NaN when not computed): peak normal
+  /// force [N], friction coefficient needed, peak |τ| hip yaw, hip pitch, knee [N·m], peak |q̇|
+  /// [rad/s], peak |τ·q̇| [W].
+  std::array<double, 7> actuators{};
 };
 
 /// V_max(α) [m/s] sampled over crab angles [rad] (nullopt where the theory does not apply).
