@@ -11,6 +11,19 @@ endif()
 
 option(CRAWLSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(CRAWLSIM_BUILD_BENCH "Build the benchmarks (needs libbenchmark-dev)" OFF)
+option(CRAWLSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CRAWLSIM_BUILD_FUZZ "Build the libFuzzer targets (clang; implies coverage instrumentation)" OFF)
+
+if(CRAWLSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CRAWLSIM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CRAWLSIM_BUILD_FUZZ needs clang (libFuzzer): use the sanitize preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -51,6 +64,8 @@ add_library(crawlsim_core STATIC
   src/io/motion_config.cpp
   src/io/gait_config.cpp
   src/io/atomic_file.cpp
+  src/io/limits.cpp
+  src/io/line_files.cpp
   src/theory/vmax.cpp
   src/experiment/sweep.cpp
   src/experiment/sweep_runner.cpp
@@ -83,6 +98,9 @@ target_compile_options(crawlsim PRIVATE -Wall -Wextra)
 if(CRAWLSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CRAWLSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(CRAWLSIM_BUILD_BENCH)
   add_subdirectory(bench)

@@ -2,10 +2,14 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/motion_config.hpp"
 
 namespace crawlsim::cli {
 
@@ -13,8 +17,9 @@ po::variables_map parse_options(const std::string& command, const po::options_de
                                 const std::vector<std::string>& args, const po::positional_options_description* positional) {
   po::variables_map vm;
   try {
+    static const po::positional_options_description none;
     auto parser = po::command_line_parser(args).options(desc);
-    if (positional) parser.positional(*positional);
+    parser.positional(positional ? *positional : none);
     po::store(parser.run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
@@ -25,7 +30,7 @@ po::variables_map parse_options(const std::string& command, const po::options_de
 
 void print_help(const std::string& usage, const po::options_description& desc, const std::string& examples) {
   std::cout << "usage: " << usage << "\n\n" << desc << "\nexamples:\n" << examples;
-  std::cout << "\nexit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
+  std::cout << "\n" << kExitCodesHelp;
 }
 
 RobotConfig load_robot_option(const po::variables_map& vm) {
@@ -37,6 +42,7 @@ double angle_option(const po::variables_map& vm, const std::string& name) {
   const std::string text = vm[name].as<std::string>();
   const auto a = parse_angle(text);
   if (!a) throw UsageError("--" + name + ": expected an angle in radians or with a 'deg' suffix, got '" + text + "'");
+  if (std::abs(*a) > limits::kMaxAngle) throw UsageError("--" + name + ": the angle must be between -360deg and 360deg");
   return *a;
 }
 
@@ -45,6 +51,49 @@ void positive_option(const po::variables_map& vm, const char* name, double& targ
   const double v = vm[name].as<double>();
   if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(std::string("--") + name + " must be a positive number");
   target = v;
+}
+
+void bounded_option(const po::variables_map& vm, const char* name, double lo, double hi, double& target) {
+  if (!vm.count(name)) return;
+  const double v = vm[name].as<double>();
+  if (!(v >= lo && v <= hi)) throw UsageError(std::string("--") + name + " must be " + limits::range_text(lo, hi));
+  target = v;
+}
+
+bool given(const po::variables_map& vm, const char* name) { return vm.count(name) && !vm[name].defaulted(); }
+
+void exclusive(const po::variables_map& vm, const char* a, const char* b) {
+  if (given(vm, a) && given(vm, b))
+    throw UsageError(std::string("--") + a + " and --" + b + " are alternatives: give one of them");
+}
+
+namespace {
+bool looks_like_file(const std::string& text) {
+  std::error_code ec;
+  return std::filesystem::exists(text, ec) || text.find('/') != std::string::npos || text.find('.') != std::string::npos;
+}
+}  // namespace
+
+MotionSpec motion_name_or_file(const std::string& text) {
+  MotionSpec m;
+  if (const auto type = parse_motion_type(text)) {
+    m.type = *type;
+    return m;
+  }
+  if (!looks_like_file(text))
+    throw UsageError("--motion: '" + text + "' is neither a motion (crab, turn, crab-turn) nor a motion file");
+  return load_motion_file(text);
+}
+
+GaitParams gait_name_or_file(const std::string& text, const std::string& extra) {
+  GaitParams g;
+  if (const auto mode = parse_gait_mode(text)) {
+    g.mode = *mode;
+    return g;
+  }
+  if (!looks_like_file(text))
+    throw UsageError("--gait: '" + text + "' is neither a gait (wave, random, periodic" + extra + ") nor a gait file");
+  return load_gait_file(text);
 }
 
 }  // namespace crawlsim::cli

@@ -6,14 +6,21 @@
 
 #include <boost/program_options.hpp>
 
+#include "crawlsim/gait/gait_params.hpp"
+#include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 
 namespace crawlsim::cli {
 
-/// Exit codes (docs/cli.md).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailed = 1;
-inline constexpr int kExitBadInput = 2;
+/// Exit codes (defined once in io/config_error.hpp, docs/outputs.md).
+inline constexpr int kExitOk = exit_code::kOk;
+inline constexpr int kExitFailed = exit_code::kFailed;
+inline constexpr int kExitBadInput = exit_code::kBadInput;
+/// The exit-code line every help text ends with.
+inline constexpr const char* kExitCodesHelp =
+    "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input (file, place and problem named;\n"
+    "            nothing written), 3 internal error (a bug: please report it)\n";
 
 namespace po = boost::program_options;
 
@@ -27,6 +34,16 @@ RobotConfig load_robot_option(const po::variables_map& vm);
 double angle_option(const po::variables_map& vm, const std::string& name);
 /// Sets `target` from option `name` when given; UsageError unless it is a positive finite number.
 void positive_option(const po::variables_map& vm, const char* name, double& target);
+/// Sets `target` from option `name` when given; UsageError unless it is in [lo, hi] (io/limits.hpp).
+void bounded_option(const po::variables_map& vm, const char* name, double lo, double hi, double& target);
+/// True when the user gave option `name` (not just its default).
+bool given(const po::variables_map& vm, const char* name);
+/// UsageError when both options are given.
+void exclusive(const po::variables_map& vm, const char* a, const char* b);
+/// --motion NAME or file: a motion name, else an existing file (a mistyped name lists the names).
+MotionSpec motion_name_or_file(const std::string& text);
+/// --gait NAME or file (as motion_name_or_file); `extra` lists more accepted names for the message.
+GaitParams gait_name_or_file(const std::string& text, const std::string& extra = "");
 
 int cmd_vmax(const std::vector<std::string>& args);
 int cmd_simulate(const std::vector<std::string>& args);

@@ -5,11 +5,31 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/report/explain.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 
 namespace crawlsim::cli {
+
+namespace {
+void check_explain_options(const po::variables_map& vm) {
+  exclusive(vm, "run", "state");
+  exclusive(vm, "decision", "time");
+  for (const char* o : {"decision", "time"})
+    if (vm.count(o) && !vm.count("run")) throw UsageError(std::string("--") + o + " needs --run DIR");
+  for (const char* o : {"robot", "motion", "gait"})
+    if (vm.count(o) && !vm.count("state"))
+      throw UsageError(std::string("--") + o + " goes with --state (a --run folder brings its own robot, motion and gait)");
+  if (vm.count("run") && !vm.count("decision") && !vm.count("time"))
+    throw UsageError("crawlsim explain: --run needs --decision N or --time t");
+  if (vm.count("decision") && vm["decision"].as<int>() < 1) throw UsageError("--decision: N counts from 1");
+  if (vm.count("time")) {
+    const double t = vm["time"].as<double>();
+    if (!(t >= 0.0 && t <= limits::kMaxDuration)) throw UsageError("--time must be " + limits::range_text(0, limits::kMaxDuration) + " s");
+  }
+}
+}  // namespace
 
 int cmd_explain(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim explain options");
@@ -32,18 +52,18 @@ int cmd_explain(const std::vector<std::string>& args) {
     return kExitOk;
   }
   if (!vm.count("out")) throw UsageError("crawlsim explain: --out DIR is required");
+  check_explain_options(vm);
   ExplainInput in;
   if (vm.count("run")) {
-    if (!vm.count("decision") && !vm.count("time")) throw UsageError("crawlsim explain: --run needs --decision N or --time t");
     in = explain_input_from_run(vm["run"].as<std::string>(),
                                 vm.count("decision") ? std::optional<int>(vm["decision"].as<int>()) : std::nullopt,
                                 vm.count("time") ? std::optional<double>(vm["time"].as<double>()) : std::nullopt);
   } else if (vm.count("state")) {
     const RobotConfig robot = load_robot_option(vm);
     MotionSpec motion;
-    if (vm.count("motion")) motion = load_motion_file(vm["motion"].as<std::string>());
+    if (vm.count("motion")) motion = motion_name_or_file(vm["motion"].as<std::string>());
     GaitParams gait;
-    if (vm.count("gait")) gait = load_gait_file(vm["gait"].as<std::string>());
+    if (vm.count("gait")) gait = gait_name_or_file(vm["gait"].as<std::string>());
     in = explain_input_from_state(vm["state"].as<std::string>(), robot, motion, gait);
   } else {
     throw UsageError("crawlsim explain: give --run DIR or --state FILE (see --help)");

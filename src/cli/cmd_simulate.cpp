@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/sim/run_writer.hpp"
@@ -34,23 +35,18 @@ int cmd_simulate(const std::vector<std::string>& args) {
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45\n"
                "  crawlsim simulate --motion turn --radius 2 --speed 0.1 --direction right --out runs/turn2\n"
-               "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json; exit 1 when the run fails\n");
+               "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json (and with --svg run.svg, gait.svg; without it\n"
+               "older drawings in DIR are removed); exit 1 when the run fails\n");
     return kExitOk;
   }
   if (!vm.count("out")) throw UsageError("crawlsim simulate: --out DIR is required (see --help)");
   const RobotConfig robot = load_robot_option(vm);
-  MotionSpec motion;
-  const std::string m = vm["motion"].as<std::string>();
-  if (const auto type = parse_motion_type(m)) motion.type = *type;
-  else motion = load_motion_file(m);
-  GaitParams gait;
-  const std::string g = vm["gait"].as<std::string>();
-  if (const auto mode = parse_gait_mode(g)) gait.mode = *mode;
-  else gait = load_gait_file(g);
-  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
-  positive("speed", motion.speed);
-  positive("radius", motion.radius);
-  positive("duration", motion.duration);
+  MotionSpec motion = motion_name_or_file(vm["motion"].as<std::string>());
+  const GaitParams gait = gait_name_or_file(vm["gait"].as<std::string>());
+  bounded_option(vm, "speed", limits::kMinSpeed, limits::kMaxSpeed, motion.speed);
+  bounded_option(vm, "radius", limits::kMinRadius, limits::kMaxRadius, motion.radius);
+  positive_option(vm, "duration", motion.duration);
+  bounded_option(vm, "duration", 0.0, limits::kMaxDuration, motion.duration);
   if (vm.count("crab-angle")) motion.crab_angle = angle_option(vm, "crab-angle");
   if (vm.count("direction")) {
     const std::string d = vm["direction"].as<std::string>();
@@ -58,13 +54,16 @@ int cmd_simulate(const std::vector<std::string>& args) {
     motion.direction = d == "left" ? 1 : -1;
   }
   SimOptions opts;
-  positive("sample-period", opts.sample_period);
+  bounded_option(vm, "sample-period", limits::kMinPeriod, limits::kMaxSamplePeriod, opts.sample_period);
+  limits::check_run_work(motion, gait, opts.sample_period, "crawlsim simulate");
   Simulator sim(robot.model, motion, gait, opts);
   const RunResult r = sim.run();
   const nlohmann::json config{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
                               {"gait", gait_to_json(gait)}, {"sample_period", opts.sample_period}};
-  write_run(vm["out"].as<std::string>(), r, config);
-  if (vm.count("svg")) draw_run(vm["out"].as<std::string>());
+  const std::string out = vm["out"].as<std::string>();
+  write_run(out, r, config);
+  if (vm.count("svg")) draw_run(out);
+  else remove_run_drawings(out);
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_type_name(motion.type) << " at " << motion.speed
               << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";

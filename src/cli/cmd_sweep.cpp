@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -10,6 +11,8 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/report/report.hpp"
 #include "crawlsim/theory/vmax.hpp"
 
@@ -44,21 +47,26 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   if (const auto mode = parse_gait_mode(g)) spec.gaits = {*mode};
   else if (g == "all") spec.gaits = {GaitMode::Wave, GaitMode::Random, GaitMode::Periodic};
   else if (g == "both") spec.gaits = {GaitMode::Wave, GaitMode::Random};
-  else spec.gait = load_gait_file(g);
-  spec.params = Grid::parse(params, motion == MotionType::Crab, motion == MotionType::Crab ? "angles" : "radii").values();
-  if (motion != MotionType::Crab)
+  else spec.gait = gait_name_or_file(g, ", both, all");
+  const bool crab = motion == MotionType::Crab;
+  spec.params = Grid::parse(params, crab, crab ? "angles" : "radii").values();
+  if (!crab)
     for (double r : spec.params)
-      if (!(r > 0.0)) throw UsageError("--radii: radii must be positive");
+      if (!(r >= limits::kMinRadius && r <= limits::kMaxRadius))
+        throw UsageError("--radii: radii must be " + limits::range_text(limits::kMinRadius, limits::kMaxRadius) + " m");
   spec.speeds = Grid::parse(vm["speeds"].as<std::string>(), false, "speeds").values();
   for (double v : spec.speeds)
-    if (!(v > 0.0)) throw UsageError("--speeds: speeds must be positive");
+    if (!(v >= limits::kMinSpeed && v <= limits::kMaxSpeed))
+      throw UsageError("--speeds: speeds must be " + limits::range_text(limits::kMinSpeed, limits::kMaxSpeed) + " m/s");
   if (direction == "left") spec.directions = {1};
   else if (direction == "right") spec.directions = {-1};
   else if (direction == "both") spec.directions = {1, -1};
   else throw UsageError("--direction: expected left, right or both");
   spec.duration = vm["duration"].as<double>();
-  if (!(spec.duration > 0.0)) throw UsageError("--duration must be positive");
+  if (!(spec.duration > 0.0 && spec.duration <= limits::kMaxDuration))
+    throw UsageError("--duration must be " + limits::range_text(0, limits::kMaxDuration) + " s (and positive)");
   spec.robot_source = robot.source;
+  check_sweep_size(spec, "crawlsim sweep");
   return spec;
 }
 
@@ -67,7 +75,7 @@ SweepOptions make_options(const po::variables_map& vm, const std::string& out, c
   SweepOptions o;
   o.out_dir = out;
   o.jobs = vm.count("jobs") ? vm["jobs"].as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (o.jobs < 1) throw UsageError("--jobs must be at least 1");
+  if (o.jobs < 1 || o.jobs > limits::kMaxJobs) throw UsageError("--jobs must be from 1 to " + std::to_string(limits::kMaxJobs));
   o.progress = !vm.count("quiet") && ::isatty(STDERR_FILENO);
   o.label = label;
   o.command_line = command_line;
@@ -77,6 +85,40 @@ SweepOptions make_options(const po::variables_map& vm, const std::string& out, c
 MotionType motion_option(const std::string& m) {
   if (const auto type = parse_motion_type(m)) return *type;
   throw UsageError("--motion: expected crab, turn or crab-turn, got '" + m + "'");
+}
+
+constexpr const char* kGridOptions[] = {"robot", "gait", "speeds", "duration", "angles", "radii", "direction"};
+
+bool any_grid_option(const po::variables_map& vm) {
+  for (const char* o : kGridOptions)
+    if (given(vm, o)) return true;
+  return false;
+}
+
+/// --resume without grid options: the sweep described by DIR/sweep-spec.json.
+std::pair<RobotConfig, SweepSpec> spec_from_folder(const po::variables_map& vm, const std::string& dir, SweepOptions& opt) {
+  const std::string path = dir + "/sweep-spec.json";
+  const nlohmann::json doc = load_json_file(path);
+  SweepSpec spec = SweepSpec::from_json(doc, path);
+  if (vm.count("motion") && motion_option(vm["motion"].as<std::string>()) != spec.motion)
+    throw UsageError("--motion " + vm["motion"].as<std::string>() + ": " + dir + " holds a " + motion_type_name(spec.motion) +
+                     " sweep");
+  if (doc.contains("shard") && !vm.count("shard")) {
+    const auto kn = parse_shard(doc["shard"].is_string() ? doc["shard"].get<std::string>() : std::string());
+    if (!kn) throw ConfigError(path, "/shard", "expected K/N with 1 <= K <= N");
+    opt.shard_k = kn->first;
+    opt.shard_n = kn->second;
+  }
+  return {parse_robot(spec.robot_source, path + "#/robot"), spec};
+}
+
+void shard_option(const po::variables_map& vm, SweepOptions& opt) {
+  if (!vm.count("shard")) return;
+  const std::string s = vm["shard"].as<std::string>();
+  const auto kn = parse_shard(s);
+  if (!kn) throw UsageError("--shard: expected K/N with whole numbers 1 <= K <= N, got '" + s + "'");
+  opt.shard_k = kn->first;
+  opt.shard_n = kn->second;
 }
 
 }  // namespace
@@ -106,30 +148,27 @@ int cmd_sweep(const std::vector<std::string>& args) {
                "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json)\n");
     return kExitOk;
   }
-  if (!vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
   if (!vm.count("out")) throw UsageError("crawlsim sweep: --out DIR is required (see --help)");
-  const MotionType motion = motion_option(vm["motion"].as<std::string>());
-  const RobotConfig robot = load_robot_option(vm);
-  const SweepSpec spec = make_spec(motion, vm, robot,
-                                   vm[motion == MotionType::Crab ? "angles" : "radii"].as<std::string>(),
-                                   vm["direction"].as<std::string>());
-  SweepOptions opt = make_options(vm, vm["out"].as<std::string>(), "sweep " + motion_type_name(motion), joined("sweep", args));
+  const std::string out = vm["out"].as<std::string>();
+  SweepOptions opt = make_options(vm, out, "", joined("sweep", args));
   opt.resume = vm.count("resume") > 0;
-  if (vm.count("shard")) {
-    const std::string s = vm["shard"].as<std::string>();
-    const auto slash = s.find('/');
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument("no slash");
-      opt.shard_k = std::stoi(s.substr(0, slash));
-      opt.shard_n = std::stoi(s.substr(slash + 1));
-    } catch (const std::exception&) {
-      throw UsageError("--shard: expected K/N, got '" + s + "'");
-    }
-    if (opt.shard_n < 1 || opt.shard_k < 1 || opt.shard_k > opt.shard_n) throw UsageError("--shard: need 1 <= K <= N");
-  }
+  shard_option(vm, opt);
+  const bool from_folder = opt.resume && !any_grid_option(vm) && std::filesystem::exists(out + "/sweep-spec.json");
+  if (!from_folder && !vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
+  const MotionType motion = from_folder ? MotionType::Crab : motion_option(vm["motion"].as<std::string>());
+  if (!from_folder && motion == MotionType::Crab && given(vm, "direction"))
+    throw UsageError("--direction applies to turns (turn, crab-turn); a crab motion has no direction");
+  if (!from_folder && motion == MotionType::Crab && given(vm, "radii")) throw UsageError("--radii applies to turns; use --angles");
+  if (!from_folder && motion != MotionType::Crab && given(vm, "angles")) throw UsageError("--angles applies to crab motions; use --radii");
+  auto [robot, spec] = from_folder ? spec_from_folder(vm, out, opt)
+                                   : std::pair<RobotConfig, SweepSpec>{load_robot_option(vm), SweepSpec{}};
+  if (!from_folder)
+    spec = make_spec(motion, vm, robot, vm[motion == MotionType::Crab ? "angles" : "radii"].as<std::string>(),
+                     vm["direction"].as<std::string>());
+  opt.label = "sweep " + motion_type_name(spec.motion);
   const auto records = run_sweep(robot, spec, opt);
   if (!vm.count("quiet"))
-    std::cout << "sweep " << motion_type_name(motion) << ": " << records.size() << " runs in " << opt.out_dir
+    std::cout << "sweep " << motion_type_name(spec.motion) << ": " << records.size() << " runs in " << opt.out_dir
               << (opt.shard_n > 1 ? " (shard " + std::to_string(opt.shard_k) + "/" + std::to_string(opt.shard_n) + ")" : "")
               << "\n";
   return kExitOk;
@@ -172,17 +211,26 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   }
   const std::string out = vm["out"].as<std::string>();
   const RobotConfig robot = load_robot_option(vm);
-  ensure_directory(out);
+  std::vector<std::pair<MotionType, SweepSpec>> sweeps;
+  for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
+    sweeps.emplace_back(m, make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left"));
+    const std::string dir = out + "/" + motion_type_name(m);
+    if (!vm.count("resume") && std::filesystem::exists(dir + "/sweep-spec.json"))
+      throw UsageError(dir + " already holds a sweep: continue the reproduction with --resume, or choose another --out");
+  }
+  const SweepOptions base = make_options(vm, out, "", joined("reproduce", args));
   const VmaxResult paper = compute_vmax(VmaxInputs{});
   const VmaxResult geom = compute_vmax(vmax_inputs_from_robot(robot.model, robot.file));
   const double stroke = robot.model.stroke_x();
   const double periodic_top = PeriodicGait::top_speed(stroke, robot.model.transfer.foot_speed, robot.model.transfer.clearance);
+  ensure_directory(out);
   write_file_atomic(out + "/vmax.json", nlohmann::json{{"paper_eq5", vmax_to_json(paper)},
                                                        {"robot", vmax_to_json(geom)},
                                                        {"periodic_top_speed", periodic_top}}.dump(2) + "\n");
-  for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
-    const SweepSpec spec = make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left");
-    SweepOptions opt = make_options(vm, out + "/" + motion_type_name(m), "fig13 " + motion_type_name(m), joined("reproduce", args));
+  for (const auto& [m, spec] : sweeps) {
+    SweepOptions opt = base;
+    opt.out_dir = out + "/" + motion_type_name(m);
+    opt.label = "fig13 " + motion_type_name(m);
     opt.resume = vm.count("resume") > 0;
     run_sweep(robot, spec, opt);
   }

@@ -2,7 +2,9 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/theory/vmax.hpp"
 
 namespace crawlsim::cli {
@@ -32,24 +34,27 @@ int cmd_vmax(const std::vector<std::string>& args) {
     const RobotConfig robot = load_robot_option(vm);
     in = vmax_inputs_from_robot(robot.model, robot.file);
   }
-  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
-  positive("l-step", in.l_step);
+  positive_option(vm, "l-step", in.l_step);
+  bounded_option(vm, "l-step", 0.0, limits::kMaxLength, in.l_step);
   if (vm.count("t-step")) {
-    positive("t-step", in.t_step);
+    bounded_option(vm, "t-step", limits::kMinTStep, limits::kMaxTStep, in.t_step);
     in.t_step_source = "given";
   }
   if (vm.count("a")) {
     double a = 0.0;
-    positive("a", a);
+    bounded_option(vm, "a", 0.0, limits::kMaxLength, a);
     in.a = a;
     in.d.reset();
   }
   if (vm.count("d")) {
-    const double d = vm["d"].as<double>();
-    if (!std::isfinite(d) || d < 0.0) throw UsageError("--d must be a non-negative number");
+    double d = 0.0;
+    bounded_option(vm, "d", 0.0, limits::kMaxLength, d);
     in.d = d;
     in.a.reset();
   }
+  if (!in.d && !(in.a.value_or(0.08) < in.l_step))
+    throw UsageError("--a must be smaller than l_step (" + format_double(in.l_step, "%.6g") +
+                     " m): eq. (4) gives no positive speed otherwise");
   if (vm.count("l-step") || vm.count("a") || vm.count("d") || vm.count("t-step"))
     in.source = vm.count("robot") ? in.source + " with overrides" : "command line";
   const VmaxResult r = compute_vmax(in);

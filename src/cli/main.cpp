@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli_common.hpp"
 #include "crawlsim/core/version.hpp"
+#include "crawlsim/experiment/sweep_runner.hpp"
 #include "crawlsim/io/config_error.hpp"
 
 namespace {
@@ -23,7 +25,7 @@ void print_usage() {
                "  draw       draw a simulate folder: run.svg (top view) and gait.svg (gait diagram)\n"
                "  report     render report.html / report.md with SVG figures from sweep results\n\n"
                "options: --help, --version\n"
-               "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input\n";
+            << crawlsim::cli::kExitCodesHelp;
 }
 
 }  // namespace
@@ -52,14 +54,17 @@ int main(int argc, char** argv) {
     if (command == "draw") return cli::cmd_draw(args);
     std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
     return cli::kExitBadInput;
-  } catch (const ConfigError& e) {
-    std::cerr << "crawlsim: error: " << e.what() << "\n";
-    return cli::kExitBadInput;
-  } catch (const UsageError& e) {
-    std::cerr << "crawlsim: error: " << e.what() << "\n";
-    return cli::kExitBadInput;
+  } catch (const SweepInterrupted& e) {
+    std::cerr << "crawlsim: " << e.what() << "\n";
+    std::signal(e.signal(), SIG_DFL);
+    std::raise(e.signal());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
-    std::cerr << "crawlsim: internal error: " << e.what() << "\n";
-    return 3;
+    const ErrorKind kind = classify(e);
+    std::cerr << "crawlsim: " << error_label(kind) << ": " << e.what() << "\n";
+    return exit_code_of(kind);
+  } catch (...) {
+    std::cerr << "crawlsim: internal error: unknown exception\n";
+    return exit_code::kInternal;
   }
 }

@@ -25,7 +25,9 @@ std::optional<double> parse_angle(std::string_view text) {
   if (text.size() > suffix.size() && text.substr(text.size() - suffix.size()) == suffix) {
     auto deg = parse_number(text.substr(0, text.size() - suffix.size()));
     if (!deg) return std::nullopt;
-    return *deg * kPi / 180.0;
+    const double rad = *deg * kPi / 180.0;
+    if (!std::isfinite(rad)) return std::nullopt;
+    return rad;
   }
   return parse_number(text);
 }

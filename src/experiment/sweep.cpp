@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/experiment/sweep.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -9,6 +10,9 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/sim/simulator.hpp"
 #include "crawlsim/core/format.hpp"
 
@@ -30,8 +34,9 @@ std::vector<double> Grid::values() const {
   for (long i = 0;; ++i) {
     const double x = from + static_cast<double>(i) * step;
     if (x > to + 1e-9 * step) break;
+    if (angles && x >= from + 2.0 * kPi - 1e-9) break;
     v.push_back(x);
-    if (i > 100000) break;
+    if (i + 1 >= limits::kMaxGridValues) break;
   }
   return v;
 }
@@ -46,20 +51,54 @@ Grid Grid::parse(const std::string& text, bool angles, const std::string& option
     if (!v) throw UsageError("--" + option + ": '" + s + "' is not a number" + (angles ? " or angle" : ""));
     return *v;
   };
+  auto bounded = [&](double v) {
+    if (angles && std::abs(v) > limits::kMaxAngle)
+      throw UsageError("--" + option + ": angles must be " + limits::range_text(-360, 360) + " deg");
+    return v;
+  };
   Grid g;
+  g.angles = angles;
   if (parts.size() == 1) {
-    g.from = g.to = value(parts[0]);
+    g.from = g.to = bounded(value(parts[0]));
     g.step = 1.0;
     return g;
   }
   if (parts.size() != 3) throw UsageError("--" + option + ": expected FROM:TO:STEP, got '" + text + "'");
-  g.from = value(parts[0]);
-  g.to = value(parts[1]);
+  g.from = bounded(value(parts[0]));
+  g.to = bounded(value(parts[1]));
   g.step = value(parts[2]);
   if (!(g.step > 0.0)) throw UsageError("--" + option + ": STEP must be positive");
   if (g.to < g.from) throw UsageError("--" + option + ": TO must not be below FROM");
-  if ((g.to - g.from) / g.step > 100000) throw UsageError("--" + option + ": more than 100000 grid values");
+  if (!((g.to - g.from) / g.step < static_cast<double>(limits::kMaxGridValues)))
+    throw UsageError("--" + option + ": more than " + std::to_string(limits::kMaxGridValues) + " grid values");
   return g;
+}
+
+std::optional<std::pair<int, int>> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size() || slash > 7 || text.size() - slash - 1 > 7)
+    return std::nullopt;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (i != slash && !std::isdigit(static_cast<unsigned char>(text[i]))) return std::nullopt;
+  const int k = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
+  if (k < 1 || k > n || n > limits::kMaxGridRuns) return std::nullopt;
+  return std::make_pair(k, n);
+}
+
+long SweepSpec::run_count() const {
+  const double dirs = motion == MotionType::Crab ? 1.0 : static_cast<double>(directions.size());
+  const double n = static_cast<double>(gaits.size()) * static_cast<double>(params.size()) * dirs *
+                   static_cast<double>(speeds.size());
+  return n > 1e15 ? static_cast<long>(1e15) : static_cast<long>(n);
+}
+
+void check_sweep_size(const SweepSpec& spec, const std::string& where) {
+  if (spec.run_count() > limits::kMaxGridRuns)
+    throw UsageError(where + ": " + std::to_string(spec.run_count()) + " runs (gaits × parameters × directions × speeds), more than " +
+                     std::to_string(limits::kMaxGridRuns));
+  MotionSpec m;
+  m.duration = spec.duration;
+  limits::check_run_work(m, spec.gait, limits::kMaxSamplePeriod, where);
 }
 
 nlohmann::json SweepSpec::to_json() const {
@@ -86,20 +125,72 @@ nlohmann::json RunRecord::to_json() const {
 
 std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
   try {
-    const auto j = nlohmann::json::parse(line);
+    const nlohmann::json j = parse_json_text(line, "checkpoint");
+    const JsonNode n(j, "checkpoint", "");
     RunRecord r;
-    r.id = j.at("id").get<long>();
-    r.success = j.at("success").get<bool>();
-    r.end_time = j.at("end_time").get<double>();
-    r.reason = j.at("reason").get<std::string>();
-    r.leg = j.at("leg").get<std::string>();
-    r.transfers = j.at("transfers").get<int>();
-    r.distance = j.at("distance").get<double>();
-    r.min_margin = j.at("min_margin").get<double>();
+    r.id = n.at("id").as_integer_in(0, static_cast<int>(limits::kMaxGridRuns));
+    const JsonNode ok = n.at("success");
+    if (!ok.raw().is_boolean()) ok.fail("expected true or false");
+    r.success = ok.raw().get<bool>();
+    r.end_time = n.number_in("end_time", 0.0, limits::kMaxDuration);
+    r.reason = n.string("reason");
+    r.leg = n.string("leg");
+    r.transfers = n.at("transfers").as_integer_in(0, 1 << 30);
+    r.distance = n.number_in("distance", 0.0, limits::kMaxSpeed * limits::kMaxDuration);
+    r.min_margin = n.number_in("min_margin", -limits::kMaxWorldCoordinate, limits::kMaxWorldCoordinate);
     return r;
-  } catch (const std::exception&) {
+  } catch (const ConfigError&) {
     return std::nullopt;
   }
+}
+
+SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& file) {
+  const JsonNode root(doc, file, "");
+  root.require_object();
+  const bool crab = root.has("motion") && root.at("motion").raw() == "crab";
+  const char* params_key = crab ? "crab_angles" : "radii";
+  root.allow_only({"motion", "gaits", crab ? "crab_angles" : "radii", "directions", "speeds", "duration", "gait", "robot",
+                   "crawlsim_version", "shard"});
+  SweepSpec spec;
+  spec.motion = *parse_motion_type(root.one_of("motion", {"crab", "turn", "crab-turn"}));
+  auto array_of = [&](const char* key, auto read) {
+    const JsonNode a = root.at(key);
+    const std::size_t n = a.array_size();
+    if (n == 0 || n > static_cast<std::size_t>(limits::kMaxGridValues))
+      a.fail("expected 1 to " + std::to_string(limits::kMaxGridValues) + " values");
+    for (std::size_t i = 0; i < n; ++i) read(a.at(i));
+  };
+  spec.gaits.clear();
+  array_of("gaits", [&](const JsonNode& g) {
+    const auto mode = parse_gait_mode(g.as_string());
+    if (!mode) g.fail("unknown gait \"" + g.as_string() + "\" (expected wave, random or periodic)");
+    if (std::find(spec.gaits.begin(), spec.gaits.end(), *mode) != spec.gaits.end()) g.fail("gait listed twice");
+    spec.gaits.push_back(*mode);
+  });
+  array_of(params_key, [&](const JsonNode& v) {
+    spec.params.push_back(crab ? v.as_number_in(-limits::kMaxAngle, limits::kMaxAngle)
+                               : v.as_number_in(limits::kMinRadius, limits::kMaxRadius));
+  });
+  spec.directions.clear();
+  array_of("directions", [&](const JsonNode& d) {
+    const int v = d.as_integer_in(-1, 1);
+    if (v == 0) d.fail("expected 1 (left) or -1 (right)");
+    spec.directions.push_back(v);
+  });
+  array_of("speeds", [&](const JsonNode& v) { spec.speeds.push_back(v.as_number_in(limits::kMinSpeed, limits::kMaxSpeed)); });
+  spec.duration = root.number_in("duration", 1e-9, limits::kMaxDuration);
+  nlohmann::json gait = root.at("gait").raw();
+  if (!gait.is_object()) root.at("gait").fail("expected an object");
+  gait["mode"] = "wave";
+  spec.gait = parse_gait(gait, file + "#/gait");
+  spec.robot_source = root.at("robot").raw();
+  parse_robot(spec.robot_source, file + "#/robot");
+  try {
+    check_sweep_size(spec, file);
+  } catch (const UsageError& e) {
+    root.fail(e.what());
+  }
+  return spec;
 }
 
 std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {

@@ -2,12 +2,16 @@
 #include "crawlsim/experiment/sweep_runner.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <csignal>
+#include <functional>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -39,6 +43,17 @@ void append_line(int fd, const std::string& line) {
     if (n <= 0) throw std::runtime_error("cannot append to the checkpoint");
     off += static_cast<std::size_t>(n);
   }
+}
+
+/// Appends a line with SIGINT/SIGTERM held back, so a stopped worker never leaves half a line.
+void append_line_unsignalled(int fd, const std::string& line) {
+  sigset_t block, old;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  ::sigprocmask(SIG_BLOCK, &block, &old);
+  append_line(fd, line);
+  ::sigprocmask(SIG_SETMASK, &old, nullptr);
 }
 
 void print_progress(const std::string& label, long done, long total, double elapsed) {
@@ -85,12 +100,37 @@ std::vector<RunRecord> read_checkpoint(const std::string& path) {
   return out;
 }
 
-std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& opt) {
-  const auto t_start = std::chrono::steady_clock::now();
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+/// Installs the SIGINT/SIGTERM handlers of the sweep's parent for its lifetime.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+/// Checks or writes DIR/sweep-spec.json and locks it for the sweep (fd kept open, inherited by workers).
+int claim_folder(const SweepOptions& opt, const nlohmann::json& doc) {
   ensure_directory(opt.out_dir);
   const std::string spec_path = opt.out_dir + "/sweep-spec.json";
-  const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
-  const nlohmann::json doc = spec_document(spec, opt.shard_k, opt.shard_n);
   if (std::filesystem::exists(spec_path)) {
     if (!opt.resume)
       throw UsageError(opt.out_dir + " already holds a sweep: continue it with --resume, or choose another --out");
@@ -99,6 +139,66 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   } else {
     write_file_atomic(spec_path, doc.dump(2) + "\n");
   }
+  const int lock = ::open(spec_path.c_str(), O_RDONLY);
+  if (lock < 0) throw IoError("cannot open " + spec_path);
+  if (::flock(lock, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock);
+    throw UsageError(opt.out_dir + " is in use by another running sweep (wait for it, or stop it first)");
+  }
+  return lock;
+}
+
+[[noreturn]] void worker_main(pid_t parent, const std::function<void()>& work) {
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
+  int code = 0;
+  try {
+    work();
+  } catch (...) {
+    code = 3;
+  }
+  ::_exit(code);
+}
+
+/// Waits for the workers; on SIGINT/SIGTERM stops them and returns the signal. `failed` is set
+/// when a worker did not exit cleanly on its own.
+int supervise(std::vector<pid_t> children, const SweepOptions& opt, const SharedCounters& counters, long total,
+              std::chrono::steady_clock::time_point t_start, bool& failed) {
+  int stop = 0;
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  while (!children.empty()) {
+    if (g_stop_signal != 0 && stop == 0) {
+      stop = g_stop_signal;
+      for (pid_t c : children) ::kill(c, SIGTERM);
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      children.erase(std::remove(children.begin(), children.end(), pid), children.end());
+      failed = failed || (stop == 0 && (!WIFEXITED(status) || WEXITSTATUS(status) != 0));
+      continue;
+    }
+    if (opt.progress && stop == 0) print_progress(opt.label, counters.done.load(), total, elapsed());
+    if (stop == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    else std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (opt.progress && total > 0) {
+    print_progress(opt.label, counters.done.load(), total, elapsed());
+    std::fprintf(stderr, "\n");
+  }
+  return stop;
+}
+
+}  // namespace
+
+std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& opt) {
+  const auto t_start = std::chrono::steady_clock::now();
+  check_sweep_size(spec, "sweep");
+  const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
+  StopSignals signals;
+  const int lock = claim_folder(opt, spec_document(spec, opt.shard_k, opt.shard_n));
   const auto runs = enumerate_runs(spec);
   std::vector<long> mine;
   for (const RunSpec& r : runs)
@@ -117,7 +217,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
     if (!done.count(id)) todo.push_back(id);
 
   const int fd = ::open(ckpt_path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
-  if (fd < 0) throw UsageError("cannot open " + ckpt_path);
+  if (fd < 0) throw IoError("cannot open " + ckpt_path);
   void* mem = ::mmap(nullptr, sizeof(SharedCounters), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (mem == MAP_FAILED) throw std::runtime_error("mmap failed");
   auto* counters = new (mem) SharedCounters{};
@@ -129,48 +229,34 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
       const long i = counters->next.fetch_add(1);
       if (i >= total) break;
       const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])]);
-      append_line(fd, rec.to_json().dump());
+      append_line_unsignalled(fd, rec.to_json().dump());
       counters->done.fetch_add(1);
     }
   };
   const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(std::max<long>(1, total))));
+  const pid_t parent = ::getpid();
   std::vector<pid_t> children;
-  for (int w = 0; w < jobs && total > 0; ++w) {
+  for (int w = 0; w < jobs && total > 0 && g_stop_signal == 0; ++w) {
     const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      int code = 0;
-      try {
-        work();
-      } catch (...) {
-        code = 3;
-      }
-      ::_exit(code);
+    if (pid < 0) {
+      for (pid_t c : children) ::kill(c, SIGKILL);
+      throw std::runtime_error("fork failed");
     }
+    if (pid == 0) worker_main(parent, work);
     children.push_back(pid);
   }
   bool failed = false;
-  std::size_t alive = children.size();
-  while (alive > 0) {
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid > 0) {
-      --alive;
-      failed = failed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
-      continue;
-    }
-    if (opt.progress)
-      print_progress(opt.label, counters->done.load(), total,
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  if (opt.progress && total > 0) {
-    print_progress(opt.label, counters->done.load(), total,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
-    std::fprintf(stderr, "\n");
-  }
+  const int stop = supervise(children, opt, *counters, total, t_start, failed);
+  const long finished = counters->done.load();
   ::munmap(mem, sizeof(SharedCounters));
   ::close(fd);
+  if (stop != 0 || g_stop_signal != 0) {
+    ::close(lock);
+    const long kept = static_cast<long>(mine.size()) - total + finished;
+    throw SweepInterrupted(stop != 0 ? stop : g_stop_signal,
+                           "interrupted: " + std::to_string(kept) + " of " + std::to_string(mine.size()) + " runs are in " +
+                               ckpt_path + "; continue with --resume");
+  }
   if (failed) throw std::runtime_error("a sweep worker failed; finished runs are kept in " + ckpt_path + " (use --resume)");
 
   for (const RunRecord& r : read_checkpoint(ckpt_path))
@@ -187,53 +273,62 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
                                   {"runs_resumed", static_cast<long>(mine.size()) - total}};
   if (opt.shard_n == 1) write_outputs(opt.out_dir, spec, records, robot.model, provenance);
   else write_file_atomic(opt.out_dir + "/provenance.json", provenance.dump(2) + "\n");
+  ::close(lock);
   return records;
 }
 
+namespace {
+
+struct ShardFolder {
+  nlohmann::json doc;  ///< sweep-spec.json without "shard"
+  int k = 1, n = 1;
+};
+
+ShardFolder read_shard_folder(const std::string& dir) {
+  const std::string path = dir + "/sweep-spec.json";
+  ShardFolder f;
+  f.doc = load_json_file(path);
+  const JsonNode root(f.doc, path, "");
+  root.require_object();
+  if (root.has("shard")) {
+    const JsonNode s = root.at("shard");
+    const auto kn = parse_shard(s.as_string());
+    if (!kn) s.fail("expected K/N with 1 <= K <= N, found \"" + s.as_string() + "\"");
+    f.k = kn->first;
+    f.n = kn->second;
+  }
+  SweepSpec::from_json(f.doc, path);
+  f.doc.erase("shard");
+  return f;
+}
+
+}  // namespace
+
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir, const std::string& command_line) {
   if (dirs.empty()) throw UsageError("crawlsim merge: give the shard folders to merge");
-  std::optional<nlohmann::json> base;
+  std::optional<ShardFolder> base;
   std::map<long, RunRecord> all;
   std::vector<bool> seen_shard;
-  int n = 0;
   for (const std::string& d : dirs) {
-    nlohmann::json spec = load_json_file(d + "/sweep-spec.json");
-    const std::string shard = spec.value("shard", std::string("1/1"));
-    spec.erase("shard");
-    const auto slash = shard.find('/');
-    const int k = std::stoi(shard.substr(0, slash));
-    const int nn = std::stoi(shard.substr(slash + 1));
+    const ShardFolder f = read_shard_folder(d);
     if (!base) {
-      base = spec;
-      n = nn;
-      seen_shard.assign(static_cast<std::size_t>(n), false);
-    } else if (spec != *base || nn != n) {
+      base = f;
+      seen_shard.assign(static_cast<std::size_t>(f.n), false);
+    } else if (f.doc != base->doc || f.n != base->n) {
       throw UsageError(d + " belongs to a different sweep than " + dirs.front());
     }
-    if (seen_shard[static_cast<std::size_t>(k - 1)]) throw UsageError("shard " + shard + " given twice");
-    seen_shard[static_cast<std::size_t>(k - 1)] = true;
+    const std::string shard = std::to_string(f.k) + "/" + std::to_string(f.n);
+    if (seen_shard[static_cast<std::size_t>(f.k - 1)]) throw UsageError("shard " + shard + " given twice");
+    seen_shard[static_cast<std::size_t>(f.k - 1)] = true;
     for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl"))
-      if (r.id % n == k - 1) all.emplace(r.id, r);
+      if (r.id % f.n == f.k - 1) all.emplace(r.id, r);
   }
+  const int n = base->n;
   for (int k = 0; k < n; ++k)
     if (!seen_shard[static_cast<std::size_t>(k)]) throw UsageError("shard " + std::to_string(k + 1) + "/" + std::to_string(n) + " is missing");
-  const RobotConfig robot = parse_robot((*base)["robot"], dirs.front() + "/sweep-spec.json#/robot");
-  SweepSpec spec;
-  const auto& b = *base;
-  const std::string motion = b["motion"];
-  const auto motion_type = parse_motion_type(motion);
-  if (!motion_type) throw UsageError(dirs.front() + "/sweep-spec.json: unknown motion \"" + motion + "\"");
-  spec.motion = *motion_type;
-  spec.gaits.clear();
-  for (const auto& g : b["gaits"]) spec.gaits.push_back(*parse_gait_mode(g.get<std::string>()));
-  spec.params = b[spec.motion == MotionType::Crab ? "crab_angles" : "radii"].get<std::vector<double>>();
-  spec.directions = b["directions"].get<std::vector<int>>();
-  spec.speeds = b["speeds"].get<std::vector<double>>();
-  spec.duration = b["duration"];
-  nlohmann::json gait = b["gait"];
-  gait["mode"] = "wave";
-  spec.gait = parse_gait(gait, "sweep-spec.json#/gait");
-  spec.robot_source = b["robot"];
+  const std::string spec_file = dirs.front() + "/sweep-spec.json";
+  const SweepSpec spec = SweepSpec::from_json(base->doc, spec_file);
+  const RobotConfig robot = parse_robot(spec.robot_source, spec_file + "#/robot");
   const auto runs = enumerate_runs(spec);
   std::vector<RunRecord> records;
   for (const RunSpec& r : runs) {
@@ -242,8 +337,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
     records.push_back(it->second);
   }
   ensure_directory(out_dir);
-  nlohmann::json doc = b;
-  write_file_atomic(out_dir + "/sweep-spec.json", doc.dump(2) + "\n");
+  write_file_atomic(out_dir + "/sweep-spec.json", base->doc.dump(2) + "\n");
   std::string ckpt;
   for (const RunRecord& r : records) ckpt += r.to_json().dump() + "\n";
   write_file_atomic(out_dir + "/checkpoint.jsonl", ckpt);

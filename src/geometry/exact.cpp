@@ -3,8 +3,15 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace crawlsim::exact {
+
+void require_finite(double x, double y, const char* what) {
+  if (!std::isfinite(x) || !std::isfinite(y))
+    throw NonFiniteError(std::string("non-finite ") + what + " (" + std::to_string(x) + ", " + std::to_string(y) +
+                         ") reached an exact conversion");
+}
 
 Vec2 to_double(const Point& p) { return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y())); }
 double to_double(const FT& x) { return CGAL::to_double(x); }
@@ -15,13 +22,16 @@ Point intersect(const Line& l1, const Line& l2) {
 }
 
 FT upper_bound(double x, double rel) {
+  require_finite(x, rel, "bound");
   const double up = std::nextafter(x * (1.0 + rel), HUGE_VAL) + 1e-300;
+  require_finite(up, 0.0, "bound");
   FT r(up);
   while (r < FT(x)) r = r * FT(2);
   return r;
 }
 
 FT lower_bound(double x, double rel) {
+  require_finite(x, rel, "bound");
   double down = std::nextafter(x * (1.0 - rel), -HUGE_VAL);
   if (down < 0.0) down = 0.0;
   return FT(down);

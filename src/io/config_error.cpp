@@ -5,7 +5,7 @@ namespace crawlsim {
 
 namespace {
 std::string compose(const std::string& file, const std::string& pointer, const std::string& problem) {
-  return file + ": " + (pointer.empty() ? std::string("(document)") : pointer) + ": " + problem;
+  return file + ": " + (pointer.empty() ? std::string() : pointer + ": ") + problem;
 }
 }  // namespace
 
@@ -14,5 +14,16 @@ ConfigError::ConfigError(std::string file, std::string pointer, std::string prob
       file_(std::move(file)),
       pointer_(std::move(pointer)),
       problem_(std::move(problem)) {}
+
+ErrorKind classify(const std::exception& e) {
+  if (dynamic_cast<const ConfigError*>(&e)) return ErrorKind::Config;
+  if (dynamic_cast<const IoError*>(&e)) return ErrorKind::Io;
+  if (dynamic_cast<const UsageError*>(&e)) return ErrorKind::Usage;
+  return ErrorKind::Internal;
+}
+
+int exit_code_of(ErrorKind kind) { return kind == ErrorKind::Internal ? exit_code::kInternal : exit_code::kBadInput; }
+
+const char* error_label(ErrorKind kind) { return kind == ErrorKind::Internal ? "internal error" : "error"; }
 
 }  // namespace crawlsim

@@ -2,24 +2,16 @@
 #include "crawlsim/io/gait_config.hpp"
 
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
 
 namespace crawlsim {
 
-namespace {
-int read_count(const JsonNode& root, const std::string& key, int fallback, int minimum) {
-  if (!root.has(key)) return fallback;
-  const JsonNode n = root.at(key);
-  const double v = n.as_number();
-  if (v != static_cast<double>(static_cast<int>(v)) || v < minimum || v > 1000)
-    n.fail("expected an integer from " + std::to_string(minimum) + " to 1000");
-  return static_cast<int>(v);
-}
-}  // namespace
 
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
                    "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step"});
+  if (root.has("$schema")) root.string("$schema");
   GaitParams g;
   g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
   if (root.has("duty_factor")) {
@@ -28,19 +20,23 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
     if (beta < 0.75 || beta >= 1.0) b.fail("duty factor must be in [0.75, 1) for a statically stable wave gait");
     g.duty_factor = beta;
   }
-  g.control_period = root.number_or("control_period", g.control_period, NumberRule::Positive);
+  g.control_period = root.number_in_or("control_period", g.control_period, limits::kMinPeriod, limits::kMaxControlPeriod);
   g.tie_break = root.one_of("tie_break", {"nearest-nominal", "lexicographic"}, std::string("nearest-nominal")) ==
                         "nearest-nominal"
                     ? TieBreak::NearestNominal
                     : TieBreak::Lexicographic;
-  g.disk_vertices = read_count(root, "disk_vertices", g.disk_vertices, 3);
-  g.lift_samples = read_count(root, "lift_samples", g.lift_samples, 1);
-  g.wave_lookahead = read_count(root, "wave_lookahead", g.wave_lookahead, 1);
+  g.disk_vertices = root.integer_in_or("disk_vertices", g.disk_vertices, 3, limits::kMaxDiskVertices);
+  g.lift_samples = root.integer_in_or("lift_samples", g.lift_samples, 1, limits::kMaxLiftSamples);
+  g.wave_lookahead = root.integer_in_or("wave_lookahead", g.wave_lookahead, 1, limits::kMaxLookahead);
   g.area_o_transfer =
       root.one_of("area_o_transfer", {"largest", "minimal"}, std::string("largest")) == "largest"
           ? AreaOTransfer::Largest
           : AreaOTransfer::Minimal;
-  g.o_rings = read_count(root, "o_rings", g.o_rings, 1);
+  g.o_rings = root.integer_in_or("o_rings", g.o_rings, 1, limits::kMaxORings);
+  if (g.lift_samples * g.o_rings > limits::kMaxLiftRingWork)
+    root.at(root.has("o_rings") ? "o_rings" : "lift_samples")
+        .fail("lift_samples × o_rings = " + std::to_string(g.lift_samples * g.o_rings) + " exceeds " +
+              std::to_string(limits::kMaxLiftRingWork) + " (work per decision)");
   g.next_lift_check = root.boolean_or("next_lift_check", g.next_lift_check);
   if (root.has("next_lift_fraction")) {
     const JsonNode f = root.at("next_lift_fraction");
@@ -49,8 +45,8 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
     g.next_lift_fraction = v;
   }
   g.strict_wave_nlt = root.boolean_or("strict_wave_nlt", g.strict_wave_nlt);
-  g.min_piece_area = root.number_or("min_piece_area", g.min_piece_area, NumberRule::NonNegative);
-  g.arc_sample_step = root.number_or("arc_sample_step", g.arc_sample_step, NumberRule::Positive);
+  g.min_piece_area = root.number_in_or("min_piece_area", g.min_piece_area, 0.0, limits::kMaxPieceArea);
+  g.arc_sample_step = root.number_in_or("arc_sample_step", g.arc_sample_step, limits::kMinArcStep, limits::kMaxArcStep);
   return g;
 }
 

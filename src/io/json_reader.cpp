@@ -2,11 +2,13 @@
 #include "crawlsim/io/json_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/limits.hpp"
 
 namespace crawlsim {
 
@@ -80,6 +82,36 @@ double JsonNode::as_number(NumberRule rule) const {
   return v;
 }
 
+double JsonNode::as_number_in(double lo, double hi) const {
+  const double v = as_number();
+  if (v < lo || v > hi) fail("must be " + limits::range_text(lo, hi) + ", found " + value_->dump());
+  return v;
+}
+
+double JsonNode::number_in(const std::string& key, double lo, double hi) const { return at(key).as_number_in(lo, hi); }
+
+double JsonNode::number_in_or(const std::string& key, double fallback, double lo, double hi) const {
+  return has(key) ? number_in(key, lo, hi) : fallback;
+}
+
+int JsonNode::as_integer_in(int lo, int hi) const {
+  const double v = as_number();
+  if (v != std::floor(v) || v < lo || v > hi)
+    fail("expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " + value_->dump());
+  return static_cast<int>(v);
+}
+
+int JsonNode::integer_in_or(const std::string& key, int fallback, int lo, int hi) const {
+  return has(key) ? at(key).as_integer_in(lo, hi) : fallback;
+}
+
+double JsonNode::angle_in_or(const std::string& key, double fallback, double limit) const {
+  if (!has(key)) return fallback;
+  const double a = angle(key);
+  if (std::abs(a) > limit) at(key).fail("angle must be " + limits::range_text(-limit, limit) + " rad");
+  return a;
+}
+
 double JsonNode::number(const std::string& key, NumberRule rule) const { return at(key).as_number(rule); }
 
 double JsonNode::number_or(const std::string& key, double fallback, NumberRule rule) const {
@@ -139,31 +171,135 @@ Vec2 JsonNode::as_vec2() const {
 
 Vec2 JsonNode::vec2(const std::string& key) const { return at(key).as_vec2(); }
 
-nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+namespace {
+
+/// Builds the DOM like nlohmann's own SAX parser, but refuses duplicate keys and deep nesting.
+class StrictDomBuilder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  using json = nlohmann::json;
+  bool null() override { return put(json(nullptr)); }
+  bool boolean(bool v) override { return put(json(v)); }
+  bool number_integer(number_integer_t v) override { return put(json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return put(json(v)); }
+  bool number_float(number_float_t v, const string_t&) override { return put(json(v)); }
+  bool string(string_t& v) override { return put(json(std::move(v))); }
+  bool binary(binary_t& v) override { return put(json::binary(std::move(v))); }
+  bool start_object(std::size_t) override { return open(json::object()); }
+  bool start_array(std::size_t) override { return open(json::array()); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    if (stack_.back().node->contains(k)) return refuse(pointer() + "/" + escape_pointer_token(k), "duplicate key \"" + k + "\"");
+    key_ = std::move(k);
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+    syntax_position_ = position;
+    syntax_message_ = e.what();
+    return false;
+  }
+
+  json root;
+  std::string error_pointer, error_problem;
+  std::size_t syntax_position_ = 0;
+  std::string syntax_message_;
+
+ private:
+  struct Level {
+    json* node;
+    std::string token;
+  };
+  bool refuse(std::string where, std::string problem) {
+    error_pointer = std::move(where);
+    error_problem = std::move(problem);
+    return false;
+  }
+  std::string pointer() const {
+    std::string p;
+    for (std::size_t i = 1; i < stack_.size(); ++i) p += "/" + stack_[i].token;
+    return p;
+  }
+  json* place(json&& v, std::string& token) {
+    if (stack_.empty()) {
+      root = std::move(v);
+      return &root;
     }
-    std::string what = e.what();
-    const auto pos = what.find("syntax error");
-    throw ConfigError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " +
-                                    std::to_string(col) + ": " + (pos == std::string::npos ? what : what.substr(pos)));
+    json& parent = *stack_.back().node;
+    if (parent.is_array()) {
+      token = std::to_string(parent.size());
+      parent.push_back(std::move(v));
+      return &parent.back();
+    }
+    token = escape_pointer_token(key_);
+    return &(parent[key_] = std::move(v));
+  }
+  bool put(json&& v) {
+    std::string token;
+    place(std::move(v), token);
+    return true;
+  }
+  bool open(json&& v) {
+    if (stack_.size() >= kMaxJsonDepth)
+      return refuse(pointer(), "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    std::string token;
+    json* node = place(std::move(v), token);
+    stack_.push_back({node, token});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+  std::vector<Level> stack_;
+  std::string key_;
+};
+
+[[noreturn]] void syntax_error(const std::string& text, const std::string& file, std::size_t byte, const std::string& what) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  const auto pos = what.find("syntax error");
+  throw ConfigError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " +
+                                  (pos == std::string::npos ? what : what.substr(pos)));
+}
+
+}  // namespace
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  StrictDomBuilder builder;
+  bool ok = false;
+  try {
+    ok = nlohmann::json::sax_parse(text, &builder);
   } catch (const nlohmann::json::exception& e) {
     std::string what = e.what();
     const auto pos = what.find("] ");
     throw ConfigError(file, "", "malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
+  if (ok) return std::move(builder.root);
+  if (!builder.error_problem.empty()) throw ConfigError(file, builder.error_pointer, builder.error_problem);
+  syntax_error(text, file, builder.syntax_position_, builder.syntax_message_);
 }
 
-nlohmann::json load_json_file(const std::string& path) {
+std::string read_input_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path, "", "is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "cannot open file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxInputBytes)
+    throw ConfigError(path, "", "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_json_text(ss.str(), path);
+  if (in.bad()) throw ConfigError(path, "", "cannot read file");
+  return ss.str();
 }
+
+nlohmann::json load_json_file(const std::string& path) { return parse_json_text(read_input_file(path), path); }
 
 }  // namespace crawlsim

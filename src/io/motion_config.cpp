@@ -2,20 +2,25 @@
 #include "crawlsim/io/motion_config.hpp"
 
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
 
 namespace crawlsim {
 
 MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "type", "speed", "crab_angle", "radius", "direction", "duration"});
+  if (root.has("$schema")) root.string("$schema");
   MotionSpec m;
   const std::string type = root.one_of("type", {"crab", "turn", "crab-turn"});
   m.type = *parse_motion_type(type);
-  m.speed = root.number_or("speed", m.speed, NumberRule::Positive);
-  m.crab_angle = root.angle_or("crab_angle", m.crab_angle);
-  m.radius = root.number_or("radius", m.radius, NumberRule::Positive);
+  m.speed = root.number_in_or("speed", m.speed, limits::kMinSpeed, limits::kMaxSpeed);
+  m.crab_angle = root.angle_in_or("crab_angle", m.crab_angle, limits::kMaxAngle);
+  m.radius = root.number_in_or("radius", m.radius, limits::kMinRadius, limits::kMaxRadius);
   m.direction = root.one_of("direction", {"left", "right"}, std::string("left")) == "left" ? 1 : -1;
-  m.duration = root.number_or("duration", m.duration, NumberRule::Positive);
+  if (root.has("duration")) {
+    m.duration = root.number("duration", NumberRule::Positive);
+    if (m.duration > limits::kMaxDuration) root.at("duration").fail("must be " + limits::range_text(0, limits::kMaxDuration) + " s");
+  }
   return m;
 }
 

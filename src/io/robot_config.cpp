@@ -1,22 +1,41 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/robot_config.hpp"
 
+#include <cmath>
+#include <optional>
+
 #include <CGAL/Polygon_2.h>
 
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
 
 namespace crawlsim {
 
 namespace {
 
-Eigen::Vector2d read_limits(const JsonNode& n, const std::string& key, const Eigen::Vector2d& fallback) {
+Vec2 bounded_point(const JsonNode& n) {
+  const Vec2 p = n.as_vec2();
+  for (std::size_t i = 0; i < 2; ++i)
+    if (std::abs(p[static_cast<Eigen::Index>(i)]) > limits::kMaxLength)
+      n.at(i).fail("coordinate must be " + limits::range_text(-limits::kMaxLength, limits::kMaxLength) + " m");
+  return p;
+}
+
+double length_or(const JsonNode& n, const std::string& key, std::optional<double> fallback, NumberRule rule) {
+  if (!n.has(key) && fallback) return *fallback;
+  const double v = n.number(key, rule);
+  if (v > limits::kMaxLength) n.at(key).fail("must be at most " + std::to_string(static_cast<int>(limits::kMaxLength)) + " m");
+  return v;
+}
+
+Eigen::Vector2d read_limits(const JsonNode& n, const std::string& key, const Eigen::Vector2d& fallback, double bound) {
   if (!n.has(key)) return fallback;
   const JsonNode l = n.at(key);
   if (l.array_size() != 2) l.fail("expected [min, max]");
-  const Eigen::Vector2d v(l.at(std::size_t{0}).as_number(), l.at(std::size_t{1}).as_number());
+  const Eigen::Vector2d v(l.at(std::size_t{0}).as_number_in(-bound, bound), l.at(std::size_t{1}).as_number_in(-bound, bound));
   if (!(v.x() < v.y())) l.fail("min must be smaller than max");
   return v;
 }
@@ -25,8 +44,11 @@ std::vector<Vec2> read_polygon(const JsonNode& area) {
   const JsonNode verts = area.at("vertices");
   const std::size_t n = verts.array_size();
   if (n < 3) verts.fail("a polygon needs at least 3 vertices, found " + std::to_string(n));
+  if (n > static_cast<std::size_t>(limits::kMaxAreaVertices))
+    verts.fail("a reachable area may have at most " + std::to_string(limits::kMaxAreaVertices) + " vertices, found " +
+               std::to_string(n));
   std::vector<Vec2> pts;
-  for (std::size_t i = 0; i < n; ++i) pts.push_back(verts.at(i).as_vec2());
+  for (std::size_t i = 0; i < n; ++i) pts.push_back(bounded_point(verts.at(i)));
   CGAL::Polygon_2<exact::Kernel> poly;
   for (const Vec2& p : pts) poly.push_back(exact::to_exact(p));
   for (std::size_t i = 0; i < n; ++i)
@@ -44,8 +66,8 @@ std::vector<Vec2> read_polygon(const JsonNode& area) {
 
 std::vector<Vec2> read_rectangle(const JsonNode& area) {
   area.allow_only({"type", "x", "y"});
-  const Eigen::Vector2d x = read_limits(area, "x", {0, 0});
-  const Eigen::Vector2d y = read_limits(area, "y", {0, 0});
+  const Eigen::Vector2d x = read_limits(area, "x", {0, 0}, limits::kMaxLength);
+  const Eigen::Vector2d y = read_limits(area, "y", {0, 0}, limits::kMaxLength);
   if (!area.has("x")) area.at("x");
   if (!area.has("y")) area.at("y");
   return {Vec2(x[0], y[0]), Vec2(x[1], y[0]), Vec2(x[1], y[1]), Vec2(x[0], y[1])};
@@ -55,15 +77,15 @@ std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B) {
   area.allow_only({"type", "coxa", "femur", "tibia", "height", "mount_yaw", "hip_yaw_limits", "hip_pitch_limits",
                    "knee_limits", "arc_segments"});
   ThreeDofLegParams p;
-  p.coxa = area.number_or("coxa", p.coxa, NumberRule::NonNegative);
-  p.femur = area.number("femur", NumberRule::Positive);
-  p.tibia = area.number("tibia", NumberRule::Positive);
-  p.height = area.number("height", NumberRule::Positive);
-  p.mount_yaw = area.angle_or("mount_yaw", 0.0);
-  p.hip_yaw_limits = read_limits(area, "hip_yaw_limits", p.hip_yaw_limits);
-  p.hip_pitch_limits = read_limits(area, "hip_pitch_limits", p.hip_pitch_limits);
-  p.knee_limits = read_limits(area, "knee_limits", p.knee_limits);
-  p.arc_segments = static_cast<int>(area.number_or("arc_segments", p.arc_segments, NumberRule::Positive));
+  p.coxa = length_or(area, "coxa", p.coxa, NumberRule::NonNegative);
+  p.femur = length_or(area, "femur", std::nullopt, NumberRule::Positive);
+  p.tibia = length_or(area, "tibia", std::nullopt, NumberRule::Positive);
+  p.height = length_or(area, "height", std::nullopt, NumberRule::Positive);
+  p.mount_yaw = area.angle_in_or("mount_yaw", 0.0, limits::kMaxAngle);
+  p.hip_yaw_limits = read_limits(area, "hip_yaw_limits", p.hip_yaw_limits, limits::kMaxAngle);
+  p.hip_pitch_limits = read_limits(area, "hip_pitch_limits", p.hip_pitch_limits, limits::kMaxAngle);
+  p.knee_limits = read_limits(area, "knee_limits", p.knee_limits, limits::kMaxAngle);
+  p.arc_segments = area.integer_in_or("arc_segments", p.arc_segments, 1, limits::kMaxArcSegments);
   std::vector<Vec2> rel = ThreeDofLeg(p).inner_polygon_relative_B();
   if (rel.empty()) area.fail("the leg cannot reach the ground at this height within its joint limits");
   for (Vec2& v : rel) v += pivot_B;
@@ -77,7 +99,7 @@ LegModel read_leg(const JsonNode& leg) {
   const auto id = parse_leg(name.as_string());
   if (!id) name.fail("unknown leg name \"" + name.as_string() + "\" (expected LF, RF, RR or LR)");
   m.id = *id;
-  m.pivot_B = leg.vec2("pivot");
+  m.pivot_B = bounded_point(leg.at("pivot"));
   const JsonNode area = leg.at("reachable_area");
   const std::string type = area.one_of("type", {"polygon", "rectangle", "three-dof"});
   std::vector<Vec2> pts;
@@ -99,6 +121,8 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
   root.allow_only({"$schema", "name", "description", "legs", "transfer", "safety_margin", "initial_stance"});
+  if (root.has("$schema")) root.string("$schema");
+  if (root.has("description")) root.string("description");
   RobotConfig cfg;
   cfg.source = doc;
   cfg.file = file;
@@ -116,11 +140,11 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   if (root.has("transfer")) {
     const JsonNode t = root.at("transfer");
     t.allow_only({"foot_speed", "clearance", "theory_t_step"});
-    r.transfer.foot_speed = t.number_or("foot_speed", r.transfer.foot_speed, NumberRule::Positive);
-    r.transfer.clearance = t.number_or("clearance", r.transfer.clearance, NumberRule::NonNegative);
-    if (t.has("theory_t_step")) r.transfer.theory_t_step = t.number("theory_t_step", NumberRule::Positive);
+    r.transfer.foot_speed = t.number_in_or("foot_speed", r.transfer.foot_speed, limits::kMinFootSpeed, limits::kMaxFootSpeed);
+    r.transfer.clearance = length_or(t, "clearance", r.transfer.clearance, NumberRule::NonNegative);
+    if (t.has("theory_t_step")) r.transfer.theory_t_step = t.number_in("theory_t_step", limits::kMinTStep, limits::kMaxTStep);
   }
-  r.safety_margin = root.number_or("safety_margin", 0.0, NumberRule::NonNegative);
+  r.safety_margin = length_or(root, "safety_margin", 0.0, NumberRule::NonNegative);
 
   Vec2 com_offset(0.0, 0.0);
   std::string feet_mode = "centre";
@@ -128,7 +152,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   if (root.has("initial_stance")) {
     const JsonNode s = root.at("initial_stance");
     s.allow_only({"feet", "com_offset"});
-    if (s.has("com_offset")) com_offset = s.vec2("com_offset");
+    if (s.has("com_offset")) com_offset = bounded_point(s.at("com_offset"));
     if (s.has("feet")) {
       feet_node = s.at("feet");
       if (feet_node->raw().is_string()) {
@@ -146,7 +170,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
       m.initial_foot_B = m.area.centroid_B();
     } else {
       const JsonNode f = feet_node->at(std::string(leg_name(m.id)));
-      m.initial_foot_B = f.as_vec2();
+      m.initial_foot_B = bounded_point(f);
       if (!m.area.contains_B(m.initial_foot_B)) f.fail("initial foot is outside the leg's reachable area");
     }
     centroid += m.initial_foot_B / 4.0;

@@ -11,6 +11,8 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/line_files.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/format.hpp"
@@ -264,20 +266,29 @@ nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out) {
   return j;
 }
 
+namespace {
+LegId event_leg(const JsonNode& e, const std::string& key) {
+  const JsonNode n = e.at(key);
+  const auto leg = parse_leg(n.as_string());
+  if (!leg) n.fail("unknown leg name (expected LF, RF, RR or LR)");
+  return *leg;
+}
+}  // namespace
+
 ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
                                       const GaitParams& gait) {
   const nlohmann::json doc = load_json_file(path);
   const JsonNode root(doc, path, "");
   root.allow_only({"t", "lt", "feet"});
   ExplainInput in{robot, motion, gait};
-  in.t = root.number("t", NumberRule::NonNegative);
+  in.t = root.number_in("t", 0.0, limits::kMaxDuration);
   const JsonNode lt = root.at("lt");
   const auto leg = parse_leg(lt.as_string());
   if (!leg) lt.fail("unknown leg name");
   in.lt = *leg;
   const JsonNode feet = root.at("feet");
   feet.allow_only({"LF", "RF", "RR", "LR"});
-  for (LegId l : kAllLegs) in.feet_W[static_cast<std::size_t>(index(l))] = feet.vec2(std::string(leg_name(l)));
+  for (LegId l : kAllLegs) in.feet_W[static_cast<std::size_t>(index(l))] = limits::world_point(feet.at(std::string(leg_name(l))));
   in.source = "state " + path;
   return in;
 }
@@ -290,24 +301,21 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
                   parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion"),
                   parse_gait(config.at("gait").raw(), dir + "/summary.json#/config/gait")};
   for (LegId l : kAllLegs) in.feet_W[static_cast<std::size_t>(index(l))] = in.robot.model.leg(l).initial_foot_B;
-  std::ifstream events(dir + "/events.jsonl");
-  if (!events) throw ConfigError(dir + "/events.jsonl", "", "cannot open file");
-  std::string line;
+  const std::string events_path = dir + "/events.jsonl";
   int count = 0;
   bool found = false;
   std::array<Vec2, kLegCount> feet = in.feet_W;
-  while (std::getline(events, line)) {
-    const auto e = nlohmann::json::parse(line);
-    const std::string kind = e.at("event");
+  for (const JsonLine& l : load_jsonl_file(events_path)) {
+    const JsonNode e(l.value, l.where(events_path), "");
+    const std::string kind = e.string("event");
     if (kind == "touchdown") {
-      feet[static_cast<std::size_t>(index(*parse_leg(e.at("leg").get<std::string>())))] =
-          Vec2(e["at"][0].get<double>(), e["at"][1].get<double>());
+      feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
     } else if (kind == "decision") {
       ++count;
-      const double t = e.at("t");
+      const double t = e.number_in("t", 0.0, limits::kMaxDuration);
       if ((decision && count == *decision) || (time && t <= *time + 1e-12)) {
         in.t = t;
-        in.lt = *parse_leg(e.at("LT").get<std::string>());
+        in.lt = event_leg(e, "LT");
         in.feet_W = feet;
         found = true;
         if (decision) break;

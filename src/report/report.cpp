@@ -13,6 +13,8 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/format.hpp"
 
@@ -20,28 +22,10 @@ namespace crawlsim {
 
 namespace {
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
-      else if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
+constexpr double kMaxReportVmax = 1e6;
+
+/// Grid spacing of a speed or radius axis: `base` up to 10 lines, coarser beyond.
+double axis_step(double top, double base) { return base * std::max(1.0, std::ceil(top / (10.0 * base))); }
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
 
@@ -74,34 +58,29 @@ void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& p
 }  // namespace
 
 std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read " + path);
-  std::string line;
-  std::getline(in, line);
-  const auto header = split_csv(line);
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw UsageError(path + ": no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
+  const CsvTable csv = CsvTable::load(path);
+  const bool crab = csv.has_column("crab_angle_rad");
+  const std::size_t c_param = csv.column(crab ? "crab_angle_rad" : "radius_m");
+  const std::size_t c_gait = csv.column("gait"), c_dir = csv.column("direction"), c_max = csv.column("max_success_speed_mps"),
+                    c_cont = csv.column("max_contiguous_speed_mps"), c_reason = csv.column("first_failure_reason"),
+                    c_motion = csv.column("motion"), c_vmax = csv.column("vmax_eq4_mps");
+  auto bounded = [&](std::size_t r, std::size_t c, double lo, double hi) {
+    const double v = csv.number(r, c);
+    if (v < lo || v > hi) csv.fail(r, c, "must be " + limits::range_text(lo, hi) + ", found " + csv.text(r, c));
+    return v;
   };
-  const bool crab = std::find(header.begin(), header.end(), "crab_angle_rad") != header.end();
-  const std::size_t c_param = col(crab ? "crab_angle_rad" : "radius_m");
-  const std::size_t c_gait = col("gait"), c_dir = col("direction"), c_max = col("max_success_speed_mps"),
-                    c_cont = col("max_contiguous_speed_mps"), c_reason = col("first_failure_reason"),
-                    c_motion = col("motion"), c_vmax = col("vmax_eq4_mps");
   std::vector<MaxVelocityRow> rows;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const auto f = split_csv(line);
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
     MaxVelocityRow r;
-    r.motion = f[c_motion];
-    r.gait = f[c_gait];
-    r.direction = f[c_dir];
-    r.param = std::stod(f[c_param]);
-    r.max_success = std::stod(f[c_max]);
-    r.max_contiguous = std::stod(f[c_cont]);
-    r.first_failure_reason = f[c_reason];
-    r.vmax = std::stod(f[c_vmax]);
+    r.motion = csv.text(i, c_motion);
+    r.gait = csv.text(i, c_gait);
+    r.direction = csv.text(i, c_dir);
+    r.param = crab ? bounded(i, c_param, -limits::kMaxAngle, limits::kMaxAngle)
+                   : bounded(i, c_param, limits::kMinRadius, limits::kMaxRadius);
+    r.max_success = bounded(i, c_max, 0.0, limits::kMaxSpeed);
+    r.max_contiguous = bounded(i, c_cont, 0.0, limits::kMaxSpeed);
+    r.first_failure_reason = csv.text(i, c_reason);
+    r.vmax = bounded(i, c_vmax, 0.0, kMaxReportVmax);
     rows.push_back(r);
   }
   return rows;
@@ -113,7 +92,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
   svg.text(W / 2, 28, "Fig. 13a — max. stable speed [m/s] vs crab angle (straight)", 15, "middle", "#222", true);
   svg.begin_group("grid");
-  for (double v = 0.25; v <= vscale + 1e-9; v += 0.25) {
+  for (double v = axis_step(vscale, 0.25); v <= vscale + 1e-9; v += axis_step(vscale, 0.25)) {
     svg.circle(cx, cy, R * v / vscale, SvgWriter::kGrid, "none");
     svg.text(cx + 4, cy - R * v / vscale - 3, f2(v) + " m/s", 10, "start", "#777");
   }
@@ -165,11 +144,11 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   SvgWriter svg(W, H, title);
   svg.text(W / 2, 28, title, 15, "middle", "#222", true);
   svg.begin_group("axes");
-  for (double v = 0; v <= vtop + 1e-9; v += 0.25) {
+  for (double v = 0; v <= vtop + 1e-9; v += axis_step(vtop, 0.25)) {
     svg.line(x0, Y(v), x0 + pw, Y(v), SvgWriter::kGrid);
     svg.text(x0 - 8, Y(v) + 4, f2(v), 11, "end");
   }
-  for (double r = 0; r <= rmax + 1e-9; r += 0.5) {
+  for (double r = 0; r <= rmax + 1e-9; r += axis_step(rmax, 0.5)) {
     svg.line(X(r), y0, X(r), y0 - ph, SvgWriter::kGrid);
     svg.text(X(r), y0 + 18, f2(r), 11, "middle");
   }
@@ -213,9 +192,10 @@ std::string write_report(const std::string& dir) {
   double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14), periodic_top = 0.0;
   if (fs::exists(dir + "/vmax.json")) {
     const auto j = load_json_file(dir + "/vmax.json");
-    vmax_geom = j["robot"]["V"].get<double>();
-    vmax_paper = j["paper_eq5"]["V"].get<double>();
-    periodic_top = j.value("periodic_top_speed", 0.0);
+    const JsonNode root(j, dir + "/vmax.json", "");
+    vmax_geom = root.at("robot").number_in("V", 0.0, kMaxReportVmax);
+    vmax_paper = root.at("paper_eq5").number_in("V", 0.0, kMaxReportVmax);
+    periodic_top = root.number_in_or("periodic_top_speed", 0.0, 0.0, kMaxReportVmax);
   } else {
     for (const auto& [m, rows] : panels)
       if (!rows.empty()) vmax_geom = rows.front().vmax;
@@ -245,7 +225,7 @@ std::string write_report(const std::string& dir) {
     return from < 0 ? std::string("never (no radius holds 0.1 m/s up to the largest)") : "r >= " + f2(from) + " m";
   };
   std::string md = "# crawlsim reproduction of Dresscher et al. (SIMPAR 2014), Fig. 13 and eq. (5)\n\n";
-  md += "Robot: the embedded default robot of DESIGN.md §2 unless the sweeps say otherwise. Maximum speed = the highest grid "
+  md += "Robot: the embedded default robot (configs/robots/dresscher2014.json) unless the sweeps say otherwise. Maximum speed = the highest grid "
         "speed whose 25-s run succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
         "speed below which every grid speed succeeded).\n\n";
   md += "| quantity | paper | crawlsim |\n|---|---|---|\n";

@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <optional>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +14,7 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/format.hpp"
 
@@ -33,38 +33,97 @@ struct Sample {
 std::string f2(double v) { return format_double(v, "%.2f"); }
 
 std::vector<Sample> read_timeline(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot open file");
-  std::string line;
-  std::getline(in, line);
+  const CsvTable csv = CsvTable::load(path);
+  const std::size_t c_t = csv.column("t"), c_x = csv.column("com_x"), c_y = csv.column("com_y"),
+                    c_margin = csv.column("stability_margin");
+  std::array<std::size_t, kLegCount> c_fx{}, c_fy{}, c_km{};
+  for (LegId l : kAllLegs) {
+    const std::string n(leg_name(l));
+    const auto k = static_cast<std::size_t>(index(l));
+    c_fx[k] = csv.column(n + "_x");
+    c_fy[k] = csv.column(n + "_y");
+    c_km[k] = csv.column("KM_" + n);
+  }
   std::vector<Sample> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) f.push_back(c);
-    while (f.size() < 23) f.emplace_back();
-    Sample s{std::stod(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[18]), {}, {}};
-    for (std::size_t k = 0; k < kLegCount; ++k) s.feet[k] = Vec2(std::stod(f[6 + 3 * k]), std::stod(f[7 + 3 * k]));
-    for (int k = 0; k < kLegCount; ++k)
-      s.km[static_cast<std::size_t>(k)] = f[19 + static_cast<std::size_t>(k)].empty() ? std::nan("") : std::stod(f[19 + static_cast<std::size_t>(k)]);
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    Sample s{csv.number(r, c_t), csv.number(r, c_x), csv.number(r, c_y), csv.number_or_empty(r, c_margin).value_or(std::nan("")), {}, {}};
+    for (std::size_t k = 0; k < kLegCount; ++k) {
+      s.feet[k] = Vec2(csv.number(r, c_fx[k]), csv.number(r, c_fy[k]));
+      s.km[k] = csv.number_or_empty(r, c_km[k]).value_or(std::nan(""));
+    }
     out.push_back(s);
   }
+  if (out.empty()) throw ConfigError(path, "", "no samples (only a header)");
   return out;
+}
+
+struct RunEvent {
+  std::string kind;
+  LegId leg = LegId::LF;
+  Vec2 at{0.0, 0.0};
+  double t = 0.0, touchdown_t = 0.0;
+};
+
+LegId event_leg(const JsonNode& e) {
+  const JsonNode n = e.at("leg");
+  const auto leg = parse_leg(n.as_string());
+  if (!leg) n.fail("unknown leg name (expected LF, RF, RR or LR)");
+  return *leg;
+}
+
+std::vector<RunEvent> read_events(const std::string& path) {
+  std::vector<RunEvent> out;
+  for (const JsonLine& l : load_jsonl_file(path)) {
+    const JsonNode e(l.value, l.where(path), "");
+    RunEvent ev;
+    ev.kind = e.string("event");
+    if (ev.kind == "touchdown") {
+      ev.leg = event_leg(e);
+      ev.at = e.vec2("at");
+    } else if (ev.kind == "lift") {
+      ev.leg = event_leg(e);
+      ev.t = e.number("t");
+      ev.touchdown_t = e.number("touchdown_t");
+    }
+    out.push_back(ev);
+  }
+  return out;
+}
+
+struct RunSummary {
+  bool success = false;
+  double end_time = 0.0;
+  std::optional<double> failure_time;
+  std::string failure_reason, failure_leg, motion_type, gait_mode;
+  double speed = 0.0;
+};
+
+RunSummary read_summary(const std::string& path, double last_sample_t) {
+  const nlohmann::json doc = load_json_file(path);
+  const JsonNode root(doc, path, "");
+  RunSummary s;
+  s.success = root.boolean_or("success", false);
+  s.end_time = root.number_or("end_time", last_sample_t);
+  if (root.has("failure") && root.at("failure").raw().is_object()) {
+    const JsonNode f = root.at("failure");
+    s.failure_time = f.number_or("time", 0.0);
+    s.failure_reason = f.string_or("reason", "");
+    if (f.has("leg") && !f.at("leg").raw().is_null()) s.failure_leg = f.string("leg");
+  }
+  const JsonNode config = root.at("config");
+  s.motion_type = config.at("motion").string_or("type", "");
+  s.speed = config.at("motion").number_or("speed", 0.0);
+  s.gait_mode = config.at("gait").string_or("mode", "");
+  return s;
 }
 
 }  // namespace
 
 void draw_run(const std::string& dir) {
   const auto samples = read_timeline(dir + "/timeline.csv");
-  const nlohmann::json summary = load_json_file(dir + "/summary.json");
-  std::ifstream ev(dir + "/events.jsonl");
-  if (!ev) throw ConfigError(dir + "/events.jsonl", "", "cannot open file");
-  std::vector<nlohmann::json> events;
-  std::string line;
-  while (std::getline(ev, line)) events.push_back(nlohmann::json::parse(line));
-  if (samples.empty()) throw UsageError(dir + "/timeline.csv has no samples");
-  const double t_end = summary.value("end_time", samples.back().t);
+  const RunSummary summary = read_summary(dir + "/summary.json", samples.back().t);
+  const std::vector<RunEvent> events = read_events(dir + "/events.jsonl");
+  const double t_end = summary.end_time;
 
   // --- run.svg: top view
   std::array<Vec2, kLegCount> feet{};
@@ -78,13 +137,12 @@ void draw_run(const std::string& dir) {
   for (int k = 0; k < kLegCount; ++k) prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
   std::vector<std::array<Vec2, 3>> supports;
   for (const auto& e : events) {
-    const std::string kind = e["event"];
-    if (kind == "touchdown") {
-      const int k = index(*parse_leg(e["leg"].get<std::string>()));
-      feet[static_cast<std::size_t>(k)] = Vec2(e["at"][0].get<double>(), e["at"][1].get<double>());
+    if (e.kind == "touchdown") {
+      const int k = index(e.leg);
+      feet[static_cast<std::size_t>(k)] = e.at;
       prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
-    } else if (kind == "lift") {
-      const int k = index(*parse_leg(e["leg"].get<std::string>()));
+    } else if (e.kind == "lift") {
+      const int k = index(e.leg);
       std::array<Vec2, 3> tri;
       int n = 0;
       for (int j = 0; j < kLegCount; ++j)
@@ -99,11 +157,9 @@ void draw_run(const std::string& dir) {
   auto X = [&](double x) { return 20 + (x - xmin + pad) * scale; };
   auto Y = [&](double y) { return top + plot_h - (y - ymin + pad) * scale; };
   SvgWriter run(size + 260, plot_h + 110, "crawlsim run: top view");
-  const bool success = summary.value("success", false);
-  const std::string title = std::string(success ? "Run succeeded" : "Run failed") + " — " +
-                            summary["config"]["motion"].value("type", std::string()) + " at " +
-                            f2(summary["config"]["motion"].value("speed", 0.0)) + " m/s, " +
-                            summary["config"]["gait"].value("mode", std::string()) + " gait, " + f2(t_end) + " s";
+  const bool success = summary.success;
+  const std::string title = std::string(success ? "Run succeeded" : "Run failed") + " — " + summary.motion_type + " at " +
+                            f2(summary.speed) + " m/s, " + summary.gait_mode + " gait, " + f2(t_end) + " s";
   run.text((size + 260) / 2, 28, title, 15, "middle", "#222", true);
   run.begin_group("support-patterns");
   for (const auto& tri : supports)
@@ -124,15 +180,14 @@ void draw_run(const std::string& dir) {
     for (const auto& [x, y] : seq) run.circle(x, y, 3.5, kLegColour[k], kLegColour[k]);
     run.end_group();
   }
-  if (!success && summary.contains("failure") && summary["failure"].is_object()) {
+  if (!success && summary.failure_time) {
     run.begin_group("failure");
     const Sample& last = samples.back();
     run.polyline({{X(last.com_x) - 9, Y(last.com_y) - 9}, {X(last.com_x) + 9, Y(last.com_y) + 9}}, "#e74c3c", 3.0);
     run.polyline({{X(last.com_x) - 9, Y(last.com_y) + 9}, {X(last.com_x) + 9, Y(last.com_y) - 9}}, "#e74c3c", 3.0);
-    const auto& f = summary["failure"];
-    run.text(size + 30, 200, "failure at t = " + f2(f.value("time", 0.0)) + " s:", 12, "start", "#a00", true);
-    run.text(size + 30, 216, f.value("reason", std::string()), 11, "start", "#a00");
-    if (f["leg"].is_string()) run.text(size + 30, 232, "leg " + f["leg"].get<std::string>(), 11, "start", "#a00");
+    run.text(size + 30, 200, "failure at t = " + f2(*summary.failure_time) + " s:", 12, "start", "#a00", true);
+    run.text(size + 30, 216, summary.failure_reason, 11, "start", "#a00");
+    if (!summary.failure_leg.empty()) run.text(size + 30, 232, "leg " + summary.failure_leg, 11, "start", "#a00");
     run.end_group();
   }
   run.begin_group("legend");
@@ -163,8 +218,8 @@ void draw_run(const std::string& dir) {
     g.text(x0 - 8, y + 15, std::string(leg_name(rows[r])), 12, "end", "#222", true);
     g.rect(x0, y, pw, 22, "#ddd", "#fafafa");
     for (const auto& e : events) {
-      if (e["event"] != "lift" || e["leg"] != std::string(leg_name(rows[r]))) continue;
-      const double a = e["t"].get<double>(), b = std::min(e["touchdown_t"].get<double>(), t_end);
+      if (e.kind != "lift" || e.leg != rows[r]) continue;
+      const double a = e.t, b = std::min(e.touchdown_t, t_end);
       g.rect(T(a), y + 2, std::max(1.0, T(b) - T(a)), 18, kLegColour[index(rows[r])], kLegColour[index(rows[r])]);
     }
   }
@@ -212,6 +267,10 @@ void draw_run(const std::string& dir) {
   }
   g.end_group();
   write_file_atomic(dir + "/gait.svg", g.str());
+}
+
+void remove_run_drawings(const std::string& dir) {
+  for (const char* name : {"/run.svg", "/gait.svg"}) std::remove((dir + name).c_str());
 }
 
 }  // namespace crawlsim

@@ -28,12 +28,20 @@ else
   echo "FAIL: GNU parallel not installed"; fails=$((fails + 1))
 fi
 
+started() {  # started DIR N: waits until DIR/checkpoint.jsonl has N lines
+  for _ in $(seq 1 400); do
+    [ -f "$1/checkpoint.jsonl" ] && [ "$(wc -l < "$1/checkpoint.jsonl")" -ge "$2" ] && return 0
+    sleep 0.05
+  done
+}
+in_session() { ps -eo sid=,pid= | awk -v s="$1" '$1 == s {print $2}'; }
+# SIGKILL of the parent alone: its workers must die with it (none running one second later).
 setsid "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/killed" & pid=$!
-for _ in $(seq 1 200); do
-  [ -f "$tmp/killed/checkpoint.jsonl" ] && [ "$(wc -l < "$tmp/killed/checkpoint.jsonl")" -ge 4 ] && break
-  sleep 0.05
-done
-kill -9 -- -"$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+started "$tmp/killed" 4
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+sleep 1
+left=$(in_session "$pid")
+[ -z "$left" ] || { echo "FAIL: workers $left still run 1 s after kill -9 of the sweep's parent"; fails=$((fails + 1)); kill -9 $left 2>/dev/null; }
 lines=$(wc -l < "$tmp/killed/checkpoint.jsonl")
 if [ -f "$tmp/killed/runs.csv" ]; then echo "note: sweep finished before the kill"; fi
 printf '{"id": 7, "succ' >> "$tmp/killed/checkpoint.jsonl"
@@ -42,5 +50,27 @@ same "$tmp/j1" "$tmp/killed"
 resumed=$(grep -o '"runs_resumed": [0-9]*' "$tmp/killed/provenance.json" | grep -o '[0-9]*$')
 [ "${resumed:-0}" -ge 1 ] || { echo "FAIL: nothing was resumed (checkpoint had $lines lines)"; fails=$((fails + 1)); }
 "$bin" sweep "${args[@]}" --out "$tmp/j1" >/dev/null 2>&1; [ $? -eq 2 ] || { echo "FAIL: sweep into a used folder without --resume must exit 2"; fails=$((fails + 1)); }
+
+# SIGTERM (and SIGINT) stop a sweep cleanly: workers stopped, every checkpoint line whole, resumable.
+for sig in TERM INT; do
+  d=$tmp/stopped-$sig
+  setsid "$bin" sweep "${args[@]}" --jobs 2 --out "$d" 2>"$d.err" & pid=$!
+  started "$d" 2
+  kill -"$sig" "$pid"; wait "$pid"; rc=$?
+  [ -z "$(in_session "$pid")" ] || { echo "FAIL: workers left after SIG$sig"; fails=$((fails + 1)); }
+  if [ -f "$d/runs.csv" ]; then echo "note: sweep finished before SIG$sig"; else
+    [ "$rc" -gt 128 ] || { echo "FAIL: SIG$sig: exit status $rc, expected death by the signal"; fails=$((fails + 1)); }
+    grep -q "continue with --resume" "$d.err" || { echo "FAIL: SIG$sig message: $(cat "$d.err")"; fails=$((fails + 1)); }
+  fi
+  bad=$(grep -cv '^{.*}$' "$d/checkpoint.jsonl")
+  [ "$bad" -eq 0 ] || { echo "FAIL: SIG$sig left $bad torn checkpoint lines"; fails=$((fails + 1)); }
+  "$bin" sweep --resume --out "$d" --quiet || { echo "FAIL: resume after SIG$sig (spec from the folder)"; fails=$((fails + 1)); }
+  same "$tmp/j1" "$d"
+done
+
+# --resume without grid options takes the sweep from the folder; a folder in use is refused.
+"$bin" sweep --motion crab --resume --out "$tmp/j1" --quiet || { echo "FAIL: resume of a finished sweep from its folder"; fails=$((fails + 1)); }
+[ "$("$bin" sweep --motion crab --angles 0:360deg:90deg --speeds 0.1 --duration 1 --gait wave -q --out "$tmp/full" && cut -d, -f4 "$tmp/full/runs.csv" | tail -n +2 | tr '\n' ' ')" = "0 1.570796327 3.141592654 4.71238898 " ] \
+  || { echo "FAIL: 0:360deg:90deg must run each direction once"; fails=$((fails + 1)); }
 echo "sweeps: $fails problems (killed after $lines finished runs, resumed $resumed)"
 [ "$fails" -eq 0 ]

@@ -19,8 +19,14 @@ struct Grid {
   double from = 0.0, to = 0.0, step = 1.0;
   std::vector<double> values() const;
   /// Parses "FROM:TO:STEP" (each part may carry a "deg" suffix when `angles`) or a single value.
+  /// At most limits::kMaxGridValues values; an angle grid drops values that repeat an earlier
+  /// direction (0:360deg:15deg gives 0° once), and every angle must be within ±360°.
   static Grid parse(const std::string& text, bool angles, const std::string& option);
+  bool angles = false;
 };
+
+/// Parses a shard "K/N" (1 <= K <= N <= limits::kMaxGridRuns, plain decimal integers).
+std::optional<std::pair<int, int>> parse_shard(const std::string& text);
 
 /// @brief One sweep (paper Fig. 13 a/b/c): a motion type, gait modes, the motion parameter grid
 /// (crab angles or radii, with turn directions) and the speed grid. Stored as sweep-spec.json so
@@ -36,7 +42,16 @@ struct SweepSpec {
   nlohmann::json robot_source;
 
   nlohmann::json to_json() const;
+  /// Reads and validates the document to_json() writes (sweep-spec.json; `crawlsim_version` and
+  /// `shard` are allowed and ignored). ConfigError naming `file` and the JSON pointer.
+  static SweepSpec from_json(const nlohmann::json& doc, const std::string& file);
+  /// Number of runs of the full sweep (gaits × parameters × directions × speeds).
+  long run_count() const;
 };
+
+/// Refuses a sweep of more than limits::kMaxGridRuns runs or whose runs exceed the per-run
+/// work bounds (UsageError naming `where`).
+void check_sweep_size(const SweepSpec& spec, const std::string& where);
 
 /// One simulation of a sweep, identified by its index in the enumeration order
 /// (gait, parameter, direction, speed).

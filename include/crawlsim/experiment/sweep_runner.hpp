@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,25 @@ struct SweepOptions {
   std::string command_line;
 };
 
+/// @brief SIGINT or SIGTERM stopped a sweep: its workers were stopped and waited for, and the
+/// checkpoint holds every finished run (continue with --resume). The CLI ends by the same signal.
+class SweepInterrupted : public std::runtime_error {
+ public:
+  SweepInterrupted(int signal, const std::string& message) : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 /// @brief Runs a sweep's runs (this shard's 1/N, in enumeration order modulo N) in `jobs`
 /// worker processes. Every finished run is appended as one line to DIR/checkpoint.jsonl in a
 /// single write, so an interrupted (even SIGKILLed) sweep loses no finished run; --resume drops
 /// a torn last line and runs only what is missing. When the whole sweep is in DIR (one shard)
 /// it writes runs.csv, max_velocity.csv and sweep.json (deterministic) and provenance.json.
+/// Workers die with the parent (PR_SET_PDEATHSIG), so a SIGKILLed sweep leaves none running;
+/// SIGINT/SIGTERM stop the workers and throw SweepInterrupted. A folder used by a running sweep
+/// is refused (lock on sweep-spec.json).
 /// @return the records of this shard, sorted by id.
 std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& options);
 

@@ -5,6 +5,8 @@
 // need exact types: CGAL headers are heavy and must stay out of the widely included ones.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
+#include <stdexcept>
+
 #include "crawlsim/core/leg_id.hpp"
 
 namespace crawlsim::exact {
@@ -15,9 +17,25 @@ using Point = Kernel::Point_2;
 using Vector = Kernel::Vector_2;
 using Line = Kernel::Line_2;
 
-/// Doubles are dyadic rationals: this conversion is exact.
-inline Point to_exact(const Vec2& p) { return Point(p.x(), p.y()); }
-inline Vector to_exact_vector(const Vec2& v) { return Vector(v.x(), v.y()); }
+/// @brief A non-finite double reached an exact conversion (GMP would raise SIGFPE on it). Input
+/// validation (io/limits.hpp) keeps every derived quantity finite, so this is an internal error.
+class NonFiniteError : public std::domain_error {
+ public:
+  using std::domain_error::domain_error;
+};
+
+/// Throws NonFiniteError unless both values are finite.
+void require_finite(double x, double y, const char* what);
+
+/// Doubles are dyadic rationals: this conversion is exact; non-finite values throw NonFiniteError.
+inline Point to_exact(const Vec2& p) {
+  require_finite(p.x(), p.y(), "point");
+  return Point(p.x(), p.y());
+}
+inline Vector to_exact_vector(const Vec2& v) {
+  require_finite(v.x(), v.y(), "vector");
+  return Vector(v.x(), v.y());
+}
 Vec2 to_double(const Point& p);
 double to_double(const FT& x);
 

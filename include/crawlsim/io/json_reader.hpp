@@ -35,6 +35,15 @@ class JsonNode {
   void allow_only(std::initializer_list<const char*> keys) const;
 
   double as_number(NumberRule rule = NumberRule::Any) const;
+  /// A finite number in [lo, hi] (io/limits.hpp holds the bounds).
+  double as_number_in(double lo, double hi) const;
+  double number_in(const std::string& key, double lo, double hi) const;
+  double number_in_or(const std::string& key, double fallback, double lo, double hi) const;
+  /// An integer (a JSON number without fraction) in [lo, hi].
+  int as_integer_in(int lo, int hi) const;
+  int integer_in_or(const std::string& key, int fallback, int lo, int hi) const;
+  /// An angle (number [rad] or "45deg") with |angle| <= limit [rad].
+  double angle_in_or(const std::string& key, double fallback, double limit) const;
   double number(const std::string& key, NumberRule rule = NumberRule::Any) const;
   double number_or(const std::string& key, double fallback, NumberRule rule = NumberRule::Any) const;
   /// Angle: a number [rad] or a string such as "45deg".
@@ -57,9 +66,17 @@ class JsonNode {
   std::string pointer_;
 };
 
-/// @brief Parses a JSON document; syntax errors become a ConfigError naming line and column.
+/// Deepest nesting of arrays and objects accepted in a JSON document (configs need 4).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+/// Largest file crawlsim reads [bytes] (configs, specs, events.jsonl, CSVs).
+inline constexpr std::size_t kMaxInputBytes = std::size_t{512} << 20;
+
+/// @brief Parses a JSON document. ConfigError on a syntax error (line and column), a duplicate
+/// object key (its JSON pointer) or nesting deeper than kMaxJsonDepth.
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
-/// Reads and parses a file (missing or unreadable file: ConfigError).
+/// Reads a whole file (ConfigError: missing, a directory, unreadable or larger than kMaxInputBytes).
+std::string read_input_file(const std::string& path);
+/// Reads and parses a JSON file.
 nlohmann::json load_json_file(const std::string& path);
 
 }  // namespace crawlsim

@@ -10,5 +10,7 @@ namespace crawlsim {
 /// point and reason), and DIR/gait.svg, the gait diagram (lifted intervals per leg over time)
 /// with the stability margin and the legs' KM underneath. Both written atomically.
 void draw_run(const std::string& dir);
+/// Removes DIR/run.svg and DIR/gait.svg (drawings of an older run that a new run replaced).
+void remove_run_drawings(const std::string& dir);
 
 }  // namespace crawlsim

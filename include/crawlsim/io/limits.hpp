@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/gait/gait_params.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
+
+namespace crawlsim {
+class JsonNode;
+}
+
+namespace crawlsim::limits {
+
+/// @brief The bounds every input number is checked against (docs/configs.md, "Bounds"): within
+/// them every derived quantity is finite, every run ends, and the work per decision and the
+/// memory of a run are bounded. Readers (configs, specs) and the CLI use these constants only.
+inline constexpr double kMaxLength = 100.0;          ///< any coordinate or length in B [m]
+inline constexpr double kMaxWorldCoordinate = 1e5;  ///< a foot or CoM position in W [m] (state files, events)
+inline constexpr double kMinFootSpeed = 1e-3;        ///< transfer.foot_speed [m/s]
+inline constexpr double kMaxFootSpeed = 1e3;
+inline constexpr double kMinTStep = 1e-4;            ///< theory_t_step, vmax --t-step [s]
+inline constexpr double kMaxTStep = 1e3;
+inline constexpr double kMinSpeed = 1e-4;            ///< body speed [m/s]
+inline constexpr double kMaxSpeed = 10.0;
+inline constexpr double kMinRadius = 1e-3;           ///< turn radius [m]
+inline constexpr double kMaxRadius = 1e4;
+inline constexpr double kMaxAngle = 6.283185307179586;  ///< |angle| [rad] (360°)
+inline constexpr double kMaxDuration = 3600.0;       ///< run length [s]
+inline constexpr double kMinPeriod = 1e-4;           ///< sample and control period [s]
+inline constexpr double kMaxSamplePeriod = 60.0;
+inline constexpr double kMaxControlPeriod = 1.0;
+inline constexpr double kMaxSamples = 1e6;           ///< duration / sample period (timeline rows)
+inline constexpr double kMaxTicks = 1e7;             ///< duration / control period
+inline constexpr int kMaxAreaVertices = 256;         ///< vertices of a reachable area
+inline constexpr int kMaxArcSegments = 64;           ///< three-dof arc_segments
+inline constexpr int kMaxDiskVertices = 64;
+inline constexpr int kMaxLiftSamples = 64;
+inline constexpr int kMaxORings = 32;
+inline constexpr int kMaxLiftRingWork = 256;         ///< lift_samples × o_rings
+inline constexpr int kMaxLookahead = 16;
+inline constexpr double kMinArcStep = 1e-3;          ///< arc_sample_step [m]
+inline constexpr double kMaxArcStep = 1.0;
+inline constexpr double kMaxPieceArea = 1.0;         ///< min_piece_area [m²]
+inline constexpr long kMaxGridValues = 100000;       ///< values on one grid axis
+inline constexpr long kMaxGridRuns = 1000000;        ///< runs of one sweep
+inline constexpr int kMaxJobs = 256;                 ///< sweep worker processes
+
+/// A point [x, y] in W with both coordinates within ±kMaxWorldCoordinate (ConfigError otherwise).
+Vec2 world_point(const JsonNode& n);
+
+/// "between LO and HI", the bounds as printed in messages.
+std::string range_text(double lo, double hi);
+
+/// @brief Checks the quantities derived from one run's inputs: duration / sample period
+/// (timeline rows) and duration / control period (ticks). `where` names the source in the
+/// message (a file or "command line"); throws UsageError.
+void check_run_work(const MotionSpec& motion, const GaitParams& gait, double sample_period, const std::string& where);
+
+}  // namespace crawlsim::limits

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace crawlsim {
+
+/// @brief A CSV file read whole (RFC 4180 quoting): a header line and rows with exactly as many
+/// cells. Every problem is a ConfigError naming `file:line` and the column, so a bad cell in a
+/// timeline.csv or max_velocity.csv is bad input (exit 2), never a crash.
+class CsvTable {
+ public:
+  static CsvTable load(const std::string& path);
+  static CsvTable parse(const std::string& text, const std::string& file);
+
+  std::size_t rows() const { return rows_.size(); }
+  bool has_column(const std::string& name) const;
+  /// Index of a header column (ConfigError naming line 1 when missing).
+  std::size_t column(const std::string& name) const;
+  const std::string& text(std::size_t row, std::size_t col) const;
+  /// A finite number (ConfigError otherwise).
+  double number(std::size_t row, std::size_t col) const;
+  /// Empty cell: nothing; otherwise a finite number.
+  std::optional<double> number_or_empty(std::size_t row, std::size_t col) const;
+  [[noreturn]] void fail(std::size_t row, std::size_t col, const std::string& problem) const;
+
+ private:
+  std::string file_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+  std::vector<std::size_t> lines_;
+};
+
+/// @brief One line of a JSON Lines file: its 1-based line number and the parsed value.
+struct JsonLine {
+  std::size_t line = 0;
+  nlohmann::json value;
+  /// `file:line`, the file name used in messages about this line.
+  std::string where(const std::string& file) const { return file + ":" + std::to_string(line); }
+};
+
+/// Reads a JSON Lines file (blank lines skipped); a malformed line is a ConfigError naming `file:line`.
+std::vector<JsonLine> load_jsonl_file(const std::string& path);
+
+}  // namespace crawlsim

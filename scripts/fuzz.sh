@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Bounded libFuzzer runs of every reader (built by the sanitize preset), seeded with configs/ and
+# tests/data/bad/. A crash (any exception that is not a refusal of bad input, or a sanitizer
+# report) fails the script; the crashing input is left in build/sanitize/fuzz-crashes/ — add it
+# to tests/data/bad/ as a regression case.
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 45; FUZZ_TARGETS="fuzz_robot ..." to choose)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-45}
+bin=build/sanitize/fuzz
+targets=${FUZZ_TARGETS:-fuzz_robot fuzz_motion fuzz_gait fuzz_sweep_spec fuzz_csv fuzz_events}
+crashes=build/sanitize/fuzz-crashes
+mkdir -p "$crashes"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+seeds() {  # seeds TARGET DIR: the seed corpus of one target
+  case $1 in
+    fuzz_robot) cp configs/robots/*.json tests/data/bad/*.json "$2"/ ;;
+    fuzz_motion) cp configs/motions/*.json tests/data/bad/motion/*.json "$2"/ ;;
+    fuzz_gait) cp configs/gaits/*.json tests/data/bad/gait/*.json "$2"/ ;;
+    fuzz_sweep_spec) cp tests/data/fuzz-seeds/sweep-spec.json tests/data/bad/sweep-spec/*.json "$2"/ ;;
+    fuzz_csv) cp tests/data/fuzz-seeds/*.csv tests/data/bad/max_velocity/*.csv tests/data/bad/timeline/*.csv "$2"/ ;;
+    fuzz_events) cp tests/data/fuzz-seeds/events.jsonl tests/data/bad/events/*.jsonl "$2"/ ;;
+  esac
+}
+status=0
+for t in $targets; do
+  corpus=$work/$t; mkdir -p "$corpus"
+  seeds "$t" "$corpus"
+  log=$work/$t.log
+  if TMPDIR=$work ASAN_OPTIONS=detect_leaks=1 "$bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+       -max_len=65536 -artifact_prefix="$crashes/$t-" "$corpus" >"$log" 2>&1; then
+    echo "$t: $(grep -o 'Done [0-9]* runs' "$log" | tail -1 | grep -o '[0-9]*') executions in ${seconds} s, no crash"
+  else
+    echo "$t: CRASH (input in $crashes):"; tail -40 "$log"; status=1
+  fi
+done
+exit $status

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/io/line_files.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (quoted) throw ConfigError(where, "", "unterminated quoted cell");
+  out.push_back(cur);
+  return out;
+}
+
+std::string strip_cr(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return line;
+}
+
+}  // namespace
+
+CsvTable CsvTable::load(const std::string& path) { return parse(read_input_file(path), path); }
+
+CsvTable CsvTable::parse(const std::string& text, const std::string& file) {
+  CsvTable t;
+  t.file_ = file;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    line = strip_cr(line);
+    if (line.empty()) continue;
+    const std::string where = file + ":" + std::to_string(n);
+    auto cells = split_csv_line(line, where);
+    if (t.header_.empty()) {
+      t.header_ = std::move(cells);
+      continue;
+    }
+    if (cells.size() != t.header_.size())
+      throw ConfigError(where, "", "expected " + std::to_string(t.header_.size()) + " cells as in the header, found " +
+                                       std::to_string(cells.size()));
+    t.rows_.push_back(std::move(cells));
+    t.lines_.push_back(n);
+  }
+  if (t.header_.empty()) throw ConfigError(file, "", "empty file (expected a CSV header line)");
+  return t;
+}
+
+bool CsvTable::has_column(const std::string& name) const {
+  return std::find(header_.begin(), header_.end(), name) != header_.end();
+}
+
+std::size_t CsvTable::column(const std::string& name) const {
+  const auto it = std::find(header_.begin(), header_.end(), name);
+  if (it == header_.end()) throw ConfigError(file_ + ":1", "", "no column \"" + name + "\" in the header");
+  return static_cast<std::size_t>(it - header_.begin());
+}
+
+const std::string& CsvTable::text(std::size_t row, std::size_t col) const { return rows_.at(row).at(col); }
+
+void CsvTable::fail(std::size_t row, std::size_t col, const std::string& problem) const {
+  throw ConfigError(file_ + ":" + std::to_string(lines_.at(row)), "column " + header_.at(col), problem);
+}
+
+double CsvTable::number(std::size_t row, std::size_t col) const {
+  const std::string& cell = text(row, col);
+  const auto v = parse_number(cell);
+  if (!v) fail(row, col, "expected a finite number, found \"" + cell + "\"");
+  return *v;
+}
+
+std::optional<double> CsvTable::number_or_empty(std::size_t row, std::size_t col) const {
+  if (text(row, col).empty()) return std::nullopt;
+  return number(row, col);
+}
+
+std::vector<JsonLine> load_jsonl_file(const std::string& path) {
+  const std::string text = read_input_file(path);
+  std::istringstream in(text);
+  std::vector<JsonLine> out;
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    line = strip_cr(line);
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    out.push_back({n, parse_json_text(line, path + ":" + std::to_string(n))});
+  }
+  return out;
+}
+
+}  // namespace crawlsim

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Hostile command lines (the audit's classes): each ends with the expected exit code (1 or 2)
+# within 60 s and 4 GB, names the flag, file or pointer in its message, and writes nothing.
+# Usage: hostile.sh CRAWLSIM SOURCE_DIR [--no-memory-limit] (sanitizer builds reserve huge
+# virtual memory, so they run without the 4 GB limit).
+set -u
+bin=$1; src=$2; limit_mem=1; [ "${3:-}" = "--no-memory-limit" ] && limit_mem=0
+fails=0; count=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+"$bin" simulate --speed 0.3 --duration 2 --out "$tmp/run" -q || { echo "FAIL: cannot make a run folder"; exit 1; }
+mkdir -p "$tmp/in" "$tmp/w"
+listing() { (cd "$tmp" && find . -type f | grep -v '^./w/' | sort); }
+case_() {  # case_ EXIT FRAGMENT ARGS...  (OUT in ARGS is the folder that must stay unwritten)
+  local want=$1 fragment=$2; shift 2
+  count=$((count + 1))
+  local args=() a
+  for a in "$@"; do args+=("${a//OUT/$tmp/w/out}"); done
+  local before; before=$(listing)
+  local err rc
+  err=$(cd "$tmp/w" && if [ "$limit_mem" = 1 ]; then ulimit -v 4194304; fi; timeout 60 "$bin" "${args[@]}" 2>&1 >/dev/null); rc=$?
+  [ "$rc" -eq "$want" ] || { echo "FAIL [$*]: exit $rc, expected $want: $err"; fails=$((fails + 1)); }
+  case "$err" in *"$fragment"*) ;; *) echo "FAIL [$*]: message '$err' lacks '$fragment'"; fails=$((fails + 1));; esac
+  [ -z "$(ls -A "$tmp/w")" ] || { echo "FAIL [$*]: wrote $(ls -A "$tmp/w")"; fails=$((fails + 1)); rm -rf "${tmp:?}/w/"*; }
+  [ "$(listing)" = "$before" ] || { echo "FAIL [$*]: changed the files it read"; fails=$((fails + 1)); }
+}
+R=$tmp/run
+# finite values that used to reach an exact conversion as inf/NaN
+case_ 2 "--speed must be between" simulate --speed 1e-300 --out OUT
+case_ 2 "--crab-angle: expected an angle" simulate --crab-angle 1e308deg --out OUT
+case_ 2 "--crab-angle: the angle must be between" simulate --crab-angle 1e6 --out OUT
+case_ 2 "--radius must be between" simulate --motion turn --radius 1e-300 --out OUT
+# hangs and unbounded memory
+case_ 2 "--duration must be between" simulate --duration 1e9 --out OUT
+case_ 2 "--duration must be" sweep --motion crab --duration inf --out OUT
+case_ 2 "--sample-period must be between" simulate --sample-period 1e-9 --out OUT
+case_ 2 "timeline rows, more than" simulate --sample-period 1e-4 --duration 3600 --out OUT
+case_ 2 "more than 1000000" sweep --motion crab --angles 0:359deg:0.01deg --speeds 0.001:10:0.001 --out OUT
+case_ 2 "more than 100000 grid values" sweep --motion crab --angles 0:1:1e-9 --out OUT
+case_ 2 "--jobs must be from 1 to 256" sweep --motion crab --jobs 100000 --out OUT
+case_ 2 "--speeds: speeds must be between" sweep --motion crab --speeds 0:1:0.5 --out OUT
+# written before validated
+case_ 2 "--radii: radii must be between" reproduce --out OUT --radii 0:1:0.5
+case_ 2 "--duration must be" reproduce --out OUT --duration 1e9
+# garbage silently accepted
+case_ 2 "--shard: expected K/N" sweep --motion crab --shard 1x/2 --out OUT
+case_ 2 "--shard: expected K/N" sweep --motion crab --shard 0/2 --out OUT
+case_ 2 "--direction applies to turns" sweep --motion crab --direction both --out OUT
+case_ 2 "too many positional" simulate stray --out OUT
+case_ 2 "too many positional" vmax 0.5
+case_ 2 "--decision and --time are alternatives" explain --run "$R" --decision 1 --time 10 --out OUT
+case_ 2 "--decision: N counts from 1" explain --run "$R" --decision 0 --out OUT
+case_ 2 "--robot goes with --state" explain --run "$R" --decision 1 --robot "$src/configs/robots/dresscher2014.json" --out OUT
+case_ 2 "--a must be smaller than l_step" vmax --a 1 --l-step 0.5
+case_ 2 "--l-step must be between" vmax --l-step 1e308 --d 1e308
+case_ 2 "--t-step must be between" vmax --t-step 1e-300
+# messages
+case_ 2 "'walk' is neither a motion (crab, turn, crab-turn)" simulate --motion walk --out OUT
+case_ 2 "'trot' is neither a gait (wave, random, periodic" simulate --gait trot --out OUT
+case_ 2 "--motion: expected crab, turn or crab-turn" sweep --motion walk --out OUT
+case_ 2 "is a directory, expected a file" simulate --robot "$src/configs" --out OUT
+case_ 2 "missing.json: cannot open file" simulate --robot "$tmp/in/missing.json" --out OUT
+case_ 2 "holds no sweep results" report "$tmp/in"
+echo "$count hostile command lines checked, $fails problems"
+[ "$fails" -eq 0 ]
