@@ -10,11 +10,18 @@ add_executable(crawlsim_tests
   test_periodic.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
-catch_discover_tests(crawlsim_tests)
+catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
 target_compile_definitions(crawlsim_tests PRIVATE CRAWLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(crawlsim_tests PRIVATE CGAL::CGAL)
 
 add_test(NAME cli.bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:crawlsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+set(CRAWLSIM_HOSTILE_FLAGS "")
+if(CRAWLSIM_SANITIZE)
+  set(CRAWLSIM_HOSTILE_FLAGS --no-memory-limit)
+endif()
+add_test(NAME cli.hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR} ${CRAWLSIM_HOSTILE_FLAGS})
+# The sanitizer run (ctest --preset sanitize) covers the unit tests and the hostile-input corpus.
+set_tests_properties(cli.bad_inputs cli.hostile PROPERTIES LABELS sanitize)
 add_test(NAME cli.basics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweeps.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:crawlsim>)

@@ -70,7 +70,7 @@ TEST_CASE("motion and gait files are validated with JSON pointers", "[config]") 
   CHECK_THROWS_WITH(parse_motion(nlohmann::json::parse(R"({"type": "hop"})"), "m.json"),
                     Catch::Contains("m.json: /type: expected one of crab, turn, crab-turn"));
   CHECK_THROWS_WITH(parse_motion(nlohmann::json::parse(R"({"type": "crab", "speed": 0})"), "m.json"),
-                    Catch::Contains("/speed: must be positive"));
+                    Catch::Contains("/speed: must be between 0.0001 and 10"));
   const MotionSpec m = parse_motion(nlohmann::json::parse(R"({"type": "crab", "crab_angle": "90deg"})"), "m.json");
   CHECK(m.crab_angle == Approx(3.14159265358979323846 / 2));
   CHECK_THROWS_WITH(parse_gait(nlohmann::json::parse(R"({"mode": "wave", "lift_samples": 2.5})"), "g.json"),

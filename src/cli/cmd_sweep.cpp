@@ -103,11 +103,10 @@ std::pair<RobotConfig, SweepSpec> spec_from_folder(const po::variables_map& vm, 
   if (vm.count("motion") && motion_option(vm["motion"].as<std::string>()) != spec.motion)
     throw UsageError("--motion " + vm["motion"].as<std::string>() + ": " + dir + " holds a " + motion_type_name(spec.motion) +
                      " sweep");
-  if (doc.contains("shard") && !vm.count("shard")) {
-    const auto kn = parse_shard(doc["shard"].is_string() ? doc["shard"].get<std::string>() : std::string());
-    if (!kn) throw ConfigError(path, "/shard", "expected K/N with 1 <= K <= N");
-    opt.shard_k = kn->first;
-    opt.shard_n = kn->second;
+  const auto [k, n] = read_shard(doc, path);
+  if (!vm.count("shard")) {
+    opt.shard_k = k;
+    opt.shard_n = n;
   }
   return {parse_robot(spec.robot_source, path + "#/robot"), spec};
 }

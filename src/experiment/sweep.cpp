@@ -85,6 +85,15 @@ std::optional<std::pair<int, int>> parse_shard(const std::string& text) {
   return std::make_pair(k, n);
 }
 
+std::pair<int, int> read_shard(const nlohmann::json& doc, const std::string& file) {
+  const JsonNode root(doc, file, "");
+  if (!root.has("shard")) return {1, 1};
+  const JsonNode s = root.at("shard");
+  const auto kn = parse_shard(s.as_string());
+  if (!kn) s.fail("expected K/N with 1 <= K <= N, found \"" + s.as_string() + "\"");
+  return *kn;
+}
+
 long SweepSpec::run_count() const {
   const double dirs = motion == MotionType::Crab ? 1.0 : static_cast<double>(directions.size());
   const double n = static_cast<double>(gaits.size()) * static_cast<double>(params.size()) * dirs *
@@ -147,12 +156,13 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
 SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
-  const bool crab = root.has("motion") && root.at("motion").raw() == "crab";
+  const std::string motion = root.one_of("motion", {"crab", "turn", "crab-turn"});
+  const bool crab = motion == "crab";
   const char* params_key = crab ? "crab_angles" : "radii";
   root.allow_only({"motion", "gaits", crab ? "crab_angles" : "radii", "directions", "speeds", "duration", "gait", "robot",
                    "crawlsim_version", "shard"});
   SweepSpec spec;
-  spec.motion = *parse_motion_type(root.one_of("motion", {"crab", "turn", "crab-turn"}));
+  spec.motion = *parse_motion_type(motion);
   auto array_of = [&](const char* key, auto read) {
     const JsonNode a = root.at(key);
     const std::size_t n = a.array_size();

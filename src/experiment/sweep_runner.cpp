@@ -18,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <thread>
+#include <tuple>
 
 #include "crawlsim/core/version.hpp"
 #include "crawlsim/io/atomic_file.hpp"
@@ -288,16 +289,8 @@ ShardFolder read_shard_folder(const std::string& dir) {
   const std::string path = dir + "/sweep-spec.json";
   ShardFolder f;
   f.doc = load_json_file(path);
-  const JsonNode root(f.doc, path, "");
-  root.require_object();
-  if (root.has("shard")) {
-    const JsonNode s = root.at("shard");
-    const auto kn = parse_shard(s.as_string());
-    if (!kn) s.fail("expected K/N with 1 <= K <= N, found \"" + s.as_string() + "\"");
-    f.k = kn->first;
-    f.n = kn->second;
-  }
   SweepSpec::from_json(f.doc, path);
+  std::tie(f.k, f.n) = read_shard(f.doc, path);
   f.doc.erase("shard");
   return f;
 }

@@ -264,7 +264,9 @@ class StrictDomBuilder : public nlohmann::json_sax<nlohmann::json> {
       ++col;
     }
   }
-  const auto pos = what.find("syntax error");
+  auto pos = what.find("syntax error");
+  if (pos == std::string::npos && what.rfind("[json.exception.", 0) == 0 && what.find("] ") != std::string::npos)
+    pos = what.find("] ") + 2;
   throw ConfigError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " +
                                   (pos == std::string::npos ? what : what.substr(pos)));
 }

@@ -35,7 +35,8 @@ Eigen::Vector2d read_limits(const JsonNode& n, const std::string& key, const Eig
   if (!n.has(key)) return fallback;
   const JsonNode l = n.at(key);
   if (l.array_size() != 2) l.fail("expected [min, max]");
-  const Eigen::Vector2d v(l.at(std::size_t{0}).as_number_in(-bound, bound), l.at(std::size_t{1}).as_number_in(-bound, bound));
+  const double lo = l.at(std::size_t{0}).as_number_in(-bound, bound);
+  const Eigen::Vector2d v(lo, l.at(std::size_t{1}).as_number_in(-bound, bound));
   if (!(v.x() < v.y())) l.fail("min must be smaller than max");
   return v;
 }

@@ -308,11 +308,11 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   for (const JsonLine& l : load_jsonl_file(events_path)) {
     const JsonNode e(l.value, l.where(events_path), "");
     const std::string kind = e.string("event");
+    const double t = e.number_in("t", 0.0, limits::kMaxDuration);
     if (kind == "touchdown") {
       feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
     } else if (kind == "decision") {
       ++count;
-      const double t = e.number_in("t", 0.0, limits::kMaxDuration);
       if ((decision && count == *decision) || (time && t <= *time + 1e-12)) {
         in.t = t;
         in.lt = event_leg(e, "LT");

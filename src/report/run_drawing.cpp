@@ -14,6 +14,7 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/format.hpp"
@@ -77,13 +78,13 @@ std::vector<RunEvent> read_events(const std::string& path) {
     const JsonNode e(l.value, l.where(path), "");
     RunEvent ev;
     ev.kind = e.string("event");
+    ev.t = e.number_in("t", 0.0, limits::kMaxDuration);
     if (ev.kind == "touchdown") {
       ev.leg = event_leg(e);
       ev.at = e.vec2("at");
     } else if (ev.kind == "lift") {
       ev.leg = event_leg(e);
-      ev.t = e.number("t");
-      ev.touchdown_t = e.number("touchdown_t");
+      ev.touchdown_t = e.number_in("touchdown_t", 0.0, limits::kMaxDuration);
     }
     out.push_back(ev);
   }

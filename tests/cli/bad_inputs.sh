@@ -32,7 +32,7 @@ for f in "$dir"/gait/*.json; do
 done
 for f in "$dir"/events/*.jsonl; do
   rm -rf "$tmp/case"; cp -r "$tmp/run" "$tmp/case"; cp "$f" "$tmp/case/events.jsonl"
-  check "$f" "${f%.jsonl}.expect" "$tmp/case" "$bin" explain --run "$tmp/case" --decision 1 --out "$tmp/out"
+  check "$f" "${f%.jsonl}.expect" "$tmp/case" "$bin" explain --run "$tmp/case" --time 3600 --out "$tmp/out"
   check "$f (draw)" "${f%.jsonl}.expect" "$tmp/case" "$bin" draw "$tmp/case"
 done
 for f in "$dir"/timeline/*.csv; do

@@ -34,7 +34,7 @@ started() {  # started DIR N: waits until DIR/checkpoint.jsonl has N lines
     sleep 0.05
   done
 }
-in_session() { ps -eo sid=,pid= | awk -v s="$1" '$1 == s {print $2}'; }
+in_session() { ps -eo sid=,pid=,stat= | awk -v s="$1" '$1 == s && $3 !~ /^Z/ {print $2}'; }  # running (not zombie)
 # SIGKILL of the parent alone: its workers must die with it (none running one second later).
 setsid "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/killed" & pid=$!
 started "$tmp/killed" 4

@@ -27,6 +27,8 @@ struct Grid {
 
 /// Parses a shard "K/N" (1 <= K <= N <= limits::kMaxGridRuns, plain decimal integers).
 std::optional<std::pair<int, int>> parse_shard(const std::string& text);
+/// The "shard" member of a sweep-spec.json document ({1, 1} when absent); ConfigError naming `file`.
+std::pair<int, int> read_shard(const nlohmann::json& doc, const std::string& file);
 
 /// @brief One sweep (paper Fig. 13 a/b/c): a motion type, gait modes, the motion parameter grid
 /// (crab angles or radii, with turn directions) and the speed grid. Stored as sweep-spec.json so
