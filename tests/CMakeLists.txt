@@ -8,6 +8,7 @@ add_executable(crawlsim_tests
   test_geometry.cpp
   test_gait.cpp
   test_periodic.cpp
+  test_hardening.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)

@@ -47,7 +47,8 @@ int cmd_explain(const std::vector<std::string>& args) {
     print_help("crawlsim explain (--run DIR (--decision N | --time t) | --state S.json [--robot R] [--motion M] [--gait G]) --out DIR",
                desc,
                "  crawlsim simulate --speed 0.3 --out runs/fwd && crawlsim explain --run runs/fwd --decision 1 --out ex/first\n"
-               "  crawlsim explain --run runs/crab45 --time 6.0 --out ex/fail\n"
+               "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45\n"
+               "  crawlsim explain --run runs/crab45 --decision 1 --out ex/stuck     # why none was found (exit 1)\n"
                "writes DIR/explain.svg (areas O, D, A, B, C, combination, chosen foothold) and DIR/explain.json\n");
     return kExitOk;
   }

@@ -4,7 +4,7 @@
 # within 60 s, the expected fragment (file, line or JSON pointer, problem) on stderr, and
 # nothing written — neither an output folder nor a drawing or report in the folder read.
 set -u
-bin=$1; dir=$2; fails=0; count=0
+bin=$(realpath "$1"); dir=$2; fails=0; count=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 "$bin" simulate --speed 0.3 --duration 2 --out "$tmp/run" -q || { echo "FAIL: cannot make a run folder"; exit 1; }
 "$bin" sweep --motion crab --angles 0 --speeds 0.1 --duration 0.5 --gait wave --jobs 1 -q --out "$tmp/sweep" \

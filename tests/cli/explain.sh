@@ -37,5 +37,11 @@ else
   fail "the 45 deg run had no failing decision"
 fi
 "$bin" explain --run "$tmp/fwd" --decision 100000 --out "$tmp/ex3" >/dev/null 2>&1; [ $? -eq 2 ] || fail "a missing decision exits 2"
+# README's and explain --help's "why none was found" example really finds none.
+"$bin" simulate --motion crab --crab-angle 45deg --gait random --out "$tmp/crab45" -q
+"$bin" explain --run "$tmp/crab45" --decision 1 --out "$tmp/ex4" >/dev/null; [ $? -eq 1 ] || fail "the README's 'why none was found' example found a foothold"
+# simulate without --svg into a folder with an older --svg run leaves no stale drawing.
+"$bin" simulate --speed 0.2 --duration 1 --out "$tmp/fwd" -q || fail "simulate into a used folder"
+[ ! -e "$tmp/fwd/run.svg" ] && [ ! -e "$tmp/fwd/gait.svg" ] || fail "stale run.svg/gait.svg of the older --svg run left in the folder"
 echo "explain: $fails problems"
 [ "$fails" -eq 0 ]

@@ -5,7 +5,7 @@
 # Usage: hostile.sh CRAWLSIM SOURCE_DIR [--no-memory-limit] (sanitizer builds reserve huge
 # virtual memory, so they run without the 4 GB limit).
 set -u
-bin=$1; src=$2; limit_mem=1; [ "${3:-}" = "--no-memory-limit" ] && limit_mem=0
+bin=$(realpath "$1"); src=$2; limit_mem=1; [ "${3:-}" = "--no-memory-limit" ] && limit_mem=0
 fails=0; count=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 "$bin" simulate --speed 0.3 --duration 2 --out "$tmp/run" -q || { echo "FAIL: cannot make a run folder"; exit 1; }
