@@ -25,7 +25,7 @@ TEST_CASE("duplicate JSON keys are refused with the pointer of the second one", 
   CHECK(parse_json_text(R"({"a": {"b": 1}, "b": 2})", "f.json")["b"] == 2);
 }
 
-TEST_CASE("JSON nesting is limited to 64 levels; syntax errors name line and column", "[hardening]") {
+TEST_CASE("JSON nesting is limited to 64 levels and syntax errors name line and column", "[hardening]") {
   const auto nested = [](std::size_t n) { return std::string(n, '[') + std::string(n, ']'); };
   CHECK_NOTHROW(parse_json_text(nested(kMaxJsonDepth), "f.json"));
   CHECK_THROWS_WITH(parse_json_text(nested(kMaxJsonDepth + 1), "f.json"), Catch::Contains("nesting deeper than 64 levels"));

@@ -9,7 +9,7 @@ namespace crawlsim {
 /// Readers never see a partial file; an interrupted write leaves the old file (or none).
 void write_file_atomic(const std::string& path, const std::string& contents);
 
-/// Creates a directory and its parents if missing (UsageError when that is impossible).
+/// Creates a directory and its parents if missing (IoError when that is impossible).
 void ensure_directory(const std::string& path);
 
 }  // namespace crawlsim

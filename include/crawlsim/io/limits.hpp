@@ -33,8 +33,8 @@ inline constexpr double kMaxSamplePeriod = 60.0;
 inline constexpr double kMaxControlPeriod = 1.0;
 inline constexpr double kMaxSamples = 1e6;           ///< duration / sample period (timeline rows)
 inline constexpr double kMaxTicks = 1e7;             ///< duration / control period
-inline constexpr int kMaxAreaVertices = 256;         ///< vertices of a reachable area
-inline constexpr int kMaxArcSegments = 64;           ///< three-dof arc_segments
+inline constexpr int kMaxAreaVertices = 64;          ///< vertices of a reachable area
+inline constexpr int kMaxArcSegments = 60;           ///< three-dof arc_segments (<= 63 vertices)
 inline constexpr int kMaxDiskVertices = 64;
 inline constexpr int kMaxLiftSamples = 64;
 inline constexpr int kMaxORings = 32;
