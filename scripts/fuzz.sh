@@ -13,15 +13,17 @@ targets=${FUZZ_TARGETS:-fuzz_robot fuzz_motion fuzz_gait fuzz_sweep_spec fuzz_cs
 crashes=build/sanitize/fuzz-crashes
 mkdir -p "$crashes"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-seeds() {  # seeds TARGET DIR: the seed corpus of one target
+seeds() {  # seeds TARGET DIR: the seed corpus of one target (file names prefixed by their folder)
+  local files
   case $1 in
-    fuzz_robot) cp configs/robots/*.json tests/data/bad/*.json "$2"/ ;;
-    fuzz_motion) cp configs/motions/*.json tests/data/bad/motion/*.json "$2"/ ;;
-    fuzz_gait) cp configs/gaits/*.json tests/data/bad/gait/*.json "$2"/ ;;
-    fuzz_sweep_spec) cp tests/data/fuzz-seeds/sweep-spec.json tests/data/bad/sweep-spec/*.json "$2"/ ;;
-    fuzz_csv) cp tests/data/fuzz-seeds/*.csv tests/data/bad/max_velocity/*.csv tests/data/bad/timeline/*.csv "$2"/ ;;
-    fuzz_events) cp tests/data/fuzz-seeds/events.jsonl tests/data/bad/events/*.jsonl "$2"/ ;;
+    fuzz_robot) files=(configs/robots/*.json tests/data/bad/*.json) ;;
+    fuzz_motion) files=(configs/motions/*.json tests/data/bad/motion/*.json) ;;
+    fuzz_gait) files=(configs/gaits/*.json tests/data/bad/gait/*.json) ;;
+    fuzz_sweep_spec) files=(tests/data/fuzz-seeds/sweep-spec.json tests/data/bad/sweep-spec/*.json) ;;
+    fuzz_csv) files=(tests/data/fuzz-seeds/*.csv tests/data/bad/max_velocity/*.csv tests/data/bad/timeline/*.csv) ;;
+    fuzz_events) files=(tests/data/fuzz-seeds/events.jsonl tests/data/bad/events/*.jsonl) ;;
   esac
+  for f in "${files[@]}"; do cp "$f" "$2/$(basename "$(dirname "$f")")-$(basename "$f")"; done
 }
 status=0
 for t in $targets; do

@@ -6,6 +6,10 @@ bin=$1; src=$2; fails=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 check "--version" '"$bin" --version | grep -q "^crawlsim [0-9]"'
 for c in vmax simulate; do check "$c --help has examples" '"$bin" $c --help | grep -q "examples:"'; done
+for c in vmax simulate sweep merge reproduce report explain draw; do
+  check "$c --help lists exit codes 0-3" '"$bin" $c --help | grep -q "exit codes: 0 ok, 1 .*2 bad" && "$bin" $c --help | grep -q "3 internal error"'
+done
+check "crawlsim --help lists exit code 3" '"$bin" --help | grep -q "3 internal error"'
 check "unknown command exits 2" '"$bin" frobnicate >/dev/null 2>&1; [ $? -eq 2 ]'
 check "unknown option exits 2" '"$bin" vmax --bogus >/dev/null 2>&1; [ $? -eq 2 ]'
 check "vmax prints eq. (5)" '"$bin" vmax | grep -q "1.0238"'
