@@ -193,7 +193,8 @@ std::string write_report(const std::string& dir) {
   if (fs::exists(dir + "/vmax.json")) {
     const auto j = load_json_file(dir + "/vmax.json");
     const JsonNode root(j, dir + "/vmax.json", "");
-    vmax_geom = root.at("robot").number_in("V", 0.0, kMaxReportVmax);
+    const JsonNode robot_v = root.at("robot").at("V");
+    if (!robot_v.raw().is_null()) vmax_geom = robot_v.as_number_in(0.0, kMaxReportVmax);
     vmax_paper = root.at("paper_eq5").number_in("V", 0.0, kMaxReportVmax);
     periodic_top = root.number_in_or("periodic_top_speed", 0.0, 0.0, kMaxReportVmax);
   } else {
