@@ -111,6 +111,20 @@ std::pair<RobotConfig, SweepSpec> spec_from_folder(const po::variables_map& vm, 
   return {parse_robot(spec.robot_source, path + "#/robot"), spec};
 }
 
+/// The sweep the grid options describe (--motion required; options of the other motion refused).
+std::pair<RobotConfig, SweepSpec> sweep_from_options(const po::variables_map& vm) {
+  if (!vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
+  const MotionType motion = motion_option(vm["motion"].as<std::string>());
+  const bool crab = motion == MotionType::Crab;
+  if (crab && given(vm, "direction"))
+    throw UsageError("--direction applies to turns (turn, crab-turn); a crab motion has no direction");
+  if (crab && given(vm, "radii")) throw UsageError("--radii applies to turns; use --angles");
+  if (!crab && given(vm, "angles")) throw UsageError("--angles applies to crab motions; use --radii");
+  RobotConfig robot = load_robot_option(vm);
+  SweepSpec spec = make_spec(motion, vm, robot, vm[crab ? "angles" : "radii"].as<std::string>(), vm["direction"].as<std::string>());
+  return {std::move(robot), std::move(spec)};
+}
+
 void shard_option(const po::variables_map& vm, SweepOptions& opt) {
   if (!vm.count("shard")) return;
   const std::string s = vm["shard"].as<std::string>();
@@ -143,7 +157,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
                "  crawlsim sweep --motion crab --angles 0:90deg:22.5deg --gait wave --jobs 2 --out sweeps/q1\n"
                "  crawlsim sweep --motion turn --radii 0.5:4:0.5 --direction both --out sweeps/turn\n"
                "  crawlsim sweep --motion crab --shard 2/4 --out shards/2          # then: crawlsim merge shards/* --out all\n"
-               "  crawlsim sweep --motion crab --out sweeps/crab --resume          # after an interruption\n"
+               "  crawlsim sweep --out sweeps/crab --resume                        # after an interruption (sweep from the folder)\n"
                "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json)\n");
     return kExitOk;
   }
@@ -153,17 +167,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
   opt.resume = vm.count("resume") > 0;
   shard_option(vm, opt);
   const bool from_folder = opt.resume && !any_grid_option(vm) && std::filesystem::exists(out + "/sweep-spec.json");
-  if (!from_folder && !vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
-  const MotionType motion = from_folder ? MotionType::Crab : motion_option(vm["motion"].as<std::string>());
-  if (!from_folder && motion == MotionType::Crab && given(vm, "direction"))
-    throw UsageError("--direction applies to turns (turn, crab-turn); a crab motion has no direction");
-  if (!from_folder && motion == MotionType::Crab && given(vm, "radii")) throw UsageError("--radii applies to turns; use --angles");
-  if (!from_folder && motion != MotionType::Crab && given(vm, "angles")) throw UsageError("--angles applies to crab motions; use --radii");
-  auto [robot, spec] = from_folder ? spec_from_folder(vm, out, opt)
-                                   : std::pair<RobotConfig, SweepSpec>{load_robot_option(vm), SweepSpec{}};
-  if (!from_folder)
-    spec = make_spec(motion, vm, robot, vm[motion == MotionType::Crab ? "angles" : "radii"].as<std::string>(),
-                     vm["direction"].as<std::string>());
+  const auto [robot, spec] = from_folder ? spec_from_folder(vm, out, opt) : sweep_from_options(vm);
   opt.label = "sweep " + motion_type_name(spec.motion);
   const auto records = run_sweep(robot, spec, opt);
   if (!vm.count("quiet"))
