@@ -343,7 +343,7 @@ TEST_CASE("body.com_height is required with a mass when no leg is three-dof", "[
   doc["body"].erase("com_height");
   CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("/body/com_height"));
   doc["body"] = {{"mass", -1.0}, {"com_height", 0.3}};
-  CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("/body/mass: must be positive"));
+  CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("/body/mass: must be between 1e-06 and 1e+06"));
 }
 
 TEST_CASE("on a straight path a stance leg does no net work: hip pitch and knee powers cancel", "[statics][kinematics]") {

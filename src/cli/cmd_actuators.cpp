@@ -37,7 +37,7 @@ int cmd_actuators(const std::vector<std::string>& args) {
   const std::string format = vm["format"].as<std::string>();
   if (format != "text" && format != "markdown" && format != "json")
     throw UsageError("--format: expected text, markdown or json, got '" + format + "'");
-  RunInputs in = read_run_inputs(vm);
+  RunInputs in = read_run_inputs(vm, "crawlsim actuators");
   double mass = 0.0, height = 0.0;
   positive_option(vm, "mass", mass);
   positive_option(vm, "com-height", height);

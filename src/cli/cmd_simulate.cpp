@@ -26,19 +26,22 @@ int cmd_simulate(const std::vector<std::string>& args) {
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45\n"
                "  crawlsim simulate --motion turn --radius 2 --speed 0.1 --direction right --out runs/turn2\n"
                "  crawlsim simulate --robot configs/robots/three-dof-leg.json --speed 0.3 --out runs/3dof --svg\n"
-               "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json; exit 1 when the run fails.\n"
+               "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json (and with --svg run.svg, gait.svg; without it\n"
+               "older drawings in DIR are removed); exit 1 when the run fails.\n"
                "With body.mass in the robot: leg forces (and for three-dof legs torques) in the timeline and summary;\n"
                "crawlsim actuators prints them as a table.\n");
     return kExitOk;
   }
   if (!vm.count("out")) throw UsageError("crawlsim simulate: --out DIR is required (see --help)");
-  const RunInputs in = read_run_inputs(vm);
+  const RunInputs in = read_run_inputs(vm, "crawlsim simulate");
   const MotionSpec& motion = in.motion;
   Simulator sim(in.robot.model, motion, in.gait, in.options);
   const RunResult r = sim.run();
   const nlohmann::json config = in.config();
-  write_run(vm["out"].as<std::string>(), r, config);
-  if (vm.count("svg")) draw_run(vm["out"].as<std::string>());
+  const std::string out = vm["out"].as<std::string>();
+  write_run(out, r, config);
+  if (vm.count("svg")) draw_run(out);
+  else remove_run_drawings(out);
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_type_name(motion.type) << " at " << motion.speed
               << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";

@@ -3,6 +3,7 @@
 
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"
 
 namespace crawlsim::cli {
@@ -24,25 +25,21 @@ void add_run_options(po::options_description& desc) {
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]");
 }
 
-RunInputs read_run_inputs(const po::variables_map& vm) {
-  RunInputs in{load_robot_option(vm), {}, {}, {}};
-  const std::string m = vm["motion"].as<std::string>();
-  if (const auto type = parse_motion_type(m)) in.motion.type = *type;
-  else in.motion = load_motion_file(m);
-  const std::string g = vm["gait"].as<std::string>();
-  if (const auto mode = parse_gait_mode(g)) in.gait.mode = *mode;
-  else in.gait = load_gait_file(g);
-  auto positive = [&](const char* name, double& target) { positive_option(vm, name, target); };
-  positive("speed", in.motion.speed);
-  positive("radius", in.motion.radius);
-  positive("duration", in.motion.duration);
+RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
+  RunInputs in{load_robot_option(vm), motion_name_or_file(vm["motion"].as<std::string>()),
+               gait_name_or_file(vm["gait"].as<std::string>()), {}};
+  bounded_option(vm, "speed", limits::kMinSpeed, limits::kMaxSpeed, in.motion.speed);
+  bounded_option(vm, "radius", limits::kMinRadius, limits::kMaxRadius, in.motion.radius);
+  positive_option(vm, "duration", in.motion.duration);
+  bounded_option(vm, "duration", 0.0, limits::kMaxDuration, in.motion.duration);
   if (vm.count("crab-angle")) in.motion.crab_angle = angle_option(vm, "crab-angle");
   if (vm.count("direction")) {
     const std::string d = vm["direction"].as<std::string>();
     if (d != "left" && d != "right") throw UsageError("--direction: expected left or right, got '" + d + "'");
     in.motion.direction = d == "left" ? 1 : -1;
   }
-  positive("sample-period", in.options.sample_period);
+  bounded_option(vm, "sample-period", limits::kMinPeriod, limits::kMaxSamplePeriod, in.options.sample_period);
+  limits::check_run_work(in.motion, in.gait, in.options.sample_period, command);
   return in;
 }
 

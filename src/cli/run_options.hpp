@@ -22,6 +22,6 @@ struct RunInputs {
 
 /// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period.
 void add_run_options(po::options_description& desc);
-RunInputs read_run_inputs(const po::variables_map& vm);
+RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command);
 
 }  // namespace crawlsim::cli

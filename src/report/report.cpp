@@ -13,6 +13,8 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/format.hpp"
 
@@ -20,28 +22,10 @@ namespace crawlsim {
 
 namespace {
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') { cur += '"'; ++i; }
-      else if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
+constexpr double kMaxReportVmax = 1e6;
+
+/// Grid spacing of a speed or radius axis: `base` up to 10 lines, coarser beyond.
+double axis_step(double top, double base) { return base * std::max(1.0, std::ceil(top / (10.0 * base))); }
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
 
@@ -112,43 +96,41 @@ void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& p
 }  // namespace
 
 std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read " + path);
-  std::string line;
-  std::getline(in, line);
-  const auto header = split_csv(line);
-  auto col = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw UsageError(path + ": no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
+  const CsvTable csv = CsvTable::load(path);
+  const bool crab = csv.has_column("crab_angle_rad");
+  const std::size_t c_param = csv.column(crab ? "crab_angle_rad" : "radius_m");
+  const std::size_t c_gait = csv.column("gait"), c_dir = csv.column("direction"), c_max = csv.column("max_success_speed_mps"),
+                    c_cont = csv.column("max_contiguous_speed_mps"), c_reason = csv.column("first_failure_reason"),
+                    c_motion = csv.column("motion"), c_vmax = csv.column("vmax_eq4_mps");
+  auto bounded = [&](std::size_t r, std::size_t c, double lo, double hi) {
+    const double v = csv.number(r, c);
+    if (v < lo || v > hi) csv.fail(r, c, "must be " + limits::range_text(lo, hi) + ", found " + csv.text(r, c));
+    return v;
   };
-  const bool crab = std::find(header.begin(), header.end(), "crab_angle_rad") != header.end();
-  const std::size_t c_param = col(crab ? "crab_angle_rad" : "radius_m");
-  const std::size_t c_gait = col("gait"), c_dir = col("direction"), c_max = col("max_success_speed_mps"),
-                    c_cont = col("max_contiguous_speed_mps"), c_reason = col("first_failure_reason"),
-                    c_motion = col("motion"), c_vmax = col("vmax_eq4_mps");
   std::optional<std::size_t> c_alpha;
-  if (const auto it = std::find(header.begin(), header.end(), "vmax_alpha_mps"); it != header.end())
-    c_alpha = static_cast<std::size_t>(it - header.begin());
+  if (csv.has_column("vmax_alpha_mps")) c_alpha = csv.column("vmax_alpha_mps");
+  std::array<std::optional<std::size_t>, kActuatorColumns.size()> c_act;
+  for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
+    if (csv.has_column(kActuatorColumns[k])) c_act[k] = csv.column(kActuatorColumns[k]);
   std::vector<MaxVelocityRow> rows;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const auto f = split_csv(line);
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
     MaxVelocityRow r;
-    r.motion = f[c_motion];
-    r.gait = f[c_gait];
-    r.direction = f[c_dir];
-    r.param = std::stod(f[c_param]);
-    r.max_success = std::stod(f[c_max]);
-    r.max_contiguous = std::stod(f[c_cont]);
-    r.first_failure_reason = f[c_reason];
-    r.vmax = std::stod(f[c_vmax]);
-    if (c_alpha && *c_alpha < f.size() && !f[*c_alpha].empty()) r.vmax_alpha = std::stod(f[*c_alpha]);
-    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k) {
-      const auto c = std::find(header.begin(), header.end(), kActuatorColumns[k]);
-      const std::size_t i = static_cast<std::size_t>(c - header.begin());
-      r.actuators[k] = c == header.end() || i >= f.size() || f[i].empty() ? std::nan("") : std::stod(f[i]);
-    }
+    r.motion = csv.text(i, c_motion);
+    r.gait = csv.text(i, c_gait);
+    r.direction = csv.text(i, c_dir);
+    r.param = crab ? bounded(i, c_param, -limits::kMaxAngle, limits::kMaxAngle)
+                   : bounded(i, c_param, limits::kMinRadius, limits::kMaxRadius);
+    r.max_success = bounded(i, c_max, 0.0, limits::kMaxSpeed);
+    r.max_contiguous = bounded(i, c_cont, 0.0, limits::kMaxSpeed);
+    r.first_failure_reason = csv.text(i, c_reason);
+    r.vmax = bounded(i, c_vmax, 0.0, kMaxReportVmax);
+    if (c_alpha)
+      if (const auto v = csv.number_or_empty(i, *c_alpha)) {
+        if (*v < 0.0 || *v > kMaxReportVmax) csv.fail(i, *c_alpha, "must be " + limits::range_text(0.0, kMaxReportVmax));
+        r.vmax_alpha = *v;
+      }
+    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
+      r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
     rows.push_back(r);
   }
   return rows;
@@ -160,7 +142,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
   svg.text(W / 2, 28, "Fig. 13a — max. stable speed [m/s] vs crab angle (straight)", 15, "middle", "#222", true);
   svg.begin_group("grid");
-  for (double v = 0.25; v <= vscale + 1e-9; v += 0.25) {
+  for (double v = axis_step(vscale, 0.25); v <= vscale + 1e-9; v += axis_step(vscale, 0.25)) {
     svg.circle(cx, cy, R * v / vscale, SvgWriter::kGrid, "none");
     svg.text(cx + 4, cy - R * v / vscale - 3, f2(v) + " m/s", 10, "start", "#777");
   }
@@ -232,11 +214,11 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   SvgWriter svg(W, H, title);
   svg.text(W / 2, 28, title, 15, "middle", "#222", true);
   svg.begin_group("axes");
-  for (double v = 0; v <= vtop + 1e-9; v += 0.25) {
+  for (double v = 0; v <= vtop + 1e-9; v += axis_step(vtop, 0.25)) {
     svg.line(x0, Y(v), x0 + pw, Y(v), SvgWriter::kGrid);
     svg.text(x0 - 8, Y(v) + 4, f2(v), 11, "end");
   }
-  for (double r = 0; r <= rmax + 1e-9; r += 0.5) {
+  for (double r = 0; r <= rmax + 1e-9; r += axis_step(rmax, 0.5)) {
     svg.line(X(r), y0, X(r), y0 - ph, SvgWriter::kGrid);
     svg.text(X(r), y0 + 18, f2(r), 11, "middle");
   }
@@ -282,16 +264,27 @@ std::string write_report(const std::string& dir) {
   VmaxCurve curve;
   if (fs::exists(dir + "/vmax.json")) {
     const auto j = load_json_file(dir + "/vmax.json");
-    if (j["robot"]["V"].is_number()) vmax_geom = j["robot"]["V"].get<double>();
-    vmax_paper = j["paper_eq5"]["V"].get<double>();
-    periodic_top = j.value("periodic_top_speed", 0.0);
-    if (j.contains("robot_file"))
-      robot_line = "Robot: `" + j.value("robot_name", std::string("robot")) + "` from `" + j["robot_file"].get<std::string>() +
-                   "`" + (j.value("robot_description", std::string()).empty() ? "" : " — " + j["robot_description"].get<std::string>());
-    if (j.contains("crab_angle_curve"))
-      for (const auto& p : j["crab_angle_curve"])
-        curve.emplace_back(p["crab_angle_deg"].get<double>() * kPi / 180.0,
-                           p["V"].is_number() ? std::optional<double>(p["V"].get<double>()) : std::nullopt);
+    const JsonNode root(j, dir + "/vmax.json", "");
+    const JsonNode robot_v = root.at("robot").at("V");
+    if (!robot_v.raw().is_null()) vmax_geom = robot_v.as_number_in(0.0, kMaxReportVmax);
+    vmax_paper = root.at("paper_eq5").number_in("V", 0.0, kMaxReportVmax);
+    periodic_top = root.number_in_or("periodic_top_speed", 0.0, 0.0, kMaxReportVmax);
+    if (j.contains("robot_file")) {
+      const std::string name = root.has("robot_name") ? root.string("robot_name") : std::string("robot");
+      const std::string description = root.has("robot_description") ? root.string("robot_description") : std::string();
+      robot_line = "Robot: `" + name + "` from `" + root.string("robot_file") + "`" + (description.empty() ? "" : " — " + description);
+    }
+    if (j.contains("crab_angle_curve")) {
+      const JsonNode pts = root.at("crab_angle_curve");
+      const std::size_t n = pts.array_size();
+      if (n > 3600) pts.fail("at most 3600 points");
+      for (std::size_t k = 0; k < n; ++k) {
+        const JsonNode p = pts.at(k);
+        const JsonNode v = p.at("V");
+        curve.emplace_back(p.number_in("crab_angle_deg", -360.0, 360.0) * kPi / 180.0,
+                           v.raw().is_null() ? std::nullopt : std::optional<double>(v.as_number_in(0.0, kMaxReportVmax)));
+      }
+    }
   } else {
     for (const auto& [m, rows] : panels)
       if (!rows.empty()) vmax_geom = rows.front().vmax;
@@ -323,9 +316,10 @@ std::string write_report(const std::string& dir) {
   std::string md = "# crawlsim reproduction of Dresscher et al. (SIMPAR 2014), Fig. 13 and eq. (5)\n\n";
   if (robot_line.empty() && fs::exists(dir + "/crab/sweep.json")) {
     const auto j = load_json_file(dir + "/crab/sweep.json");
-    const auto& r = j["inputs"]["robot"];
-    robot_line = "Robot: `" + r.value("name", std::string("robot")) + "`" +
-                 (r.value("description", std::string()).empty() ? "" : " — " + r["description"].get<std::string>());
+    const JsonNode r = JsonNode(j, dir + "/crab/sweep.json", "").at("inputs").at("robot");
+    const std::string description = r.has("description") ? r.string("description") : std::string();
+    robot_line = "Robot: `" + (r.has("name") ? r.string("name") : std::string("robot")) + "`" +
+                 (description.empty() ? "" : " — " + description);
   }
   if (!robot_line.empty() && robot_line.back() != '.') robot_line += ".";
   md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line) + "\n\n";

@@ -12,5 +12,7 @@ namespace crawlsim {
 /// the normal forces and the joint torques per leg (the outputs of Fig. 4's components 1 and 5).
 /// Both written atomically.
 void draw_run(const std::string& dir);
+/// Removes DIR/run.svg and DIR/gait.svg (drawings of an older run that a new run replaced).
+void remove_run_drawings(const std::string& dir);
 
 }  // namespace crawlsim
