@@ -4,6 +4,7 @@
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/report/actuator_table.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/sim/run_writer.hpp"
@@ -39,8 +40,8 @@ int cmd_actuators(const std::vector<std::string>& args) {
     throw UsageError("--format: expected text, markdown or json, got '" + format + "'");
   RunInputs in = read_run_inputs(vm, "crawlsim actuators");
   double mass = 0.0, height = 0.0;
-  positive_option(vm, "mass", mass);
-  positive_option(vm, "com-height", height);
+  bounded_option(vm, "mass", 1e-6, 1e6, mass);
+  bounded_option(vm, "com-height", 1e-6, limits::kMaxLength, height);
   if (vm.count("mass")) {
     in.robot.model.body.mass_kg = mass;
     in.robot.source["body"]["mass"] = mass;

@@ -23,7 +23,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
                "                         [--duration s] [--sample-period s] --out DIR",
                desc,
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
-               "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45\n"
+               "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45   # fails (exit 1)\n"
                "  crawlsim simulate --motion turn --radius 2 --speed 0.1 --direction right --out runs/turn2\n"
                "  crawlsim simulate --robot configs/robots/three-dof-leg.json --speed 0.3 --out runs/3dof --svg\n"
                "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json (and with --svg run.svg, gait.svg; without it\n"

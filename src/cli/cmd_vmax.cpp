@@ -22,7 +22,7 @@ int cmd_vmax(const std::vector<std::string>& args) {
       ("format", po::value<std::string>()->default_value("text"), "text | json");
   const auto vm = parse_options("vmax", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim vmax [--robot R.json] [--l-step m] [--t-step s] [--a m | --d m] [--format text|json]", desc,
+    print_help("crawlsim vmax [--robot R.json] [--l-step m] [--t-step s] [--a m | --d m] [--crab-angle A] [--format text|json]", desc,
                "  crawlsim vmax                                  # paper eq. (5): 1.0238 m/s\n"
                "  crawlsim vmax --robot configs/robots/dresscher2014.json --format json\n"
                "  crawlsim vmax --l-step 0.4 --t-step 0.12 --d 0.3\n"

@@ -303,6 +303,16 @@ ShardFolder read_shard_folder(const std::string& dir) {
 
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir, const std::string& command_line) {
   if (dirs.empty()) throw UsageError("crawlsim merge: give the shard folders to merge");
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const std::string& d : dirs)
+    if (fs::equivalent(d, out_dir, ec))
+      throw UsageError("crawlsim merge: --out " + out_dir + " is one of the shard folders; choose another --out");
+  if (fs::exists(out_dir + "/sweep-spec.json")) {
+    const auto doc = load_json_file(out_dir + "/sweep-spec.json");
+    if (doc.is_object() && doc.contains("shard"))
+      throw UsageError("crawlsim merge: --out " + out_dir + " holds a shard of a sweep; choose another --out");
+  }
   std::optional<ShardFolder> base;
   std::map<long, RunRecord> all;
   std::vector<bool> seen_shard;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -296,10 +297,15 @@ std::string read_input_file(const std::string& path) {
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxInputBytes)
     throw ConfigError(path, "", "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  std::string data;
+  std::array<char, 1 << 16> buf{};
+  while (in.read(buf.data(), buf.size()) || in.gcount() > 0) {
+    data.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (data.size() > kMaxInputBytes)
+      throw ConfigError(path, "", "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
+  }
   if (in.bad()) throw ConfigError(path, "", "cannot read file");
-  return ss.str();
+  return data;
 }
 
 nlohmann::json load_json_file(const std::string& path) { return parse_json_text(read_input_file(path), path); }

@@ -112,6 +112,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
   std::array<std::optional<std::size_t>, kActuatorColumns.size()> c_act;
   for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
     if (csv.has_column(kActuatorColumns[k])) c_act[k] = csv.column(kActuatorColumns[k]);
+  if (csv.rows() == 0) throw ConfigError(path, "", "no rows after the header (an unfinished or truncated sweep?)");
   std::vector<MaxVelocityRow> rows;
   for (std::size_t i = 0; i < csv.rows(); ++i) {
     MaxVelocityRow r;

@@ -61,5 +61,15 @@ case_ 2 "--motion: expected crab, turn or crab-turn" sweep --motion walk --out O
 case_ 2 "is a directory, expected a file" simulate --robot "$src/configs" --out OUT
 case_ 2 "missing.json: cannot open file" simulate --robot "$tmp/in/missing.json" --out OUT
 case_ 2 "holds no sweep results" report "$tmp/in"
+# found by a hostile user after the merge of issues 9, 11 and 12
+"$bin" sweep --motion crab --angles 0:15deg:15deg --speeds 0.1:0.1:0.1 --gait wave --shard 1/2 --jobs 1 -q --out "$tmp/shard1" \
+  >/dev/null 2>&1 || { echo "FAIL: cannot make a shard"; fails=$((fails + 1)); }
+case_ 2 "is one of the shard folders" merge "$tmp/shard1" --out "$tmp/shard1"
+mkdir -p "$tmp/rep/crab"
+printf 'motion,gait,crab_angle_rad,crab_angle_deg,direction,max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,ratio_to_vmax,vmax_eq4_mps\n' \
+  > "$tmp/rep/crab/max_velocity.csv"
+case_ 2 "no rows after the header" report "$tmp/rep"
+case_ 2 "larger than 512 MiB" vmax --robot /dev/zero
+case_ 2 "--mass must be between" actuators --mass 1e7 --out OUT
 echo "$count hostile command lines checked, $fails problems"
 [ "$fails" -eq 0 ]
