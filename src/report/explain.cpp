@@ -288,7 +288,17 @@ ExplainInput explain_input_from_state(const std::string& path, const RobotConfig
   in.lt = *leg;
   const JsonNode feet = root.at("feet");
   feet.allow_only({"LF", "RF", "RR", "LR"});
-  for (LegId l : kAllLegs) in.feet_W[static_cast<std::size_t>(index(l))] = limits::world_point(feet.at(std::string(leg_name(l))));
+  if (gait.mode == GaitMode::Periodic)
+    throw UsageError("crawlsim explain --state: the periodic gait has no foothold search to explain (use wave or random)");
+  const auto profile = make_motion(motion, robot.model.com_B);
+  const Pose2 pose = profile->body_pose(profile->path_length(in.t));
+  for (LegId l : kAllLegs) {
+    const JsonNode f = feet.at(std::string(leg_name(l)));
+    Vec2& foot = in.feet_W[static_cast<std::size_t>(index(l))];
+    foot = limits::world_point(f);
+    if (!robot.model.leg(l).area.contains_B(pose.to_body(foot)))
+      f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area at t = " + format_double(in.t, "%.6g") + " s");
+  }
   in.source = "state " + path;
   return in;
 }

@@ -71,5 +71,9 @@ printf 'motion,gait,crab_angle_rad,crab_angle_deg,direction,max_success_speed_mp
 case_ 2 "no rows after the header" report "$tmp/rep"
 case_ 2 "larger than 512 MiB" vmax --robot /dev/zero
 case_ 2 "--mass must be between" actuators --mass 1e7 --out OUT
+printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [5, -5], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}\n' > "$tmp/in/far.json"
+case_ 2 "/feet/RF: the foot is outside RF's reachable area" explain --state "$tmp/in/far.json" --out OUT
+printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [0.6, -0.55], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}\n' > "$tmp/in/ok.json"
+case_ 2 "the periodic gait has no foothold search" explain --state "$tmp/in/ok.json" --gait periodic --out OUT
 echo "$count hostile command lines checked, $fails problems"
 [ "$fails" -eq 0 ]
