@@ -24,10 +24,16 @@ struct CheckStats {
   int rows = 0;
 };
 
+/// CGAL's own orientation predicate, an independent check of the project's geometry.
+CGAL::Orientation cgal_orientation(const exact::Point& a, const exact::Point& b, const exact::Point& c) {
+  using P = exact::Kernel::Point_2;
+  return CGAL::orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(c.x(), c.y()));
+}
+
 bool in_triangle(const exact::Point& p, const exact::Point& a, const exact::Point& b, const exact::Point& c) {
-  const auto t = CGAL::orientation(a, b, c);
+  const auto t = cgal_orientation(a, b, c);
   if (t == CGAL::COLLINEAR) return false;
-  return CGAL::orientation(a, b, p) != -t && CGAL::orientation(b, c, p) != -t && CGAL::orientation(c, a, p) != -t;
+  return cgal_orientation(a, b, p) != -t && cgal_orientation(b, c, p) != -t && cgal_orientation(c, a, p) != -t;
 }
 
 bool in_polygon_tol(const std::vector<Vec2>& poly, const Vec2& p, double tol) {
@@ -199,7 +205,7 @@ TEST_CASE("a run is deterministic: same inputs, identical timeline and events", 
 
 TEST_CASE_METHOD(Fig14Forward, "area D is sound and covers most of its exact set at the Fig. 14 stance", "[gait][areas]") {
   FT td_d, exit_sp;
-  const ConvexRegion D = area_D(c, 16, td_d, exit_sp);
+  const ConvexRegion D = area_D(c, feet, 16, td_d, exit_sp);
   REQUIRE_FALSE(D.empty());
   // Every stance foot sits 0.1 m forward of its area's centre x, 0.5 + 0.1 - 0.245 m ahead of the rear edge.
   CHECK(exact::to_double(c.km_min) == Approx(0.5 + 0.1 - 0.245));
@@ -211,7 +217,7 @@ TEST_CASE_METHOD(Fig14Forward, "area D is sound and covers most of its exact set
   for (int k = 0; k <= 10000; ++k) {
     const double sigma = k * 1e-4;
     const Vec2 com = robot.com_B + Vec2(sigma, 0);
-    bool ok = support_pattern({feet[1], feet[2], feet[3]}, 0).contains(exact::to_exact(com));
+    bool ok = support_pattern<exact::FT>({feet[1], feet[2], feet[3]}, 0).contains(exact::to_exact(com));
     for (int leg = 1; leg < 4 && ok; ++leg)
       ok = robot.legs[static_cast<std::size_t>(leg)].area.contains_B(feet[static_cast<std::size_t>(leg)] - Vec2(sigma, 0));
     if (!ok) break;
@@ -255,7 +261,7 @@ TEST_CASE_METHOD(Fig14Forward, "area D is empty when a stance leg is about to re
   const StepContext near_limit = StepContext::make(frame, LegId::LF, feet);
   CHECK(exact::to_double(near_limit.km_min) == Approx(0.001));
   FT td_d, exit_sp;
-  CHECK(area_D(near_limit, 16, td_d, exit_sp).empty());
+  CHECK(area_D(near_limit, feet, 16, td_d, exit_sp).empty());
   CHECK(exact::to_double(td_d) == Approx(0.001));
 }
 
@@ -264,17 +270,17 @@ TEST_CASE_METHOD(Fig14Forward, "every piece of A ∩ B ∩ C passes a direct che
   // that TD(P) <= s_L, that the CoM at s_L and s_L + TD_min lies in triangle(P, RF, LR), and that P is
   // in LF's reach (rectangle translated by sigma) for sigma in [s_L, s_L + 3 TD_min].
   FT td_d, exit_sp;
-  const ConvexRegion D = area_D(c, 16, td_d, exit_sp);
+  const ConvexRegion D = area_D(c, feet, 16, td_d, exit_sp);
   const ConvexRegion OD = area_O(c, td_d).intersected(D);
   REQUIRE_FALSE(OD.empty());
   const auto instants = lift_instants(c, LegId::RR, 7);
   REQUIRE(instants.size() == 7);
   const Vec2 rf = feet[1], lr = feet[3], lf = feet[0];
   int checked = 0;
-  for (const FT& sl_exact : instants) {
-    const ConvexRegion piece = abc_piece(c, LegId::RR, sl_exact, 3, &OD, 16, 0.02);
+  for (const LiftInstant<FT>& lift : instants) {
+    const ConvexRegion piece = abc_piece(c, LegId::RR, lift, 3, &OD, 16, 0.02);
     if (piece.empty()) continue;
-    const double sl = exact::to_double(sl_exact), td_min = 0.3 * 0.2 / 5;
+    const double sl = exact::to_double(lift.s), td_min = 0.3 * 0.2 / 5;
     for (int i = 0; i <= 40; ++i)
       for (int j = 0; j <= 40; ++j) {
         const Vec2 p = Vec2(0.0, 0.2) + Vec2(i * 0.03, j * 0.015);
@@ -283,7 +289,7 @@ TEST_CASE_METHOD(Fig14Forward, "every piece of A ∩ B ∩ C passes a direct che
         CHECK(0.3 * ((p - lf).norm() + 0.2) / 5 <= sl + 1e-12);
         for (double sigma : {sl, sl + td_min}) {
           const Vec2 com = robot.com_B + Vec2(sigma, 0);
-          CHECK(support_pattern({p, rf, lr}, 0).contains(exact::to_exact(com)));
+          CHECK(support_pattern<exact::FT>({p, rf, lr}, 0).contains(exact::to_exact(com)));
         }
         for (int k = 0; k <= 20; ++k) {
           const double sigma = sl + 3 * td_min * k / 20;

@@ -11,6 +11,12 @@ using exact::FT;
 using exact::Point;
 
 namespace {
+/// CGAL's own orientation predicate, an independent check of the project's geometry.
+CGAL::Orientation cgal_orientation(const exact::Point& a, const exact::Point& b, const exact::Point& c) {
+  using P = exact::Kernel::Point_2;
+  return CGAL::orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(c.x(), c.y()));
+}
+
 ConvexRegion box(double x0, double y0, double x1, double y1) {
   return ConvexRegion::from_ccw_points({Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)});
 }
@@ -50,8 +56,8 @@ TEST_CASE("the lift wedge is exactly {P : c in triangle(P, a, b)} (brute force)"
   int in = 0;
   for (int i = 0; i < 4000; ++i) {
     const Point p(U(rng), U(rng));
-    const auto o1 = CGAL::orientation(p, a, c), o2 = CGAL::orientation(a, b, c), o3 = CGAL::orientation(b, p, c);
-    const auto turn = CGAL::orientation(p, a, b);
+    const auto o1 = cgal_orientation(p, a, c), o2 = cgal_orientation(a, b, c), o3 = cgal_orientation(b, p, c);
+    const auto turn = cgal_orientation(p, a, b);
     const bool inside = turn != CGAL::COLLINEAR && o1 != -turn && o2 != -turn && o3 != -turn;
     CHECK(region.contains(p) == inside);
     in += inside;
@@ -60,9 +66,9 @@ TEST_CASE("the lift wedge is exactly {P : c in triangle(P, a, b)} (brute force)"
 }
 
 TEST_CASE("an eroded support pattern keeps the margin from every edge", "[geometry]") {
-  const ConvexRegion sp = support_pattern({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)}, 0.1);
+  const ConvexRegion sp = support_pattern<exact::FT>({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)}, 0.1);
   CHECK(sp.area() == Approx((1 - 2 * 0.1) * (1 - 2 * 0.1)).epsilon(1e-6));
-  const ConvexRegion tri = support_pattern({Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}, 0.05);
+  const ConvexRegion tri = support_pattern<exact::FT>({Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}, 0.05);
   for (const Point& v : tri.vertices()) {
     const Vec2 p = exact::to_double(v);
     CHECK(p.x() >= 0.05 - 1e-12);

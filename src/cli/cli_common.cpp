@@ -96,4 +96,11 @@ GaitParams gait_name_or_file(const std::string& text, const std::string& extra) 
   return load_gait_file(text);
 }
 
+KernelKind kernel_option(const po::variables_map& vm) {
+  if (!vm.count("kernel")) return KernelKind::Filtered;
+  const std::string k = vm["kernel"].as<std::string>();
+  if (const auto kind = parse_kernel(k)) return *kind;
+  throw UsageError("--kernel: expected filtered or exact, got '" + k + "'");
+}
+
 }  // namespace crawlsim::cli

@@ -38,6 +38,7 @@ void add_grid_options(po::options_description& desc) {
       ("speeds", po::value<std::string>()->default_value(kDefaultSpeeds), "speed grid FROM:TO:STEP [m/s]")
       ("duration", po::value<double>()->default_value(25.0), "run length [s]")
       ("jobs,j", po::value<int>(), "worker processes (default: all cores)")
+      ("kernel", po::value<std::string>(), kKernelHelp)
       ("quiet,q", "no progress bar");
 }
 
@@ -79,6 +80,7 @@ SweepOptions make_options(const po::variables_map& vm, const std::string& out, c
   o.jobs = vm.count("jobs") ? vm["jobs"].as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (o.jobs < 1 || o.jobs > limits::kMaxJobs) throw UsageError("--jobs must be from 1 to " + std::to_string(limits::kMaxJobs));
   o.progress = !vm.count("quiet") && ::isatty(STDERR_FILENO);
+  o.kernel = kernel_option(vm);
   o.label = label;
   o.command_line = command_line;
   return o;

@@ -22,7 +22,8 @@ void add_run_options(po::options_description& desc) {
       ("radius", po::value<double>(), "turn radius [m] (default 2)")
       ("direction", po::value<std::string>(), "left | right (turns; default left)")
       ("duration", po::value<double>(), "run length [s] (default 25)")
-      ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]");
+      ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
+      ("kernel", po::value<std::string>(), kKernelHelp);
 }
 
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
@@ -39,6 +40,7 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
     in.motion.direction = d == "left" ? 1 : -1;
   }
   bounded_option(vm, "sample-period", limits::kMinPeriod, limits::kMaxSamplePeriod, in.options.sample_period);
+  in.options.kernel = kernel_option(vm);
   limits::check_run_work(in.motion, in.gait, in.options.sample_period, command);
   return in;
 }

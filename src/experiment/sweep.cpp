@@ -254,7 +254,7 @@ std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
   return runs;
 }
 
-RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run) {
+RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run, KernelKind kernel) {
   MotionSpec m;
   m.type = spec.motion;
   m.speed = run.speed;
@@ -266,6 +266,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   g.mode = run.gait;
   SimOptions o;
   o.record = false;
+  o.kernel = kernel;
   const RunResult r = Simulator(robot, m, g, o).run();
   RunRecord rec;
   rec.id = run.id;
@@ -277,6 +278,8 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   rec.distance = r.distance;
   rec.min_margin = std::isfinite(r.min_margin) ? r.min_margin : 0.0;
   if (r.actuators) rec.actuators = r.actuators->envelope();
+  rec.kernel_decisions = r.kernel.decisions;
+  rec.kernel_fallbacks = r.kernel.fallbacks;
   return rec;
 }
 

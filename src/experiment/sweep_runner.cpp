@@ -35,6 +35,8 @@ namespace {
 struct SharedCounters {
   std::atomic<long> next;
   std::atomic<long> done;
+  std::atomic<long> decisions;
+  std::atomic<long> fallbacks;
 };
 
 void append_line(int fd, const std::string& line) {
@@ -228,13 +230,17 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   auto* counters = new (mem) SharedCounters{};
   counters->next = 0;
   counters->done = 0;
+  counters->decisions = 0;
+  counters->fallbacks = 0;
   const long total = static_cast<long>(todo.size());
   auto work = [&]() {
     for (;;) {
       const long i = counters->next.fetch_add(1);
       if (i >= total) break;
-      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])]);
+      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], opt.kernel);
       append_line_unsignalled(fd, rec.to_json().dump());
+      counters->decisions.fetch_add(rec.kernel_decisions);
+      counters->fallbacks.fetch_add(rec.kernel_fallbacks);
       counters->done.fetch_add(1);
     }
   };
@@ -253,6 +259,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   bool failed = false;
   const int stop = supervise(children, opt, *counters, total, t_start, failed);
   const long finished = counters->done.load();
+  const long decisions = counters->decisions.load(), fallbacks = counters->fallbacks.load();
   ::munmap(mem, sizeof(SharedCounters));
   ::close(fd);
   if (stop != 0 || g_stop_signal != 0) {
@@ -273,7 +280,8 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
     records.push_back(it->second);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const nlohmann::json provenance{{"command_line", opt.command_line}, {"jobs", opt.jobs},
+  const nlohmann::json provenance{{"command_line", opt.command_line}, {"jobs", opt.jobs}, {"kernel", kernel_name(opt.kernel)},
+                                  {"kernel_decisions", decisions}, {"kernel_fallbacks", fallbacks},
                                   {"wall_time_s", wall}, {"runs_executed", total},
                                   {"runs_resumed", static_cast<long>(mine.size()) - total}};
   if (opt.shard_n == 1) write_outputs(opt.out_dir, spec, records, robot.model, provenance);

@@ -6,24 +6,25 @@
 
 namespace crawlsim {
 
-using exact::FT;
-using exact::Line;
-using exact::Point;
-
 namespace {
 
+template <class FT>
 struct Candidate {
+  using Point = BasicPoint<FT>;
   Point p;
   FT km;
   std::size_t piece;
 };
 
-bool lex_less(const Point& a, const Point& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
+template <class FT>
+bool lex_less(const BasicPoint<FT>& a, const BasicPoint<FT>& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); }
 
-std::vector<Line> switch_lines(const StepContext& c) {
+template <class FT>
+std::vector<BasicLine<FT>> switch_lines(const BasicStepContext<FT>& c) {
+  using Line = BasicLine<FT>;
   std::vector<Line> exits;
-  const ConvexRegion area = c.frame->area_at(c.lt, 0);
-  const exact::Vector u = c.frame->com_at(1) - c.frame->com_at(0);
+  const BasicConvexRegion<FT> area = c.frame->area_at(c.lt, 0);
+  const BasicVector<FT> u = c.frame->com_at(1) - c.frame->com_at(0);
   std::vector<std::pair<Line, FT>> exit_edges;
   for (const Line& l : area.edge_lines()) {
     const FT k = l.a() * u.x() + l.b() * u.y();
@@ -38,8 +39,9 @@ std::vector<Line> switch_lines(const StepContext& c) {
   return exits;
 }
 
-Point nearest_on_segment(const Point& a, const Point& b, const Point& q) {
-  const exact::Vector d = b - a;
+template <class FT>
+BasicPoint<FT> nearest_on_segment(const BasicPoint<FT>& a, const BasicPoint<FT>& b, const BasicPoint<FT>& q) {
+  const BasicVector<FT> d = b - a;
   const FT len2 = d.squared_length();
   if (len2 == 0) return a;
   FT t = ((q - a) * d) / len2;
@@ -48,125 +50,132 @@ Point nearest_on_segment(const Point& a, const Point& b, const Point& q) {
   return a + d * t;
 }
 
-std::optional<Point> nearest_in_region(const ConvexRegion& r, const Point& q) {
+/// Squared distances [m²] closer than this count as equal: the first such candidate wins.
+constexpr double kNearTie2 = 1e-12;
+
+/// The first of the points whose squared distance to q is within kNearTie2 of the smallest.
+template <class FT>
+std::optional<std::size_t> first_nearest(const std::vector<BasicPoint<FT>>& pts, const BasicPoint<FT>& q) {
+  if (pts.empty()) return std::nullopt;
+  std::vector<FT> d2;
+  d2.reserve(pts.size());
+  for (const auto& p : pts) d2.push_back((p - q).squared_length());
+  FT lowest = d2.front();
+  for (const FT& x : d2) lowest = min_of(lowest, x);
+  const FT limit = lowest + FT(kNearTie2);
+  for (std::size_t i = 0; i < d2.size(); ++i)
+    if (d2[i] <= limit) return i;
+  return std::nullopt;
+}
+
+template <class FT>
+std::optional<BasicPoint<FT>> nearest_in_region(const BasicConvexRegion<FT>& r, const BasicPoint<FT>& q) {
   if (r.empty()) return std::nullopt;
   if (r.contains(q)) return q;
   const auto& v = r.vertices();
-  std::optional<Point> best;
-  FT best_d2 = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Point p = nearest_on_segment(v[i], v[(i + 1) % v.size()], q);
-    const FT d2 = (p - q).squared_length();
-    if (!best || d2 < best_d2 || (d2 == best_d2 && lex_less(p, *best))) {
-      best = p;
-      best_d2 = d2;
-    }
-  }
-  return best;
+  std::vector<BasicPoint<FT>> pts;
+  for (std::size_t i = 0; i < v.size(); ++i) pts.push_back(nearest_on_segment(v[i], v[(i + 1) % v.size()], q));
+  const auto k = first_nearest(pts, q);
+  return k ? std::optional<BasicPoint<FT>>(pts[*k]) : std::nullopt;
 }
 
-std::optional<Point> nearest_in_superlevel(const StepContext& c, const ConvexRegion& piece, const FT& floor_km,
-                                           const Point& q) {
-  const ConvexRegion area = c.frame->area_at(c.lt, 0);
-  const exact::Vector u = c.frame->com_at(1) - c.frame->com_at(0);
-  ConvexRegion r = piece;
-  for (const Line& l : area.edge_lines()) {
+template <class FT>
+std::optional<BasicPoint<FT>> nearest_in_superlevel(const BasicStepContext<FT>& c, const BasicConvexRegion<FT>& piece,
+                                                    const FT& floor_km, const BasicPoint<FT>& q) {
+  const BasicConvexRegion<FT> area = c.frame->area_at(c.lt, 0);
+  const BasicVector<FT> u = c.frame->com_at(1) - c.frame->com_at(0);
+  BasicConvexRegion<FT> r = piece;
+  for (const BasicLine<FT>& l : area.edge_lines()) {
     const FT k = l.a() * u.x() + l.b() * u.y();
-    if (k > 0) r = r.clipped(Line(l.a(), l.b(), l.c() - floor_km * k));
+    if (k > 0) r = r.clipped(BasicLine<FT>(l.a(), l.b(), l.c() - floor_km * k));
     if (r.empty()) return std::nullopt;
   }
   return nearest_in_region(r, q);
 }
 
-std::optional<Point> nearest_candidate(const std::vector<Candidate>& cands, std::size_t piece, const FT& floor_km,
-                                       const Point& q) {
-  std::optional<Point> best;
-  FT best_d2 = 0;
-  for (const Candidate& cd : cands) {
-    if (cd.piece != piece || cd.km < floor_km) continue;
-    const FT d2 = (cd.p - q).squared_length();
-    if (!best || d2 < best_d2 || (d2 == best_d2 && lex_less(cd.p, *best))) {
-      best = cd.p;
-      best_d2 = d2;
-    }
-  }
-  return best;
+template <class FT>
+std::optional<BasicPoint<FT>> nearest_candidate(const std::vector<Candidate<FT>>& cands, std::size_t piece,
+                                                const FT& floor_km, const BasicPoint<FT>& q) {
+  std::vector<BasicPoint<FT>> pts;
+  for (const Candidate<FT>& cd : cands)
+    if (cd.piece == piece && !(cd.km < floor_km)) pts.push_back(cd.p);
+  const auto k = first_nearest(pts, q);
+  return k ? std::optional<BasicPoint<FT>>(pts[*k]) : std::nullopt;
 }
 
-std::optional<Vec2> representable_inside(const ConvexRegion& piece, const Point& p) {
-  const Vec2 d = exact::to_double(p);
-  if (piece.contains(exact::to_exact(d))) return d;
-  const Vec2 centre = piece.centroid();
-  for (double lambda : {1e-12, 1e-9, 1e-6, 1e-3}) {
-    const Vec2 q = (1.0 - lambda) * d + lambda * centre;
-    if (piece.contains(exact::to_exact(q))) return q;
+template <class FT>
+std::optional<Vec2> settled_inside(const BasicConvexRegion<FT>& piece, const BasicPoint<FT>& p) {
+  const Vec2 d = settle(p);
+  if (piece.contains(point_of<FT>(d))) return d;
+  const BasicVector<FT> to_centre = piece.vertex_mean() - p;
+  for (double lambda : {1e-9, 1e-6, 1e-3}) {
+    const Vec2 q = settle(p + to_centre * FT(lambda));
+    if (piece.contains(point_of<FT>(q))) return q;
   }
   return std::nullopt;
 }
 
 }  // namespace
 
-std::optional<SelectedFoothold> select_foothold(const StepContext& c, const std::vector<ConvexRegion>& pieces,
-                                                const Vec2& nominal_W, TieBreak rule, double tolerance) {
+template <class FT>
+std::optional<BasicSelectedFoothold<FT>> select_foothold(const BasicStepContext<FT>& c,
+                                                         const std::vector<BasicConvexRegion<FT>>& pieces,
+                                                         const Vec2& nominal_W, TieBreak rule, double tolerance) {
+  using Point = BasicPoint<FT>;
+  using Line = BasicLine<FT>;
+  using Cand = Candidate<FT>;
   const std::vector<Line> cuts = c.frame->straight() ? switch_lines(c) : std::vector<Line>{};
-  std::vector<Candidate> cands;
+  std::vector<Cand> cands;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
-    const ConvexRegion& piece = pieces[k];
+    const BasicConvexRegion<FT>& piece = pieces[k];
     if (piece.empty()) continue;
     std::vector<Point> pts = piece.vertices();
     const std::size_t n = piece.vertices().size();
     for (const Line& cut : cuts)
       for (std::size_t i = 0; i < n; ++i) {
-        const auto s1 = cut.oriented_side(piece.vertices()[i]);
-        const auto s2 = cut.oriented_side(piece.vertices()[(i + 1) % n]);
-        if (s1 != CGAL::ON_ORIENTED_BOUNDARY && s2 != CGAL::ON_ORIENTED_BOUNDARY && s1 != s2)
-          pts.push_back(exact::intersect(piece.edge_lines()[i], cut));
+        const int s1 = cut.side(piece.vertices()[i]);
+        const int s2 = cut.side(piece.vertices()[(i + 1) % n]);
+        if (s1 != 0 && s2 != 0 && s1 != s2) pts.push_back(intersect(piece.edge_lines()[i], cut));
       }
     for (const Point& p : pts) cands.push_back({p, FT(0), k});
   }
   if (cands.empty()) return std::nullopt;
-  std::vector<double> approx(cands.size());
-  double approx_best = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < cands.size(); ++i) {
-    approx[i] = c.frame->km_double(c.lt, exact::to_double(cands[i].p), exact::to_double(c.td_min));
-    approx_best = std::max(approx_best, approx[i]);
-  }
-  std::vector<Candidate> near;
-  for (std::size_t i = 0; i < cands.size(); ++i)
-    if (approx[i] >= approx_best - tolerance - 1e-9) near.push_back(cands[i]);
-  cands.swap(near);
-  for (Candidate& cd : cands) cd.km = c.frame->km(c.lt, cd.p, c.td_min);
+  for (Cand& cd : cands) cd.km = c.frame->km(c.lt, cd.p, c.td_min);
   FT best = cands.front().km;
-  for (const Candidate& cd : cands)
-    if (cd.km > best) best = cd.km;
+  for (const Cand& cd : cands) best = max_of(best, cd.km);
   const FT floor_km = best - FT(tolerance);
-  std::optional<Candidate> chosen;
+  std::optional<Cand> chosen;
   if (rule == TieBreak::Lexicographic) {
-    for (const Candidate& cd : cands)
+    for (const Cand& cd : cands)
       if (cd.km == best && (!chosen || lex_less(cd.p, chosen->p))) chosen = cd;
   } else {
-    const Point q = exact::to_exact(nominal_W);
-    FT best_d2 = 0;
+    const Point q = point_of<FT>(nominal_W);
+    std::vector<Point> nearest;
+    std::vector<std::size_t> piece_of;
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       const auto p = c.frame->straight() ? nearest_in_superlevel(c, pieces[k], floor_km, q)
                                          : nearest_candidate(cands, k, floor_km, q);
       if (!p) continue;
-      const FT d2 = (*p - q).squared_length();
-      if (!chosen || d2 < best_d2 || (d2 == best_d2 && lex_less(*p, chosen->p))) {
-        chosen = Candidate{*p, best, k};
-        best_d2 = d2;
-      }
+      nearest.push_back(*p);
+      piece_of.push_back(k);
     }
+    if (const auto i = first_nearest(nearest, q)) chosen = Cand{nearest[*i], best, piece_of[*i]};
   }
   if (!chosen) return std::nullopt;
-  const auto rounded = representable_inside(pieces[chosen->piece], chosen->p);
+  const auto rounded = settled_inside(pieces[chosen->piece], chosen->p);
   if (!rounded) return std::nullopt;
-  SelectedFoothold out;
-  out.point = exact::to_exact(*rounded);
+  BasicSelectedFoothold<FT> out;
+  out.point = point_of<FT>(*rounded);
   out.point_W = *rounded;
   out.km = c.frame->km(c.lt, out.point, c.td_min);
   out.piece = chosen->piece;
   return out;
 }
+
+template std::optional<BasicSelectedFoothold<exact::FT>> select_foothold(
+    const BasicStepContext<exact::FT>&, const std::vector<BasicConvexRegion<exact::FT>>&, const Vec2&, TieBreak, double);
+template std::optional<BasicSelectedFoothold<filtered::FT>> select_foothold(
+    const BasicStepContext<filtered::FT>&, const std::vector<BasicConvexRegion<filtered::FT>>&, const Vec2&, TieBreak,
+    double);
 
 }  // namespace crawlsim

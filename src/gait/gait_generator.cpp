@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <type_traits>
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/decision_trace.hpp"
@@ -15,8 +16,6 @@
 
 namespace crawlsim {
 
-using exact::FT;
-
 int crab_sector(double angle) {
   const double quarter = angle / (0.5 * kPi) + 0.5;
   const long k = static_cast<long>(std::floor(quarter + 1e-9));
@@ -25,6 +24,7 @@ int crab_sector(double angle) {
 
 namespace {
 /// One leg to rank: its KM [m], a tie rank (lower first) and its id.
+template <class FT>
 struct Ranked {
   FT km;
   int tie_rank;
@@ -33,13 +33,13 @@ struct Ranked {
 
 /// By rising KM; KMs within `tolerance` [m] of the lowest remaining one count as equal and go by
 /// (tie_rank, id). Returns the ids in order.
-std::vector<int> rank_with_tolerance(std::vector<Ranked> items, double tolerance) {
+template <class FT>
+std::vector<int> rank_with_tolerance(std::vector<Ranked<FT>> items, double tolerance) {
   std::vector<int> out;
   const FT tol(tolerance);
   while (!items.empty()) {
     FT lowest = items.front().km;
-    for (const Ranked& it : items)
-      if (it.km < lowest) lowest = it.km;
+    for (const Ranked<FT>& it : items) lowest = min_of(lowest, it.km);
     auto best = items.end();
     for (auto it = items.begin(); it != items.end(); ++it) {
       if (it->km > lowest + tol) continue;
@@ -62,8 +62,21 @@ double sequence_angle(const RobotModel& robot, double angle) {
 
 int crawl_sector(const RobotModel& robot, double angle) { return crab_sector(sequence_angle(robot, angle)); }
 
-GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
-    : robot_(robot), motion_(motion), params_(params), areas_(std::make_shared<ExactAreas>(robot)) {}
+GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
+                             KernelKind kernel)
+    : robot_(robot), motion_(motion), params_(params), kernel_(kernel), areas_(std::make_shared<KernelAreas>(robot)) {}
+
+template <class Fn>
+auto GaitGenerator::with_kernel(bool exact_only, Fn fn) const {
+  ++stats_.decisions;
+  if (exact_only || kernel_ == KernelKind::Exact) return fn(static_cast<const exact::FT*>(nullptr));
+  try {
+    return fn(static_cast<const filtered::FT*>(nullptr));
+  } catch (const UncertainDecision&) {
+    ++stats_.fallbacks;
+    return fn(static_cast<const exact::FT*>(nullptr));
+  }
+}
 
 std::array<LegId, kLegCount> GaitGenerator::wave_sequence(double s) const {
   static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
@@ -88,15 +101,24 @@ std::array<bool, kLegCount> GaitGenerator::liftable(double t, const std::array<V
 
 std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
                                                  const std::array<bool, kLegCount>& lift_ok) const {
-  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
+  return with_kernel(false, [&](const auto* ft) {
+    using FT = std::remove_cv_t<std::remove_pointer_t<decltype(ft)>>;
+    return leg_preference_in<FT>(s, feet_W, lift_ok);
+  });
+}
+
+template <class FT>
+std::vector<LegId> GaitGenerator::leg_preference_in(double s, const std::array<Vec2, kLegCount>& feet_W,
+                                                    const std::array<bool, kLegCount>& lift_ok) const {
+  const BasicPathFrame<FT> frame(robot_, motion_, s, params_.arc_sample_step, areas_->of<FT>());
   const auto seq = wave_sequence(s);
-  std::vector<Ranked> ranked;
+  std::vector<Ranked<FT>> ranked;
   const auto ok = [&](LegId leg) { return lift_ok[static_cast<std::size_t>(index(leg))]; };
   for (int pos = 0; pos < kLegCount; ++pos) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
     const LegId next = seq[static_cast<std::size_t>((pos + 1) % kLegCount)];
     const int tie_rank = (ok(leg) ? 0 : 2) + (ok(next) ? 0 : 1);
-    ranked.push_back({frame.km(leg, exact::to_exact(feet_W[static_cast<std::size_t>(index(leg))])), tie_rank, pos});
+    ranked.push_back({frame.km(leg, point_of<FT>(feet_W[static_cast<std::size_t>(index(leg))])), tie_rank, pos});
   }
   std::vector<LegId> order;
   if (priority_) order.push_back(*priority_);
@@ -142,7 +164,9 @@ Vec2 GaitGenerator::nominal_B(LegId leg, double s) const {
   return c + hi * u_B;
 }
 
-LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const {
+template <class FT>
+LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const BasicStepContext<FT>& c, LegId lt,
+                                LegId nlt) const {
   if (params_.mode == GaitMode::Wave) {
     const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
     return seq[(npos + 1) % 4];
@@ -157,48 +181,64 @@ LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const S
 
 FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
                                           DecisionTrace* trace) const {
+  return with_kernel(trace != nullptr, [&](const auto* ft) {
+    using FT = std::remove_cv_t<std::remove_pointer_t<decltype(ft)>>;
+    if constexpr (std::is_same_v<FT, exact::FT>) return calculate_in<FT>(t, lt, feet_W, trace);
+    else return calculate_in<FT>(t, lt, feet_W, nullptr);
+  });
+}
+
+template <class FT>
+FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+                                             BasicDecisionTrace<FT>* trace) const {
+  using Region = BasicConvexRegion<FT>;
   const double s = motion_.path_length(t);
-  const PathFrame frame(robot_, motion_, s, params_.arc_sample_step, areas_.get());
-  const StepContext c = StepContext::make(frame, lt, feet_W);
+  const BasicPathFrame<FT> frame(robot_, motion_, s, params_.arc_sample_step, areas_->of<FT>());
+  const auto c = BasicStepContext<FT>::make(frame, lt, feet_W);
   FootholdDecision d;
   d.t = t;
   d.lt = lt;
-  d.km_min = exact::to_double(c.km_min);
-  d.td_min = exact::to_double(c.td_min);
+  d.km_min = settle(c.km_min);
+  d.td_min = settle(c.td_min);
   FT td_d, exit_sp;
-  const ConvexRegion D = area_D(c, params_.disk_vertices, td_d, exit_sp);
-  d.td_d = exact::to_double(td_d);
-  d.exit_sp = exact::to_double(exit_sp);
+  const Region D = area_D(c, feet_W, params_.disk_vertices, td_d, exit_sp);
+  d.td_d = settle(td_d);
+  d.exit_sp = settle(exit_sp);
   d.d_vertices = static_cast<int>(D.vertices().size());
   if (trace) {
     const Vec2 f = feet_W[static_cast<std::size_t>(index(lt))];
     const double w = 1.2;
-    trace->window = ConvexRegion::from_ccw_points({exact::to_exact(f + Vec2(-w, -w)), exact::to_exact(f + Vec2(w, -w)),
-                                                   exact::to_exact(f + Vec2(w, w)), exact::to_exact(f + Vec2(-w, w))});
+    trace->window = Region::from_ccw_points({point_of<FT>(f + Vec2(-w, -w)), point_of<FT>(f + Vec2(w, -w)),
+                                             point_of<FT>(f + Vec2(w, w)), point_of<FT>(f + Vec2(-w, w))});
     trace->D = D;
   }
   if (D.empty()) {
     d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
     return d;
   }
-  std::vector<std::pair<FT, ConvexRegion>> od_pieces;
+  struct Ring {
+    FT r;           ///< |P − f| bound [m]
+    FT o_end;       ///< area O's span ends at KM_min + TD(r)
+    Region od;      ///< O ∩ D for this ring
+  };
+  std::vector<Ring> od_pieces;
   const int rings = params_.area_o_transfer == AreaOTransfer::Largest ? params_.o_rings : 1;
   const FT r_d = c.foot_travel(td_d);
   for (int i = rings; i >= 1; --i) {
     const FT r = r_d * FT(i) / FT(rings);
     const FT td = params_.area_o_transfer == AreaOTransfer::Largest ? (r + c.two_clearance) / c.foot_per_td : c.td_min;
-    const ConvexRegion O = area_O(c, td);
+    const Region O = area_O(c, td);
     if (trace) trace->O_rings.push_back(O);
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
-    ConvexRegion piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
-    if (piece.empty() || piece.area() < params_.min_piece_area) continue;
+    Region piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
+    if (piece.empty() || piece.measure() < FT(params_.min_piece_area)) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
-    od_pieces.emplace_back(r, std::move(piece));
+    od_pieces.push_back({r, c.km_min_upper + td, std::move(piece)});
   }
   std::reverse(od_pieces.begin(), od_pieces.end());
   if (trace)
-    for (const auto& [r, piece] : od_pieces) trace->OD.push_back(piece);
+    for (const Ring& ring : od_pieces) trace->OD.push_back(ring.od);
   if (od_pieces.empty()) {
     d.reason = "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
     return d;
@@ -206,7 +246,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
   const auto seq = wave_sequence(s);
   const auto pos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), lt) - seq.begin());
   std::vector<LegId> nlts{seq[(pos + 1) % 4]};
-  std::vector<Ranked> ranked;
+  std::vector<Ranked<FT>> ranked;
   for (int p = 0; p < kLegCount; ++p) {
     const LegId leg = seq[static_cast<std::size_t>(p)];
     if (leg != lt) ranked.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, (p - static_cast<int>(pos) + 4) % 4});
@@ -224,22 +264,31 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
     a.nlt = nlt;
     const auto instants = lift_instants(c, nlt, params_.lift_samples);
     a.lift_samples = static_cast<int>(instants.size());
-    std::vector<ConvexRegion> pieces;
-    for (const FT& sl : instants) {
-      const FT r_lift = c.foot_travel(sl);
-      PieceTrace pt;
-      ConvexRegion base = abc_piece(c, nlt, sl, lookahead, nullptr, params_.disk_vertices, params_.arc_sample_step,
-                                    trace ? &pt : nullptr, trace ? &trace->window : nullptr);
-      if (params_.next_lift_check) {
-        const LegId nlt2 = next_after(seq, c, lt, nlt);
-        if (nlt2 != lt) {
-          if (trace) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction);
-          if (!base.empty()) base = clip_next_lift(c, nlt, nlt2, sl, base, params_.next_lift_fraction);
+    std::vector<Region> pieces;
+    const LegId nlt2 = next_after(seq, c, lt, nlt);
+    const bool next_lift = params_.next_lift_check && nlt2 != lt;
+    const auto& f_lt = c.feet[static_cast<std::size_t>(index(lt))];
+    for (const LiftInstant<FT>& lift : instants) {
+      const FT& sl = lift.s;
+      const FT& r_lift = lift.travel;
+      BasicPieceTrace<FT> pt;
+      const auto abc = [&](const std::pair<FT, FT>* o_span) {
+        Region base = abc_piece(c, nlt, lift, lookahead, static_cast<const Region*>(nullptr), params_.disk_vertices,
+                                params_.arc_sample_step, trace ? &pt : nullptr, trace ? &trace->window : nullptr, o_span);
+        if (next_lift && !base.empty()) base = clip_next_lift(c, nlt, nlt2, sl, base, params_.next_lift_fraction);
+        return base;
+      };
+      if (trace && next_lift) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction);
+      const Region base = frame.straight() ? Region() : abc(nullptr);
+      for (const Ring& ring : od_pieces) {
+        Region p;
+        if (frame.straight()) {
+          const std::pair<FT, FT> o_span{c.td_min, ring.o_end};
+          p = clip_to_disk(abc(&o_span), f_lt, ring.r * ring.r, params_.disk_vertices);
+        } else if (!base.empty()) {
+          p = base.intersected(ring.od);
         }
-      }
-      for (const auto& [r_ring, OD] : od_pieces) {
-        ConvexRegion p = base.empty() ? ConvexRegion() : base.intersected(OD);
-        if (!p.empty() && p.area() < params_.min_piece_area) p = ConvexRegion();
+        if (!p.empty() && p.measure() < FT(params_.min_piece_area)) p = Region();
         if (trace) {
           pt.piece = p;
           trace->pieces.push_back(pt);
@@ -248,7 +297,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
           a.vertices += static_cast<int>(p.vertices().size());
           pieces.push_back(std::move(p));
         }
-        if (!(r_ring < r_lift)) break;
+        if (!(ring.r < r_lift)) break;
       }
     }
     a.pieces = static_cast<int>(pieces.size());
@@ -269,7 +318,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
           trace->chosen = sel->point;
         }
         d.foothold_W = sel->point_W;
-        d.km_lt = exact::to_double(sel->km);
+        d.km_lt = settle(sel->km);
         return d;
       }
     }

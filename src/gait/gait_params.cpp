@@ -23,4 +23,12 @@ std::string tie_break_name(TieBreak t) {
   return t == TieBreak::NearestNominal ? "nearest-nominal" : "lexicographic";
 }
 
+std::string kernel_name(KernelKind k) { return k == KernelKind::Filtered ? "filtered" : "exact"; }
+
+std::optional<KernelKind> parse_kernel(const std::string& name) {
+  if (name == "filtered") return KernelKind::Filtered;
+  if (name == "exact") return KernelKind::Exact;
+  return std::nullopt;
+}
+
 }  // namespace crawlsim

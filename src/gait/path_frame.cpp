@@ -8,73 +8,86 @@
 
 namespace crawlsim {
 
-using exact::FT;
-using exact::Point;
-
 namespace {
 constexpr double kHorizon = 4.0;
 constexpr double kMinStep = 1e-4;
 constexpr double kRotationSlack = 1e-12;
 constexpr double kKmUpperSlack = 2e-9;
 
-ConvexRegion exact_polygon(const std::vector<Vec2>& pts) {
-  std::vector<Point> p;
+template <class FT>
+BasicConvexRegion<FT> polygon_of(const std::vector<Vec2>& pts) {
+  std::vector<BasicPoint<FT>> p;
   p.reserve(pts.size());
-  for (const Vec2& v : pts) p.push_back(exact::to_exact(v));
-  return ConvexRegion::from_ccw_points(p);
+  for (const Vec2& v : pts) p.push_back(point_of<FT>(v));
+  return BasicConvexRegion<FT>::from_ccw_points(p);
 }
 }  // namespace
 
-ExactAreas::ExactAreas(const RobotModel& robot) {
-  for (LegId leg : kAllLegs) body[static_cast<std::size_t>(index(leg))] = exact_polygon(robot.leg(leg).area.vertices_B());
+template <class FT>
+BodyAreas<FT>::BodyAreas(const RobotModel& robot) {
+  for (LegId leg : kAllLegs) body[static_cast<std::size_t>(index(leg))] = polygon_of<FT>(robot.leg(leg).area.vertices_B());
 }
 
-PathFrame::PathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step,
-                     const ExactAreas* areas)
+template <class FT>
+BasicPathFrame<FT>::BasicPathFrame(const RobotModel& robot, const MotionProfile& motion, double s0, double arc_step,
+                                   const BodyAreas<FT>* areas)
     : robot_(robot), motion_(motion), s0_(s0), arc_step_(arc_step), straight_(motion.straight()) {
-  com0_ = exact::to_exact(motion.com_W(s0));
-  u_ = exact::to_exact_vector(motion.tangent_W(s0));
+  com0_ = point_of<FT>(motion.com_W(s0));
+  u_ = vector_of<FT>(motion.tangent_W(s0));
   for (LegId leg : kAllLegs) {
     const auto& area = robot.leg(leg).area;
     double rho = 0.0;
     for (const Vec2& v : area.vertices_B()) rho = std::max(rho, (v - robot.com_B).norm());
     reach_radius_[static_cast<std::size_t>(index(leg))] = rho;
     if (straight_) {
-      const ConvexRegion body = areas ? areas->body[static_cast<std::size_t>(index(leg))] : exact_polygon(area.vertices_B());
-      area0_[static_cast<std::size_t>(index(leg))] = body.translated(com0_ - exact::to_exact(robot.com_B));
+      const Region body = areas ? areas->body[static_cast<std::size_t>(index(leg))] : polygon_of<FT>(area.vertices_B());
+      area0_[static_cast<std::size_t>(index(leg))] = body.translated(com0_ - point_of<FT>(robot.com_B));
     }
   }
 }
 
-Point PathFrame::com_at(const FT& sigma) const {
+template <class FT>
+BasicPoint<FT> BasicPathFrame<FT>::com_at(const FT& sigma) const {
   if (straight_) return com0_ + u_ * sigma;
-  return exact::to_exact(motion_.com_W(s0_ + exact::to_double(sigma)));
+  return point_of<FT>(motion_.com_W(s0_ + settle(sigma)));
 }
 
-Vec2 PathFrame::com_at_double(double sigma) const { return motion_.com_W(s0_ + sigma); }
+template <class FT>
+Vec2 BasicPathFrame<FT>::com_at_double(double sigma) const {
+  return motion_.com_W(s0_ + sigma);
+}
 
-ConvexRegion PathFrame::area_at(LegId leg, const FT& sigma) const {
+template <class FT>
+BasicConvexRegion<FT> BasicPathFrame<FT>::area_at(LegId leg, const FT& sigma) const {
   if (straight_) return area0_[static_cast<std::size_t>(index(leg))].translated(u_ * sigma);
-  const Pose2 pose = motion_.body_pose(s0_ + exact::to_double(sigma));
+  const Pose2 pose = motion_.body_pose(s0_ + settle(sigma));
   const FT c(std::cos(pose.yaw)), s(std::sin(pose.yaw));
-  const Point o = exact::to_exact(pose.origin_W);
+  const Point o = point_of<FT>(pose.origin_W);
   std::vector<Point> pts;
   for (const Vec2& v : robot_.leg(leg).area.vertices_B()) {
     const FT x(v.x()), y(v.y());
     pts.emplace_back(o.x() + c * x - s * y, o.y() + s * x + c * y);
   }
-  return ConvexRegion::from_ccw_points(pts).eroded(kRotationSlack);
+  return Region::from_ccw_points(pts).eroded(kRotationSlack);
 }
 
-ConvexRegion PathFrame::area_over(LegId leg, const FT& sigma1, const FT& sigma2) const {
+template <class FT>
+BasicConvexRegion<FT> BasicPathFrame<FT>::area_over(LegId leg, const FT& sigma1, const FT& sigma2) const {
   if (straight_) {
-    ConvexRegion r = area_at(leg, sigma1);
-    return sigma2 == sigma1 ? r : r.intersected(area_at(leg, sigma2));
+    const FT lo = min_of(sigma1, sigma2), hi = max_of(sigma1, sigma2);
+    const Region& a0 = area0_[static_cast<std::size_t>(index(leg))];
+    Region r = a0.translated(u_ * lo);
+    for (const BasicLine<FT>& l : a0.edge_lines()) {
+      if (r.empty()) break;
+      const FT k = l.a() * u_.x() + l.b() * u_.y();
+      if (k > 0) r = r.clipped(BasicLine<FT>(l.a(), l.b(), l.c() - hi * k));
+    }
+    return r;
   }
-  const double a = exact::to_double(sigma1), b = exact::to_double(sigma2);
+  const double a = settle(sigma1), b = settle(sigma2);
   const int n = std::max(1, static_cast<int>(std::ceil((b - a) / arc_step_)));
   const double delta = (b - a) / n;
-  ConvexRegion r = area_at(leg, sigma1);
+  Region r = area_at(leg, sigma1);
   for (int k = 1; k < n && !r.empty(); ++k) r = r.intersected(area_at(leg, FT(a + delta * k)));
   if (!(b > a) || r.empty()) return r;
   const double slack =
@@ -82,8 +95,9 @@ ConvexRegion PathFrame::area_over(LegId leg, const FT& sigma1, const FT& sigma2)
   return r.intersected(area_at(leg, sigma2)).eroded(slack);
 }
 
-double PathFrame::bracket_exit(const std::function<double(double)>& inside, double from, double lipschitz,
-                               bool upper) const {
+template <class FT>
+double BasicPathFrame<FT>::bracket_exit(const std::function<double(double)>& inside, double from, double lipschitz,
+                                        bool upper) const {
   double g = inside(from);
   if (g < 0.0) return from;
   double lo = from, hi = from;
@@ -108,33 +122,36 @@ double PathFrame::bracket_exit(const std::function<double(double)>& inside, doub
   return upper ? hi + 1e-9 : std::max(from, lo - 1e-9);
 }
 
-FT PathFrame::km(LegId leg, const Point& p, const FT& sigma_from, bool upper) const {
+template <class FT>
+FT BasicPathFrame<FT>::km(LegId leg, const Point& p, const FT& sigma_from, bool upper) const {
   if (straight_) {
-    const ConvexRegion& a0 = area0_[static_cast<std::size_t>(index(leg))];
+    const Region& a0 = area0_[static_cast<std::size_t>(index(leg))];
     bool any = false;
     FT best = 0;
-    for (const exact::Line& l : a0.edge_lines()) {
+    for (const BasicLine<FT>& l : a0.edge_lines()) {
       const FT k = l.a() * u_.x() + l.b() * u_.y();
       if (!(k > 0)) continue;
-      const FT v = (l.a() * p.x() + l.b() * p.y() + l.c()) / k;
-      if (!any || v < best) best = v;
+      const FT v = l.value(p) / k;
+      best = any ? min_of(best, v) : v;
       any = true;
     }
     return any ? best : FT(kHorizon);
   }
-  return FT(km_double(leg, exact::to_double(p), exact::to_double(sigma_from)) + (upper ? kKmUpperSlack : 0.0));
+  return FT(km_double(leg, settle(p), settle(sigma_from)) + (upper ? kKmUpperSlack : 0.0));
 }
 
-std::pair<FT, FT> PathFrame::km_bounds(LegId leg, const Point& p) const {
+template <class FT>
+std::pair<FT, FT> BasicPathFrame<FT>::km_bounds(LegId leg, const Point& p) const {
   if (straight_) {
     const FT k = km(leg, p);
     return {k, k};
   }
-  const double k = km_double(leg, exact::to_double(p), 0.0);
+  const double k = km_double(leg, settle(p), 0.0);
   return {FT(k), FT(k + kKmUpperSlack)};
 }
 
-double PathFrame::km_double(LegId leg, const Vec2& p, double sigma_from) const {
+template <class FT>
+double BasicPathFrame<FT>::km_double(LegId leg, const Vec2& p, double sigma_from) const {
   if (straight_) {
     const Pose2 pose = motion_.body_pose(s0_);
     const Vec2 u = pose.to_body(pose.origin_W + motion_.tangent_W(s0_));
@@ -156,21 +173,27 @@ double PathFrame::km_double(LegId leg, const Vec2& p, double sigma_from) const {
                       sigma_from, lipschitz, false);
 }
 
-FT PathFrame::exit_distance(const ConvexRegion& region, bool upper) const {
+template <class FT>
+FT BasicPathFrame<FT>::exit_distance(const Region& region, bool upper) const {
   if (!region.contains(com0_)) return 0;
   if (straight_) {
     bool any = false;
     FT best = 0;
-    for (const exact::Line& l : region.edge_lines()) {
+    for (const BasicLine<FT>& l : region.edge_lines()) {
       const FT k = l.a() * u_.x() + l.b() * u_.y();
       if (!(k < 0)) continue;
-      const FT v = (l.a() * com0_.x() + l.b() * com0_.y() + l.c()) / (-k);
-      if (!any || v < best) best = v;
+      const FT v = l.value(com0_) / (-k);
+      best = any ? min_of(best, v) : v;
       any = true;
     }
     return any ? best : FT(kHorizon);
   }
   return FT(bracket_exit([&](double s) { return signed_inner_distance(region, com_at_double(s)); }, 0.0, 1.0, upper));
 }
+
+template struct BodyAreas<exact::FT>;
+template struct BodyAreas<filtered::FT>;
+template class BasicPathFrame<exact::FT>;
+template class BasicPathFrame<filtered::FT>;
 
 }  // namespace crawlsim

@@ -5,25 +5,23 @@
 
 namespace crawlsim {
 
-using exact::FT;
-using exact::Line;
-using exact::Point;
-
-ConvexRegion ConvexRegion::from_ccw_points(const std::vector<Point>& points) {
+template <class FT>
+BasicConvexRegion<FT> BasicConvexRegion<FT>::from_ccw_points(const std::vector<Point>& points) {
   const std::size_t n = points.size();
-  if (n < 3) return ConvexRegion();
+  if (n < 3) return BasicConvexRegion();
   FT twice_area = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Point& a = points[i];
     const Point& b = points[(i + 1) % n];
     twice_area += a.x() * b.y() - b.x() * a.y();
   }
-  if (!(twice_area > 0)) return ConvexRegion();
+  if (!(twice_area > 0)) return BasicConvexRegion();
   return from_convex_ccw_unchecked(points);
 }
 
-ConvexRegion ConvexRegion::from_convex_ccw_unchecked(const std::vector<Point>& points) {
-  ConvexRegion r;
+template <class FT>
+BasicConvexRegion<FT> BasicConvexRegion<FT>::from_convex_ccw_unchecked(const std::vector<Point>& points) {
+  BasicConvexRegion r;
   const std::size_t n = points.size();
   if (n < 3) return r;
   r.vertices_ = points;
@@ -32,46 +30,47 @@ ConvexRegion ConvexRegion::from_convex_ccw_unchecked(const std::vector<Point>& p
   return r;
 }
 
-ConvexRegion ConvexRegion::clipped(const Line& keep) const {
+template <class FT>
+BasicConvexRegion<FT> BasicConvexRegion<FT>::clipped(const Line& keep) const {
   if (empty()) return *this;
   const std::size_t n = vertices_.size();
-  std::vector<CGAL::Oriented_side> side(n);
+  std::vector<int> side(n);
   bool all_in = true, all_out = true;
   for (std::size_t i = 0; i < n; ++i) {
-    side[i] = keep.oriented_side(vertices_[i]);
-    all_in = all_in && side[i] != CGAL::ON_NEGATIVE_SIDE;
-    all_out = all_out && side[i] != CGAL::ON_POSITIVE_SIDE;
+    side[i] = keep.side(vertices_[i]);
+    all_in = all_in && side[i] >= 0;
+    all_out = all_out && side[i] <= 0;
   }
   if (all_in) return *this;
-  if (all_out) return ConvexRegion();
-  ConvexRegion out;
+  if (all_out) return BasicConvexRegion();
+  BasicConvexRegion out;
   out.vertices_.reserve(n + 1);
   out.lines_.reserve(n + 1);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    const bool in_i = side[i] != CGAL::ON_NEGATIVE_SIDE;
-    if (in_i) {
+    if (side[i] >= 0) {
       out.vertices_.push_back(vertices_[i]);
-      if (side[j] == CGAL::ON_NEGATIVE_SIDE && side[i] == CGAL::ON_POSITIVE_SIDE) {
+      if (side[j] < 0 && side[i] > 0) {
         out.lines_.push_back(lines_[i]);
-        out.vertices_.push_back(exact::intersect(lines_[i], keep));
+        out.vertices_.push_back(intersect(lines_[i], keep));
         out.lines_.push_back(keep);
-      } else if (side[j] == CGAL::ON_NEGATIVE_SIDE) {
+      } else if (side[j] < 0) {
         out.lines_.push_back(keep);
       } else {
         out.lines_.push_back(lines_[i]);
       }
-    } else if (side[j] == CGAL::ON_POSITIVE_SIDE) {
-      out.vertices_.push_back(exact::intersect(lines_[i], keep));
+    } else if (side[j] > 0) {
+      out.vertices_.push_back(intersect(lines_[i], keep));
       out.lines_.push_back(lines_[i]);
     }
   }
-  if (out.vertices_.size() < 3) return ConvexRegion();
+  if (out.vertices_.size() < 3) return BasicConvexRegion();
   return out;
 }
 
-ConvexRegion ConvexRegion::intersected(const ConvexRegion& other) const {
-  ConvexRegion r = *this;
+template <class FT>
+BasicConvexRegion<FT> BasicConvexRegion<FT>::intersected(const BasicConvexRegion& other) const {
+  BasicConvexRegion r = *this;
   for (const Line& l : other.lines_) {
     if (r.empty()) break;
     r = r.clipped(l);
@@ -79,8 +78,9 @@ ConvexRegion ConvexRegion::intersected(const ConvexRegion& other) const {
   return r;
 }
 
-ConvexRegion ConvexRegion::translated(const exact::Vector& d) const {
-  ConvexRegion r;
+template <class FT>
+BasicConvexRegion<FT> BasicConvexRegion<FT>::translated(const Vector& d) const {
+  BasicConvexRegion r;
   r.vertices_.reserve(vertices_.size());
   r.lines_.reserve(lines_.size());
   for (const Point& p : vertices_) r.vertices_.push_back(p + d);
@@ -88,16 +88,18 @@ ConvexRegion ConvexRegion::translated(const exact::Vector& d) const {
   return r;
 }
 
-Line shifted_inward(const Line& l, double margin) {
+template <class FT>
+BasicLine<FT> shifted_inward(const BasicLine<FT>& l, double margin) {
   if (margin <= 0.0) return l;
-  const double norm = std::hypot(exact::to_double(l.a()), exact::to_double(l.b()));
-  const FT shift = exact::upper_bound(norm * margin, 1e-9);
-  return Line(l.a(), l.b(), l.c() - shift);
+  const double norm = std::hypot(settle(l.a()), settle(l.b()));
+  const FT shift = upper_bound<FT>(norm * margin, 1e-9);
+  return BasicLine<FT>(l.a(), l.b(), l.c() - shift);
 }
 
-ConvexRegion ConvexRegion::eroded(double margin) const {
+template <class FT>
+BasicConvexRegion<FT> BasicConvexRegion<FT>::eroded(double margin) const {
   if (margin <= 0.0 || empty()) return *this;
-  ConvexRegion r = *this;
+  BasicConvexRegion r = *this;
   for (const Line& l : lines_) {
     if (r.empty()) break;
     r = r.clipped(shifted_inward(l, margin));
@@ -105,28 +107,51 @@ ConvexRegion ConvexRegion::eroded(double margin) const {
   return r;
 }
 
-bool ConvexRegion::contains(const Point& p) const {
+template <class FT>
+bool BasicConvexRegion<FT>::contains(const Point& p) const {
   if (empty()) return false;
   for (const Line& l : lines_)
-    if (l.oriented_side(p) == CGAL::ON_NEGATIVE_SIDE) return false;
+    if (l.side(p) < 0) return false;
   return true;
 }
 
-double ConvexRegion::area() const {
-  double a = 0.0;
+template <class FT>
+FT BasicConvexRegion<FT>::measure() const {
+  FT a = 0;
   const std::size_t n = vertices_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 p = exact::to_double(vertices_[i]);
-    const Vec2 q = exact::to_double(vertices_[(i + 1) % n]);
+    const Point& p = vertices_[i];
+    const Point& q = vertices_[(i + 1) % n];
     a += p.x() * q.y() - q.x() * p.y();
   }
-  return 0.5 * a;
+  return a / FT(2);
 }
 
-Vec2 ConvexRegion::centroid() const {
-  Vec2 c(0.0, 0.0);
-  for (const Point& p : vertices_) c += exact::to_double(p);
-  return vertices_.empty() ? c : Vec2(c / static_cast<double>(vertices_.size()));
+template <class FT>
+typename BasicConvexRegion<FT>::Point BasicConvexRegion<FT>::vertex_mean() const {
+  FT x = 0, y = 0;
+  for (const Point& p : vertices_) {
+    x += p.x();
+    y += p.y();
+  }
+  if (vertices_.empty()) return Point(x, y);
+  const FT n(static_cast<int>(vertices_.size()));
+  return Point(x / n, y / n);
 }
+
+template <class FT>
+double BasicConvexRegion<FT>::area() const {
+  return empty() ? 0.0 : settle(measure());
+}
+
+template <class FT>
+Vec2 BasicConvexRegion<FT>::centroid() const {
+  return settle(vertex_mean());
+}
+
+template class BasicConvexRegion<exact::FT>;
+template class BasicConvexRegion<filtered::FT>;
+template BasicLine<exact::FT> shifted_inward(const BasicLine<exact::FT>&, double);
+template BasicLine<filtered::FT> shifted_inward(const BasicLine<filtered::FT>&, double);
 
 }  // namespace crawlsim

@@ -3,9 +3,8 @@
 
 #include <cmath>
 #include <sstream>
-#include <string>
 
-namespace crawlsim::exact {
+namespace crawlsim {
 
 void require_finite(double x, double y, const char* what) {
   if (!std::isfinite(x) || !std::isfinite(y))
@@ -13,34 +12,48 @@ void require_finite(double x, double y, const char* what) {
                          ") reached an exact conversion");
 }
 
+double round_to_settled(double x) {
+  if (x == 0.0 || !std::isfinite(x)) return x;
+  int e = 0;
+  const double f = std::frexp(x, &e);
+  return std::ldexp(std::nearbyint(std::ldexp(f, 32)), e - 32);
+}
+
+namespace {
+[[noreturn]] void uncertain() { throw UncertainDecision("settle: interval straddles a rounding boundary"); }
+}  // namespace
+
+double settle(const filtered::FT& x) {
+  const double lo = round_to_settled(x.inf()), hi = round_to_settled(x.sup());
+  if (lo != hi || !std::isfinite(lo)) uncertain();
+  return lo;
+}
+
+double settle(const exact::FT& x) {
+  auto [lo, hi] = CGAL::to_interval(x);
+  double a = round_to_settled(lo), b = round_to_settled(hi);
+  if (a == b) return a;
+  const auto& q = CGAL::exact(x);
+  std::tie(lo, hi) = CGAL::to_interval(q);
+  a = round_to_settled(lo);
+  b = round_to_settled(hi);
+  if (a == b) return a;
+  const double boundary = 0.5 * (a + b);
+  const auto cmp = CGAL::compare(q, decltype(q)(boundary));
+  if (cmp == CGAL::SMALLER) return a;
+  if (cmp == CGAL::LARGER) return b;
+  return round_to_settled(boundary);
+}
+
+namespace exact {
 Vec2 to_double(const Point& p) { return Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y())); }
 double to_double(const FT& x) { return CGAL::to_double(x); }
-
-Point intersect(const Line& l1, const Line& l2) {
-  const FT det = l1.a() * l2.b() - l2.a() * l1.b();
-  return Point((l1.b() * l2.c() - l2.b() * l1.c()) / det, (l2.a() * l1.c() - l1.a() * l2.c()) / det);
-}
-
-FT upper_bound(double x, double rel) {
-  require_finite(x, rel, "bound");
-  const double up = std::nextafter(x * (1.0 + rel), HUGE_VAL) + 1e-300;
-  require_finite(up, 0.0, "bound");
-  FT r(up);
-  while (r < FT(x)) r = r * FT(2);
-  return r;
-}
-
-FT lower_bound(double x, double rel) {
-  require_finite(x, rel, "bound");
-  double down = std::nextafter(x * (1.0 - rel), -HUGE_VAL);
-  if (down < 0.0) down = 0.0;
-  return FT(down);
-}
 
 std::string to_rational_string(const FT& x) {
   std::ostringstream os;
   os << CGAL::exact(x);
   return os.str();
 }
+}  // namespace exact
 
-}  // namespace crawlsim::exact
+}  // namespace crawlsim

@@ -11,17 +11,25 @@
 
 namespace crawlsim {
 
-ConvexRegion support_pattern(const std::vector<Vec2>& feet_W, double safety_margin) {
-  std::vector<exact::Point> pts;
-  pts.reserve(feet_W.size());
-  for (const Vec2& f : feet_W) pts.push_back(exact::to_exact(f));
-  std::vector<exact::Point> hull;
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull), exact::Kernel());
-  return ConvexRegion::from_ccw_points(hull).eroded(safety_margin);
+namespace {
+std::vector<Vec2> hull_of(const std::vector<Vec2>& feet_W);
+}  // namespace
+
+template <class FT>
+BasicConvexRegion<FT> support_pattern(const std::vector<Vec2>& feet_W, double safety_margin) {
+  std::vector<BasicPoint<FT>> hull;
+  for (const Vec2& h : hull_of(feet_W)) hull.push_back(point_of<FT>(h));
+  return BasicConvexRegion<FT>::from_ccw_points(hull).eroded(safety_margin);
 }
 
 bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_margin) {
-  if (safety_margin > 0.0) return support_pattern(feet_W, safety_margin).contains(exact::to_exact(p_W));
+  if (safety_margin > 0.0) {
+    try {
+      return support_pattern<filtered::FT>(feet_W, safety_margin).contains(point_of<filtered::FT>(p_W));
+    } catch (const UncertainDecision&) {
+      return support_pattern<exact::FT>(feet_W, safety_margin).contains(point_of<exact::FT>(p_W));
+    }
+  }
   using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
   const Epick::Point_2 p(p_W.x(), p_W.y());
   const std::size_t n = feet_W.size();
@@ -39,7 +47,8 @@ bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_ma
 }
 
 namespace {
-/// Convex hull (counter-clockwise) of the feet, selected with exact predicates on the doubles.
+/// Convex hull (counter-clockwise) of the feet, selected with exact predicates on the doubles
+/// (exact for double input: the hull's vertices are input points).
 std::vector<Vec2> hull_of(const std::vector<Vec2>& feet_W) {
   using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::vector<Epick::Point_2> pts, hull;
@@ -64,24 +73,35 @@ double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2
   return std::min(hi, -lo);
 }
 
-std::optional<std::pair<exact::Line, exact::Line>> lift_wedge(const exact::Point& c, const exact::Point& a,
-                                                              const exact::Point& b) {
-  const exact::Vector u = c - a;
-  const exact::Vector w = c - b;
-  const auto turn = CGAL::orientation(u, w);
-  if (turn == CGAL::COLLINEAR) return std::nullopt;
-  if (turn == CGAL::LEFT_TURN) return std::make_pair(exact::Line(c, u), exact::Line(c, -w));
-  return std::make_pair(exact::Line(c, w), exact::Line(c, -u));
+template <class FT>
+std::optional<std::pair<BasicLine<FT>, BasicLine<FT>>> lift_wedge(const BasicPoint<FT>& c, const BasicPoint<FT>& a,
+                                                                  const BasicPoint<FT>& b) {
+  const BasicVector<FT> u = c - a;
+  const BasicVector<FT> w = c - b;
+  const int turn = orientation(u, w);
+  if (turn == 0) return std::nullopt;
+  if (turn > 0) return std::make_pair(BasicLine<FT>(c, u), BasicLine<FT>(c, -w));
+  return std::make_pair(BasicLine<FT>(c, w), BasicLine<FT>(c, -u));
 }
 
-double signed_inner_distance(const ConvexRegion& region, const Vec2& p) {
+template <class FT>
+double signed_inner_distance(const BasicConvexRegion<FT>& region, const Vec2& p) {
   if (region.empty()) return -std::numeric_limits<double>::infinity();
   double best = std::numeric_limits<double>::infinity();
-  for (const exact::Line& l : region.edge_lines()) {
-    const double a = exact::to_double(l.a()), b = exact::to_double(l.b()), c = exact::to_double(l.c());
+  for (const BasicLine<FT>& l : region.edge_lines()) {
+    const double a = settle(l.a()), b = settle(l.b()), c = settle(l.c());
     best = std::min(best, (a * p.x() + b * p.y() + c) / std::hypot(a, b));
   }
   return best;
 }
+
+#define CRAWLSIM_INSTANTIATE(FT)                                                                                   \
+  template BasicConvexRegion<FT> support_pattern(const std::vector<Vec2>&, double);                                \
+  template std::optional<std::pair<BasicLine<FT>, BasicLine<FT>>> lift_wedge(                                      \
+      const BasicPoint<FT>&, const BasicPoint<FT>&, const BasicPoint<FT>&);                                        \
+  template double signed_inner_distance(const BasicConvexRegion<FT>&, const Vec2&);
+CRAWLSIM_INSTANTIATE(exact::FT)
+CRAWLSIM_INSTANTIATE(filtered::FT)
+#undef CRAWLSIM_INSTANTIATE
 
 }  // namespace crawlsim

@@ -51,7 +51,7 @@ std::vector<Vec2> read_polygon(const JsonNode& area) {
   std::vector<Vec2> pts;
   for (std::size_t i = 0; i < n; ++i) pts.push_back(bounded_point(verts.at(i)));
   CGAL::Polygon_2<exact::Kernel> poly;
-  for (const Vec2& p : pts) poly.push_back(exact::to_exact(p));
+  for (const Vec2& p : pts) poly.push_back(exact::Kernel::Point_2(p.x(), p.y()));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
       if (pts[i] == pts[j]) verts.at(j).fail("repeats vertex " + std::to_string(i));
@@ -209,8 +209,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   read_initial_stance(root, r);
   std::vector<Vec2> feet;
   for (const LegModel& m : r.legs) feet.push_back(m.initial_foot_B);
-  const ConvexRegion sp = support_pattern(feet, r.safety_margin);
-  if (!sp.contains(exact::to_exact(r.com_B))) {
+  if (!supports(feet, r.com_B, r.safety_margin)) {
     const std::string where = root.has("initial_stance") ? "/initial_stance"
                               : root.has("body")         ? "/body/com"
                                                          : "/safety_margin";

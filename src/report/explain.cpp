@@ -134,7 +134,7 @@ std::string explain_svg(const ExplainInput& in, const ExplainOutput& out) {
   for (LegId leg : kAllLegs)
     if (leg != d.lt) stance.push_back(in.feet_W[static_cast<std::size_t>(index(leg))]);
   svg.begin_group("support");
-  draw_region(svg, view, support_pattern(stance, robot.safety_margin), "#333", "#333", 0.06);
+  draw_region(svg, view, support_pattern<exact::FT>(stance, robot.safety_margin), "#333", "#333", 0.06);
   svg.end_group();
   svg.begin_group("body");
   std::vector<std::pair<double, double>> body;

@@ -22,7 +22,7 @@ nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), 
 
 Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
     : robot_(robot), spec_(motion), gait_(gait), options_(options), motion_(make_motion(motion, robot.com_B)),
-      areas_(std::make_shared<ExactAreas>(robot)) {
+      areas_(std::make_shared<KernelAreas>(robot)) {
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     feet_W_[i] = robot.leg(leg).initial_foot_B;
@@ -113,7 +113,7 @@ void Simulator::sample(double t, RunResult& out) const {
     row += "," + num(feet[i].x()) + "," + num(feet[i].y()) + "," + (contact_[i] ? "1" : "0");
   }
   row += "," + num(margin(t));
-  const PathFrame frame(robot_, *motion_, s, gait_.arc_sample_step, areas_.get());
+  const BasicPathFrame<filtered::FT> frame(robot_, *motion_, s, gait_.arc_sample_step, &areas_->filtered_areas);
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     row += "," + (contact_[i] ? num(frame.km_double(leg, feet_W_[i])) : std::string());
@@ -123,7 +123,7 @@ void Simulator::sample(double t, RunResult& out) const {
 
 RunResult Simulator::run() {
   RunResult out;
-  GaitGenerator gen(robot_, *motion_, gait_);
+  GaitGenerator gen(robot_, *motion_, gait_, options_.kernel);
   if (options_.record) {
     out.timeline_csv = "t,state,transfer_leg,com_x,com_y,yaw";
     for (LegId leg : kAllLegs) {
@@ -153,6 +153,7 @@ RunResult Simulator::run() {
   };
   auto finish_failure = [&](double tf, const Violation& v) {
     record_until(tf);
+    out.kernel = gen.stats();
     out.success = false;
     out.end_time = tf;
     out.failure_reason = v.reason;
@@ -292,6 +293,7 @@ RunResult Simulator::run() {
     }
   }
   record_until(duration);
+  out.kernel = gen.stats();
   out.success = true;
   out.end_time = duration;
   out.distance = motion_->path_length(duration);

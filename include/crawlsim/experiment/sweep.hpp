@@ -77,6 +77,8 @@ struct RunRecord {
   double distance = 0.0;
   double min_margin = 0.0;
   std::optional<ActuatorEnvelope> actuators;  ///< when the robot has a body mass
+  long kernel_decisions = 0;  ///< not stored: the run's decisions and exact fallbacks
+  long kernel_fallbacks = 0;
 
   nlohmann::json to_json() const;
   static std::optional<RunRecord> from_line(const std::string& line);
@@ -84,7 +86,8 @@ struct RunRecord {
 
 std::vector<RunSpec> enumerate_runs(const SweepSpec& spec);
 /// Runs one simulation (no timeline) and returns its record.
-RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run);
+RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
+                      KernelKind kernel = KernelKind::Filtered);
 
 /// runs.csv text for complete records (sorted by id).
 std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);

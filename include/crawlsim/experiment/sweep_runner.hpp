@@ -19,6 +19,7 @@ struct SweepOptions {
   bool progress = false;   ///< progress bar with ETA on stderr
   std::string label;       ///< shown in the progress bar
   std::string command_line;
+  KernelKind kernel = KernelKind::Filtered;  ///< number kernel (same results either way)
 };
 
 /// @brief SIGINT or SIGTERM stopped a sweep: its workers were stopped and waited for, and the

@@ -10,27 +10,35 @@ namespace crawlsim {
 
 /// @brief What one piece of A ∩ B ∩ C was made of (paper Fig. 7: the areas combined).
 /// The wedges are unbounded; they are recorded clipped to the decision's display window.
-struct PieceTrace {
+template <class FT>
+struct BasicPieceTrace {
+  using Region = BasicConvexRegion<FT>;
   LegId nlt = LegId::LF;
-  exact::FT s_lift;
-  ConvexRegion landed;     ///< {TD(P) ≤ s_L}: LT has landed by the lift instant
-  ConvexRegion area_b;     ///< B: c(s_L) ∈ T(P) (NLT can be lifted at s_L)
-  ConvexRegion area_a;     ///< A: c(s_L + TD_min) ∈ T(P) (NLT can make a minimal step)
-  ConvexRegion area_c;     ///< C: LT in reach over [s_L, s_L + k·TD_min]
-  ConvexRegion next_lift;  ///< C, second part: the leg after NLT can still be lifted (wave)
-  ConvexRegion piece;      ///< the piece, ∩ O ∩ D
+  FT s_lift;
+  Region landed;     ///< {TD(P) ≤ s_L}: LT has landed by the lift instant
+  Region area_b;     ///< B: c(s_L) ∈ T(P) (NLT can be lifted at s_L)
+  Region area_a;     ///< A: c(s_L + TD_min) ∈ T(P) (NLT can make a minimal step)
+  Region area_c;     ///< C: LT in reach over [s_L, s_L + k·TD_min]
+  Region next_lift;  ///< C, second part: the leg after NLT can still be lifted (wave)
+  Region piece;      ///< the piece, ∩ O ∩ D
 };
 
 /// @brief Everything the gait generator computed in one S1 attempt, recorded on the very code
 /// path of the decision (GaitGenerator::calculate with a trace), for `crawlsim explain`.
-struct DecisionTrace {
-  ConvexRegion window;               ///< display window around LT's foot
-  ConvexRegion D;
-  std::vector<ConvexRegion> O_rings; ///< O for each ring bound, largest ring first
-  std::vector<ConvexRegion> OD;      ///< O ∩ D pieces
-  std::vector<PieceTrace> pieces;    ///< every piece tried, every NLT
-  std::vector<ConvexRegion> combined;  ///< the accepted NLT's non-empty pieces
-  std::optional<exact::Point> chosen;
+template <class FT>
+struct BasicDecisionTrace {
+  using Region = BasicConvexRegion<FT>;
+  Region window;               ///< display window around LT's foot
+  Region D;
+  std::vector<Region> O_rings; ///< O for each ring bound, largest ring first
+  std::vector<Region> OD;      ///< O ∩ D pieces
+  std::vector<BasicPieceTrace<FT>> pieces;    ///< every piece tried, every NLT
+  std::vector<Region> combined;  ///< the accepted NLT's non-empty pieces
+  std::optional<BasicPoint<FT>> chosen;
 };
+
+using PieceTrace = BasicPieceTrace<exact::FT>;
+/// The exact kernel's trace (a struct, so that headers can forward-declare it).
+struct DecisionTrace : BasicDecisionTrace<exact::FT> {};
 
 }  // namespace crawlsim

@@ -9,21 +9,29 @@
 namespace crawlsim {
 
 /// @brief The chosen foothold of one S1 attempt.
-struct SelectedFoothold {
-  exact::Point point;   ///< exact maximiser
-  Vec2 point_W;         ///< its double, proven (exactly) to lie in the combined area
-  exact::FT km;         ///< LT's kinematic margin there, counted from now (Fig. 8)
+template <class FT>
+struct BasicSelectedFoothold {
+  BasicPoint<FT> point;  ///< the foothold: point_W as a number of FT
+  Vec2 point_W;          ///< the settled maximiser (moved inward if needed), proven to lie in its piece
+  FT km;                 ///< LT's kinematic margin there, counted from now (Fig. 8)
   std::size_t piece = 0;
 };
 
 /// @brief Foothold selection of paper Fig. 8: the maximum kinematic margin of LT over the
 /// combined area (a union of convex pieces), with an exact, deterministic tie-break:
-/// nearest to `nominal_W` (the area's nominal foothold) or lexicographically smallest.
+/// nearest to `nominal_W` (the area's nominal foothold) or lexicographically smallest. Among
+/// points whose squared distances to the nominal foothold differ by less than 1e-12 m², the
+/// first (in piece, then edge order) is taken, so that a point shared by several pieces never
+/// needs an exact equality to be decided (docs/model.md, "Ties").
 ///
 /// On straight paths KM is the minimum of linear functions (one per exit edge), so its maximum
 /// over a convex piece lies at a vertex of the piece cut by the lines where two of them are
-/// equal; these candidates are compared exactly. On arcs the piece vertices are ranked in double.
-std::optional<SelectedFoothold> select_foothold(const StepContext& c, const std::vector<ConvexRegion>& pieces,
-                                                const Vec2& nominal_W, TieBreak rule, double tolerance = 0.0);
+/// equal; these candidates are compared exactly. On arcs the piece vertices are ranked by their
+/// (bracketed) margins. The exact maximiser is settled (geometry/exact.hpp); when the settled
+/// point falls outside its piece it is moved towards the piece's vertex mean until it is inside.
+template <class FT>
+std::optional<BasicSelectedFoothold<FT>> select_foothold(const BasicStepContext<FT>& c,
+                                                         const std::vector<BasicConvexRegion<FT>>& pieces,
+                                                         const Vec2& nominal_W, TieBreak rule, double tolerance = 0.0);
 
 }  // namespace crawlsim

@@ -14,9 +14,13 @@
 
 namespace crawlsim {
 
-struct ExactAreas;
-struct StepContext;
+struct KernelAreas;
+template <class FT>
+struct BasicStepContext;
+template <class FT>
+struct BasicDecisionTrace;
 struct DecisionTrace;
+
 
 /// One NLT candidate tried in S1 and what became of it.
 struct NltAttempt {
@@ -42,18 +46,26 @@ struct FootholdDecision {
   std::vector<NltAttempt> attempts;
 };
 
+/// @brief How often the filtered kernel could not decide (geometry/exact.hpp).
+struct KernelStats {
+  long decisions = 0;  ///< S0 rankings and S1 attempts
+  long fallbacks = 0;  ///< of them recomputed with the exact kernel
+};
+
 /// @brief The free crab gait generator of Estremera & de Santos as summarised in paper
 /// Sec. 3.1: S0 (wait: leg preference, T01 liftability), S1 (calculate: areas O, D, A, B, C,
 /// NLT loop, maximum-KM selection), T12/T10. S2 (transfer) is carried out by the simulator.
 class GaitGenerator {
  public:
-  GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params);
+  GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
+                KernelKind kernel = KernelKind::Filtered);
 
   /// One control tick in S0 with all feet on the ground at time t [s]: tries legs in order of
   /// preference; returns the S1 attempts made (the last one found a foothold when T12 fires).
   std::vector<FootholdDecision> tick(double t, const std::array<Vec2, kLegCount>& feet_W);
   /// S1 for one leg (exposed for tests, `explain` and benchmarks).
-  /// With `trace`, every area computed is also recorded (for `crawlsim explain`).
+  /// With `trace`, every area computed is also recorded (for `crawlsim explain`); a traced
+  /// decision is always computed with the exact kernel (the trace holds exact regions).
   FootholdDecision calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
                              DecisionTrace* trace = nullptr) const;
   /// T01: the CoM is inside SP of the three other feet (exact, eroded by the safety margin).
@@ -63,6 +75,8 @@ class GaitGenerator {
   /// angle, within 1e-9 of a quarter turn, belongs to the sector counter-clockwise of it).
   std::array<LegId, kLegCount> wave_sequence(double s) const;
   std::optional<LegId> priority() const { return priority_; }
+  const KernelStats& stats() const { return stats_; }
+  KernelKind kernel() const { return kernel_; }
   /// S0's order: [priority leg], then legs by rising KM; equal KM (exact) goes to liftable
   /// legs first, among those legs whose successor in the wave sequence is liftable too, then by
   /// position in the wave sequence; KMs within km_tolerance count as equal (docs/model.md, "Ties").
@@ -75,17 +89,30 @@ class GaitGenerator {
   std::array<bool, kLegCount> liftable(double t, const std::array<Vec2, kLegCount>& feet_W) const;
   std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
                                     const std::array<bool, kLegCount>& lift_ok) const;
+  template <class FT>
+  std::vector<LegId> leg_preference_in(double s, const std::array<Vec2, kLegCount>& feet_W,
+                                       const std::array<bool, kLegCount>& lift_ok) const;
+  template <class FT>
+  FootholdDecision calculate_in(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+                                BasicDecisionTrace<FT>* trace) const;
+  /// Runs `fn` with the filtered kernel, or with the exact one when asked to or when the
+  /// filtered one cannot decide (counted in stats_).
+  template <class Fn>
+  auto with_kernel(bool exact_only, Fn fn) const;
   /// The nominal foothold of `leg` in B at path length s (GaitParams::nominal_stroke_front).
   Vec2 nominal_B(LegId leg, double s) const;
   /// The leg expected to follow NLT: next in the wave sequence (wave), else the lower-KM one of
   /// the two legs left (random mode's preference by rising KM).
-  LegId next_after(const std::array<LegId, kLegCount>& seq, const StepContext& c, LegId lt, LegId nlt) const;
+  template <class FT>
+  LegId next_after(const std::array<LegId, kLegCount>& seq, const BasicStepContext<FT>& c, LegId lt, LegId nlt) const;
 
   const RobotModel& robot_;
   const MotionProfile& motion_;
   GaitParams params_;
-  std::shared_ptr<const ExactAreas> areas_;
+  KernelKind kernel_;
+  std::shared_ptr<const KernelAreas> areas_;
   std::optional<LegId> priority_;
+  mutable KernelStats stats_;
 };
 
 /// Crab-angle sector 0..3 of an angle [rad] (border angles go counter-clockwise).

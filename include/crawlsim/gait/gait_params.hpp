@@ -17,6 +17,14 @@ std::optional<GaitMode> parse_gait_mode(const std::string& name);
 enum class TieBreak { NearestNominal, Lexicographic };
 std::string tie_break_name(TieBreak t);
 
+/// @brief The number kernel of the gait generator's geometry (docs/performance.md): `filtered`
+/// decides with certified intervals and recomputes a decision exactly when they cannot decide;
+/// `exact` computes every decision with exact rationals. Both give the same decisions.
+enum class KernelKind { Filtered, Exact };
+std::string kernel_name(KernelKind k);
+/// Parses "filtered" or "exact".
+std::optional<KernelKind> parse_kernel(const std::string& name);
+
 /// Which transfer distance area O adds to KM_min (docs/model.md, area O).
 enum class AreaOTransfer { Largest, Minimal };
 

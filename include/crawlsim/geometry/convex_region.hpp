@@ -7,43 +7,54 @@
 
 namespace crawlsim {
 
-/// @brief A closed, bounded, convex polygon over exact rationals, stored as its vertices
-/// (counter-clockwise) together with the supporting line of each edge.
+/// @brief A closed, bounded, convex polygon over the number type FT (exact rationals or
+/// certified intervals, geometry/exact.hpp), stored as its vertices (counter-clockwise)
+/// together with the supporting line of each edge.
 ///
 /// Clipping keeps construction depth at one: a new vertex is always the intersection of two
 /// stored lines, and lines come from input data (docs/model.md). A region of zero area is
 /// empty: foothold areas are inner approximations, so dropping measure-zero sets is sound.
-class ConvexRegion {
+template <class FT>
+class BasicConvexRegion {
  public:
-  ConvexRegion() = default;
+  using Point = BasicPoint<FT>;
+  using Vector = BasicVector<FT>;
+  using Line = BasicLine<FT>;
+
+  BasicConvexRegion() = default;
   /// From the vertices of a convex polygon, counter-clockwise.
-  static ConvexRegion from_ccw_points(const std::vector<exact::Point>& points);
+  static BasicConvexRegion from_ccw_points(const std::vector<Point>& points);
   /// As from_ccw_points, for points known by construction to be a convex counter-clockwise
   /// polygon of positive area (no orientation check).
-  static ConvexRegion from_convex_ccw_unchecked(const std::vector<exact::Point>& points);
+  static BasicConvexRegion from_convex_ccw_unchecked(const std::vector<Point>& points);
 
   bool empty() const { return vertices_.size() < 3; }
-  const std::vector<exact::Point>& vertices() const { return vertices_; }
+  const std::vector<Point>& vertices() const { return vertices_; }
   /// Edge i runs from vertex i to vertex i+1; its interior is on the line's positive (left) side.
-  const std::vector<exact::Line>& edge_lines() const { return lines_; }
+  const std::vector<Line>& edge_lines() const { return lines_; }
 
   /// The part on the closed positive (left) side of `keep_left`.
-  ConvexRegion clipped(const exact::Line& keep_left) const;
-  ConvexRegion intersected(const ConvexRegion& other) const;
-  ConvexRegion translated(const exact::Vector& offset) const;
+  BasicConvexRegion clipped(const Line& keep_left) const;
+  BasicConvexRegion intersected(const BasicConvexRegion& other) const;
+  BasicConvexRegion translated(const Vector& offset) const;
   /// Every edge moved inward by at least `margin` [m] (Minkowski erosion by a disk, inner side).
-  ConvexRegion eroded(double margin) const;
+  BasicConvexRegion eroded(double margin) const;
 
-  bool contains(const exact::Point& p) const;  ///< closed region, exact
-  double area() const;                          ///< double, for reports and coverage checks
-  Vec2 centroid() const;                        ///< double, vertex average
+  bool contains(const Point& p) const;  ///< closed region
+  FT measure() const;                   ///< area [m²], in FT (for decisions)
+  Point vertex_mean() const;            ///< average of the vertices, in FT
+  double area() const;                  ///< settled area, for reports and coverage checks
+  Vec2 centroid() const;                ///< settled vertex average
 
  private:
-  std::vector<exact::Point> vertices_;
-  std::vector<exact::Line> lines_;
+  std::vector<Point> vertices_;
+  std::vector<Line> lines_;
 };
 
+using ConvexRegion = BasicConvexRegion<exact::FT>;
+
 /// Half-plane moved inward (towards its positive side) by at least `margin` [m].
-exact::Line shifted_inward(const exact::Line& line, double margin);
+template <class FT>
+BasicLine<FT> shifted_inward(const BasicLine<FT>& line, double margin);
 
 }  // namespace crawlsim

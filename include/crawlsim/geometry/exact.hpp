@@ -1,21 +1,20 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// CGAL's exact kernel. Include only from .cpp files and from the few geometry headers that
-// need exact types: CGAL headers are heavy and must stay out of the widely included ones.
+// The two number types the geometry is instantiated for. Include only from .cpp files and from
+// the few geometry headers that need them: CGAL headers are heavy and must stay out of the
+// widely included ones.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/geometry/kernel.hpp"
 
-namespace crawlsim::exact {
-
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using FT = Kernel::FT;
-using Point = Kernel::Point_2;
-using Vector = Kernel::Vector_2;
-using Line = Kernel::Line_2;
+namespace crawlsim {
 
 /// @brief A non-finite double reached an exact conversion (GMP would raise SIGFPE on it). Input
 /// validation (io/limits.hpp) keeps every derived quantity finite, so this is an internal error.
@@ -27,29 +26,86 @@ class NonFiniteError : public std::domain_error {
 /// Throws NonFiniteError unless both values are finite.
 void require_finite(double x, double y, const char* what);
 
+namespace exact {
+/// The reference kernel: exact rationals (CGAL's lazy exact number type).
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using FT = Kernel::FT;
+using Point = BasicPoint<FT>;
+using Vector = BasicVector<FT>;
+using Line = BasicLine<FT>;
+using crawlsim::NonFiniteError;
+}  // namespace exact
+
+namespace filtered {
+/// @brief The fast kernel: every quantity is an interval of doubles that encloses its exact
+/// value (CGAL::Interval_nt, rounding protected per operation). A comparison whose intervals
+/// overlap cannot be decided and throws CGAL::Uncertain_conversion_exception; the gait
+/// generator then recomputes that decision with the exact kernel. Every comparison that does
+/// decide gives the exact kernel's answer, so both kernels take the same branches.
+using FT = CGAL::Interval_nt<true>;
+using Point = BasicPoint<FT>;
+using Vector = BasicVector<FT>;
+using Line = BasicLine<FT>;
+}  // namespace filtered
+
+/// A decision of the filtered kernel could not be certified (thrown by settle() and by any
+/// undecidable comparison of intervals).
+using UncertainDecision = CGAL::Uncertain_conversion_exception;
+
+/// min and max as values, not decisions: for intervals the enclosure of the exact minimum
+/// (no comparison, so exactly equal values never make the filtered kernel give up).
+inline const exact::FT& min_of(const exact::FT& a, const exact::FT& b) { return b < a ? b : a; }
+inline const exact::FT& max_of(const exact::FT& a, const exact::FT& b) { return a < b ? b : a; }
+inline filtered::FT min_of(const filtered::FT& a, const filtered::FT& b) { return CGAL::min(a, b); }
+inline filtered::FT max_of(const filtered::FT& a, const filtered::FT& b) { return CGAL::max(a, b); }
+
 /// Doubles are dyadic rationals: this conversion is exact; non-finite values throw NonFiniteError.
-inline Point to_exact(const Vec2& p) {
+template <class FT>
+BasicPoint<FT> point_of(const Vec2& p) {
   require_finite(p.x(), p.y(), "point");
-  return Point(p.x(), p.y());
+  return {FT(p.x()), FT(p.y())};
 }
-inline Vector to_exact_vector(const Vec2& v) {
+template <class FT>
+BasicVector<FT> vector_of(const Vec2& v) {
   require_finite(v.x(), v.y(), "vector");
-  return Vector(v.x(), v.y());
+  return {FT(v.x()), FT(v.y())};
 }
+
+/// @brief The double of an exact quantity used for further work or output: x rounded to 32
+/// significant bits (relative error ≤ 2⁻³², ties to even). It is a function of the exact value
+/// alone, so both kernels agree on it bit for bit: the exact kernel decides a value within one
+/// double of a rounding boundary by an exact comparison; the filtered kernel throws
+/// UncertainDecision when its interval straddles one (docs/performance.md, "Settled doubles").
+double settle(const exact::FT& x);
+double settle(const filtered::FT& x);
+template <class FT>
+Vec2 settle(const BasicPoint<FT>& p) {
+  return Vec2(settle(p.x()), settle(p.y()));
+}
+/// 32-bit rounding of a double (the rounding settle() applies to the exact value).
+double round_to_settled(double x);
+
+/// A number not smaller than the non-negative double `x` times (1 + rel) — used where a
+/// conservative upper bound of an inexact quantity (a norm, a rotation error) is needed.
+template <class FT>
+FT upper_bound(double x, double rel = 1e-12) {
+  require_finite(x, rel, "bound");
+  const double up = std::nextafter(x * (1.0 + rel), HUGE_VAL) + 1e-300;
+  require_finite(up, 0.0, "bound");
+  double r = up;
+  while (r < x) r *= 2.0;
+  return FT(r);
+}
+
+namespace exact {
+inline Point to_exact(const Vec2& p) { return point_of<FT>(p); }
+inline Vector to_exact_vector(const Vec2& v) { return vector_of<FT>(v); }
+/// Nearest-ish doubles, for drawings and reports only (decisions use settle()).
 Vec2 to_double(const Point& p);
 double to_double(const FT& x);
-
-/// Intersection of two non-parallel lines, computed directly from their coefficients so that
-/// the construction depth stays one (docs/model.md, "Performance notes").
-Point intersect(const Line& l1, const Line& l2);
-
-/// A rational number not smaller than the non-negative double `x` times (1 + rel) — used where
-/// a conservative upper bound of an inexact quantity (a norm, a rotation error) is needed.
-FT upper_bound(double x, double rel = 1e-12);
-/// A rational number not larger than `x`, shrunk by `rel` relative (x ≥ 0).
-FT lower_bound(double x, double rel = 1e-12);
-
+inline FT upper_bound(double x, double rel = 1e-12) { return crawlsim::upper_bound<FT>(x, rel); }
 /// The exact rational as a string "p/q" (for reports that must show exact values).
 std::string to_rational_string(const FT& x);
+}  // namespace exact
 
-}  // namespace crawlsim::exact
+}  // namespace crawlsim

@@ -9,12 +9,14 @@ namespace crawlsim {
 /// vertices proven (exactly) to lie inside the circle: an inner approximation of the disk
 /// (docs/model.md, soundness rule). Used for area D and the "landed by s_L" pieces.
 /// `radius_squared` is the exact square of the radius; a negative radius gives the empty region.
-ConvexRegion inscribed_disk(const exact::Point& centre, const exact::FT& radius_squared, int vertex_count);
+template <class FT>
+BasicConvexRegion<FT> inscribed_disk(const BasicPoint<FT>& centre, const FT& radius_squared, int vertex_count);
 
 /// `region` ∩ disk, as an inner approximation: the region itself when all its vertices lie in
 /// the closed disk (a convex region is then inside it), else clipped by the inscribed n-gon.
-ConvexRegion clip_to_disk(const ConvexRegion& region, const exact::Point& centre, const exact::FT& radius_squared,
-                          int vertex_count);
+template <class FT>
+BasicConvexRegion<FT> clip_to_disk(const BasicConvexRegion<FT>& region, const BasicPoint<FT>& centre,
+                                   const FT& radius_squared, int vertex_count);
 
 /// The area ratio of an inscribed regular n-gon to its circle: n sin(2π/n) / (2π).
 double inscribed_polygon_area_ratio(int vertex_count);

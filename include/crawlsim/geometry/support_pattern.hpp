@@ -12,11 +12,13 @@ namespace crawlsim {
 /// @brief SP(·): the convex hull of the stance feet, eroded by the safety margin [m]
 /// (paper Sec. 2, Fig. 2a; docs/model.md). Exact: the hull and its erosion are built from the
 /// feet as rationals, the erosion rounded so that it removes at least the margin.
-ConvexRegion support_pattern(const std::vector<Vec2>& feet_W, double safety_margin);
+template <class FT>
+BasicConvexRegion<FT> support_pattern(const std::vector<Vec2>& feet_W, double safety_margin);
 
 /// Exact test "p ∈ SP(feet)" (closed). Without a safety margin it uses exact orientation
 /// predicates on the doubles directly (p is in the hull iff it is in a triangle of three feet),
-/// which is much cheaper than building the hull; with a margin it builds the eroded hull.
+/// which is much cheaper than building the hull; with a margin it builds the eroded hull with
+/// the filtered kernel and decides exactly when the intervals cannot.
 bool supports(const std::vector<Vec2>& feet_W, const Vec2& p_W, double safety_margin);
 
 /// Signed distance (double) from p to the boundary of the convex hull of the feet, positive
@@ -31,10 +33,13 @@ double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2
 /// (docs/model.md: c ∈ T(P) ⇔ P ∈ c + cone(c − a, c − b)). Clip a bounded region by both
 /// lines (positive sides) to intersect with the wedge. Nothing when the cone is degenerate
 /// (c, a, b collinear): then the set has empty interior, and dropping it is sound.
-std::optional<std::pair<exact::Line, exact::Line>> lift_wedge(const exact::Point& c, const exact::Point& a,
-                                                              const exact::Point& b);
+template <class FT>
+std::optional<std::pair<BasicLine<FT>, BasicLine<FT>>> lift_wedge(const BasicPoint<FT>& c, const BasicPoint<FT>& a,
+                                                                  const BasicPoint<FT>& b);
 
 /// Signed distance (double) from p to the boundary of a convex region; positive inside.
-double signed_inner_distance(const ConvexRegion& region, const Vec2& p);
+/// The region's lines are settled first (geometry/exact.hpp), so both kernels agree.
+template <class FT>
+double signed_inner_distance(const BasicConvexRegion<FT>& region, const Vec2& p);
 
 }  // namespace crawlsim

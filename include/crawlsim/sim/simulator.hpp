@@ -21,6 +21,8 @@ struct SimOptions {
   /// Fig. 4's forces, joint angles, speeds and torques at every sample: forces when the robot
   /// has a body mass, joints for its three-dof legs (unrecorded runs: only with a mass).
   bool actuators = true;
+  /// The gait generator's number kernel; both give byte-identical results (docs/performance.md).
+  KernelKind kernel = KernelKind::Filtered;
 };
 
 /// @brief How a run ended and what happened in it.
@@ -42,6 +44,7 @@ struct RunResult {
   double min_longitudinal_margin = 0.0;
   nlohmann::json periodic;          ///< periodic mode: duty factor, period, stride, stroke, chord
   std::optional<ActuatorPeaks> actuators;  ///< when SimOptions::actuators applied
+  KernelStats kernel;               ///< decisions and exact fallbacks (not part of any output file)
 };
 
 /// @brief The simulator of paper Sec. 5 / Fig. 11: the body follows its motion exactly, feet
@@ -71,7 +74,7 @@ class Simulator {
   GaitParams gait_;
   SimOptions options_;
   std::unique_ptr<MotionProfile> motion_;
-  std::shared_ptr<const ExactAreas> areas_;
+  std::shared_ptr<const KernelAreas> areas_;
   std::array<Vec2, kLegCount> feet_W_{};
   std::array<bool, kLegCount> contact_{};
   struct Transfer {
