@@ -29,3 +29,4 @@ add_test(NAME cli.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweeps.sh 
 add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.actuators COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/actuators.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.explain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/explain.sh $<TARGET_FILE:crawlsim>)
+add_test(NAME cli.kernels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernels.sh $<TARGET_FILE:crawlsim>)

@@ -41,6 +41,7 @@ int cmd_explain(const std::vector<std::string>& args) {
       ("robot", po::value<std::string>(), "with --state: robot config (default: embedded)")
       ("motion", po::value<std::string>(), "with --state: motion file")
       ("gait", po::value<std::string>(), "with --state: gait file")
+      ("kernel", po::value<std::string>(), kKernelHelp)
       ("out", po::value<std::string>(), "output folder (required)");
   const auto vm = parse_options("explain", desc, args);
   if (vm.count("help")) {
@@ -69,6 +70,7 @@ int cmd_explain(const std::vector<std::string>& args) {
   } else {
     throw UsageError("crawlsim explain: give --run DIR or --state FILE (see --help)");
   }
+  in.kernel = kernel_option(vm);
   const ExplainOutput out = explain_decision(in);
   const std::string dir = vm["out"].as<std::string>();
   ensure_directory(dir);

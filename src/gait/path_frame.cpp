@@ -76,6 +76,12 @@ BasicConvexRegion<FT> BasicPathFrame<FT>::area_over(LegId leg, const FT& sigma1,
   if (straight_) {
     const FT lo = min_of(sigma1, sigma2), hi = max_of(sigma1, sigma2);
     const Region& a0 = area0_[static_cast<std::size_t>(index(leg))];
+    std::vector<BasicLine<FT>> lines;
+    for (const BasicLine<FT>& l : a0.edge_lines()) {
+      const FT k = l.a() * u_.x() + l.b() * u_.y();
+      lines.emplace_back(l.a(), l.b(), l.c() - (k > 0 ? hi : lo) * k);
+    }
+    if (auto r = Region::from_edge_lines(lines)) return *r;
     Region r = a0.translated(u_ * lo);
     for (const BasicLine<FT>& l : a0.edge_lines()) {
       if (r.empty()) break;

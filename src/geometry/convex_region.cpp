@@ -31,6 +31,30 @@ BasicConvexRegion<FT> BasicConvexRegion<FT>::from_convex_ccw_unchecked(const std
 }
 
 template <class FT>
+std::optional<BasicConvexRegion<FT>> BasicConvexRegion<FT>::from_edge_lines(const std::vector<Line>& lines) {
+  const std::size_t n = lines.size();
+  if (n < 3) return std::nullopt;
+  try {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Line& p = lines[(i + n - 1) % n];
+      const Line& q = lines[i];
+      if (!(p.a() * q.b() - q.a() * p.b() > 0)) return std::nullopt;
+    }
+    BasicConvexRegion r;
+    r.lines_ = lines;
+    r.vertices_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) r.vertices_.push_back(intersect(lines[(i + n - 1) % n], lines[i]));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vector along(lines[i].b(), -lines[i].a());
+      if (!((r.vertices_[(i + 1) % n] - r.vertices_[i]) * along > 0)) return std::nullopt;
+    }
+    return r;
+  } catch (const UncertainDecision&) {
+    return std::nullopt;
+  }
+}
+
+template <class FT>
 BasicConvexRegion<FT> BasicConvexRegion<FT>::clipped(const Line& keep) const {
   if (empty()) return *this;
   const std::size_t n = vertices_.size();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/explain.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -71,10 +73,18 @@ constexpr AreaStyle kCombined{"combined", "combined A∩B∩C∩O∩D", "#1f3a93
 
 ExplainOutput explain_decision(const ExplainInput& in) {
   const auto motion = make_motion(in.motion, in.robot.model.com_B);
-  const GaitGenerator gen(in.robot.model, *motion, in.gait);
+  const GaitGenerator gen(in.robot.model, *motion, in.gait, in.kernel);
   ExplainOutput out;
   out.trace = std::make_shared<DecisionTrace>();
   out.decision = gen.calculate(in.t, in.lt, in.feet_W, out.trace.get());
+  if (in.kernel == KernelKind::Filtered) {
+    const FootholdDecision fast = gen.calculate(in.t, in.lt, in.feet_W);
+    const auto& d = out.decision;
+    const bool same = fast.found == d.found && fast.reason == d.reason && fast.nlt == d.nlt &&
+                      fast.foothold_W == d.foothold_W && fast.km_lt == d.km_lt && fast.km_min == d.km_min &&
+                      fast.td_d == d.td_d && fast.attempts.size() == d.attempts.size();
+    if (!same) throw std::logic_error("explain: the filtered kernel's decision differs from the exact kernel's");
+  }
   return out;
 }
 

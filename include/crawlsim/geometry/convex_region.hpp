@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "crawlsim/geometry/exact.hpp"
@@ -27,6 +28,12 @@ class BasicConvexRegion {
   /// As from_ccw_points, for points known by construction to be a convex counter-clockwise
   /// polygon of positive area (no orientation check).
   static BasicConvexRegion from_convex_ccw_unchecked(const std::vector<Point>& points);
+
+  /// The polygon whose edge i lies on lines[i] (counter-clockwise order of a convex polygon's
+  /// edges, each moved parallel to itself), when every edge keeps a positive length; nothing
+  /// when one vanishes or cannot be decided (then clip instead). No vertex is tested against a
+  /// line it was built from, so coinciding or nearly parallel translates stay decidable.
+  static std::optional<BasicConvexRegion> from_edge_lines(const std::vector<Line>& lines);
 
   bool empty() const { return vertices_.size() < 3; }
   const std::vector<Point>& vertices() const { return vertices_; }

@@ -53,7 +53,7 @@ int sign_of(const FT& x) {
 }
 
 /// @brief The oriented line a·x + b·y + c = 0; its positive side (a·x + b·y + c > 0) is on the
-/// left of its direction (−b, a).
+/// left of its direction (b, −a).
 template <class FT>
 class BasicLine {
  public:

@@ -24,6 +24,9 @@ struct ExplainInput {
   LegId lt = LegId::LF;
   std::array<Vec2, kLegCount> feet_W{};
   std::string source;  ///< where the state came from (for the figure's caption)
+  /// The areas are always traced with the exact kernel; with `filtered` the decision is also
+  /// taken untraced by the filtered kernel and must agree (an internal error otherwise).
+  KernelKind kernel = KernelKind::Filtered;
 };
 
 /// @brief The decision and every area behind it, computed by GaitGenerator::calculate itself.
