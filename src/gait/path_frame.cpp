@@ -194,7 +194,8 @@ FT BasicPathFrame<FT>::exit_distance(const Region& region, bool upper) const {
     }
     return any ? best : FT(kHorizon);
   }
-  return FT(bracket_exit([&](double s) { return signed_inner_distance(region, com_at_double(s)); }, 0.0, 1.0, upper));
+  const auto lines = settled_unit_lines(region);
+  return FT(bracket_exit([&](double s) { return signed_inner_distance(lines, com_at_double(s)); }, 0.0, 1.0, upper));
 }
 
 template struct BodyAreas<exact::FT>;

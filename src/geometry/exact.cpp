@@ -13,19 +13,16 @@ void require_finite(double x, double y, const char* what) {
 }
 
 double round_to_settled(double x) {
-  if (x == 0.0 || !std::isfinite(x)) return x;
+  if (std::abs(x) < 0x1p-40) return 0.0;
+  if (!std::isfinite(x)) return x;
   int e = 0;
   const double f = std::frexp(x, &e);
   return std::ldexp(std::nearbyint(std::ldexp(f, 32)), e - 32);
 }
 
-namespace {
-[[noreturn]] void uncertain() { throw UncertainDecision("settle: interval straddles a rounding boundary"); }
-}  // namespace
-
 double settle(const filtered::FT& x) {
   const double lo = round_to_settled(x.inf()), hi = round_to_settled(x.sup());
-  if (lo != hi || !std::isfinite(lo)) uncertain();
+  if (lo != hi || !std::isfinite(lo)) throw UncertainDecision();
   return lo;
 }
 
@@ -38,11 +35,11 @@ double settle(const exact::FT& x) {
   a = round_to_settled(lo);
   b = round_to_settled(hi);
   if (a == b) return a;
-  const double boundary = 0.5 * (a + b);
+  const double boundary = a == 0.0 ? std::copysign(0x1p-40, b) : b == 0.0 ? std::copysign(0x1p-40, a) : 0.5 * (a + b);
   const auto cmp = CGAL::compare(q, decltype(q)(boundary));
   if (cmp == CGAL::SMALLER) return a;
   if (cmp == CGAL::LARGER) return b;
-  return round_to_settled(boundary);
+  return round_to_settled(boundary);  // the boundary itself (|x| = 2^-40 is not flushed)
 }
 
 namespace exact {

@@ -85,13 +85,21 @@ std::optional<std::pair<BasicLine<FT>, BasicLine<FT>>> lift_wedge(const BasicPoi
 }
 
 template <class FT>
-double signed_inner_distance(const BasicConvexRegion<FT>& region, const Vec2& p) {
-  if (region.empty()) return -std::numeric_limits<double>::infinity();
-  double best = std::numeric_limits<double>::infinity();
+std::vector<Eigen::Vector3d> settled_unit_lines(const BasicConvexRegion<FT>& region) {
+  std::vector<Eigen::Vector3d> out;
+  if (region.empty()) return out;
   for (const BasicLine<FT>& l : region.edge_lines()) {
     const double a = settle(l.a()), b = settle(l.b()), c = settle(l.c());
-    best = std::min(best, (a * p.x() + b * p.y() + c) / std::hypot(a, b));
+    const double n = std::hypot(a, b);
+    out.emplace_back(a / n, b / n, c / n);
   }
+  return out;
+}
+
+double signed_inner_distance(const std::vector<Eigen::Vector3d>& unit_lines, const Vec2& p) {
+  if (unit_lines.empty()) return -std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& l : unit_lines) best = std::min(best, l.x() * p.x() + l.y() * p.y() + l.z());
   return best;
 }
 
@@ -99,7 +107,7 @@ double signed_inner_distance(const BasicConvexRegion<FT>& region, const Vec2& p)
   template BasicConvexRegion<FT> support_pattern(const std::vector<Vec2>&, double);                                \
   template std::optional<std::pair<BasicLine<FT>, BasicLine<FT>>> lift_wedge(                                      \
       const BasicPoint<FT>&, const BasicPoint<FT>&, const BasicPoint<FT>&);                                        \
-  template double signed_inner_distance(const BasicConvexRegion<FT>&, const Vec2&);
+  template std::vector<Eigen::Vector3d> settled_unit_lines(const BasicConvexRegion<FT>&);
 CRAWLSIM_INSTANTIATE(exact::FT)
 CRAWLSIM_INSTANTIATE(filtered::FT)
 #undef CRAWLSIM_INSTANTIATE

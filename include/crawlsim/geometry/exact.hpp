@@ -5,13 +5,13 @@
 // the few geometry headers that need them: CGAL headers are heavy and must stay out of the
 // widely included ones.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Interval_nt.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/geometry/certified_double.hpp"
 #include "crawlsim/geometry/kernel.hpp"
 
 namespace crawlsim {
@@ -37,27 +37,20 @@ using crawlsim::NonFiniteError;
 }  // namespace exact
 
 namespace filtered {
-/// @brief The fast kernel: every quantity is an interval of doubles that encloses its exact
-/// value (CGAL::Interval_nt, rounding protected per operation). A comparison whose intervals
-/// overlap cannot be decided and throws CGAL::Uncertain_conversion_exception; the gait
-/// generator then recomputes that decision with the exact kernel. Every comparison that does
-/// decide gives the exact kernel's answer, so both kernels take the same branches.
-using FT = CGAL::Interval_nt<true>;
+/// @brief The fast kernel: every quantity is a double with a certified error radius
+/// (geometry/certified_double.hpp). A comparison it cannot decide throws UncertainDecision; the
+/// gait generator then recomputes that decision with the exact kernel. Every comparison that
+/// does decide gives the exact kernel's answer, so both kernels take the same branches.
+using FT = CertifiedDouble;
 using Point = BasicPoint<FT>;
 using Vector = BasicVector<FT>;
 using Line = BasicLine<FT>;
 }  // namespace filtered
 
-/// A decision of the filtered kernel could not be certified (thrown by settle() and by any
-/// undecidable comparison of intervals).
-using UncertainDecision = CGAL::Uncertain_conversion_exception;
-
-/// min and max as values, not decisions: for intervals the enclosure of the exact minimum
-/// (no comparison, so exactly equal values never make the filtered kernel give up).
+/// min and max as values, not decisions: the filtered kernel's min_of/max_of (certified_double.hpp)
+/// enclose the exact minimum without a comparison, so exactly equal values never make it give up.
 inline const exact::FT& min_of(const exact::FT& a, const exact::FT& b) { return b < a ? b : a; }
 inline const exact::FT& max_of(const exact::FT& a, const exact::FT& b) { return a < b ? b : a; }
-inline filtered::FT min_of(const filtered::FT& a, const filtered::FT& b) { return CGAL::min(a, b); }
-inline filtered::FT max_of(const filtered::FT& a, const filtered::FT& b) { return CGAL::max(a, b); }
 
 /// Doubles are dyadic rationals: this conversion is exact; non-finite values throw NonFiniteError.
 template <class FT>
@@ -72,7 +65,8 @@ BasicVector<FT> vector_of(const Vec2& v) {
 }
 
 /// @brief The double of an exact quantity used for further work or output: x rounded to 32
-/// significant bits (relative error ≤ 2⁻³², ties to even). It is a function of the exact value
+/// significant bits (relative error ≤ 2⁻³², ties to even), and 0 when |x| < 2⁻⁴⁰ (≈ 9e-13), so
+/// that a quantity that is zero by symmetry settles without an exact evaluation. It is a function of the exact value
 /// alone, so both kernels agree on it bit for bit: the exact kernel decides a value within one
 /// double of a rounding boundary by an exact comparison; the filtered kernel throws
 /// UncertainDecision when its interval straddles one (docs/performance.md, "Settled doubles").

@@ -38,8 +38,12 @@ std::optional<std::pair<BasicLine<FT>, BasicLine<FT>>> lift_wedge(const BasicPoi
                                                                   const BasicPoint<FT>& b);
 
 /// Signed distance (double) from p to the boundary of a convex region; positive inside.
-/// The region's lines are settled first (geometry/exact.hpp), so both kernels agree.
+/// The region's lines, settled (geometry/exact.hpp) and normalised: (a, b, c) with |(a, b)| = 1,
+/// so that both kernels evaluate the same double distances.
 template <class FT>
-double signed_inner_distance(const BasicConvexRegion<FT>& region, const Vec2& p);
+std::vector<Eigen::Vector3d> settled_unit_lines(const BasicConvexRegion<FT>& region);
+/// Signed distance (double) from p to the boundary of the region given by settled_unit_lines;
+/// positive inside, −∞ for an empty region.
+double signed_inner_distance(const std::vector<Eigen::Vector3d>& unit_lines, const Vec2& p);
 
 }  // namespace crawlsim
