@@ -10,6 +10,7 @@ add_executable(crawlsim_tests
   test_periodic.cpp
   test_statics.cpp
   test_hardening.cpp
+  test_certified.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)

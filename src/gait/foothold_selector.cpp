@@ -133,9 +133,11 @@ std::optional<BasicSelectedFoothold<FT>> select_foothold(const BasicStepContext<
     const std::size_t n = piece.vertices().size();
     for (const Line& cut : cuts)
       for (std::size_t i = 0; i < n; ++i) {
-        const int s1 = cut.side(piece.vertices()[i]);
-        const int s2 = cut.side(piece.vertices()[(i + 1) % n]);
-        if (s1 != 0 && s2 != 0 && s1 != s2) pts.push_back(intersect(piece.edge_lines()[i], cut));
+        const Point& a = piece.vertices()[i];
+        const Point& b = piece.vertices()[(i + 1) % n];
+        const FT d0 = cut.value(a), den = d0 - cut.value(b);
+        if (sign_of(den) == 0) continue;
+        pts.push_back(a + (b - a) * max_of(FT(0), min_of(FT(1), d0 / den)));
       }
     for (const Point& p : pts) cands.push_back({p, FT(0), k});
   }

@@ -15,7 +15,7 @@ BasicConvexRegion<FT> inscribed_disk(const BasicPoint<FT>& centre, const FT& rad
   pts.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const double phi = 2.0 * kPi * k / n;
-    double scale = 1.0;
+    double scale = 1.0 - 0x1p-28;
     for (;;) {
       const BasicVector<FT> d(FT(r * scale * std::cos(phi)), FT(r * scale * std::sin(phi)));
       if (d.squared_length() <= radius_squared) {

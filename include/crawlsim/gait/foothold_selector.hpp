@@ -25,8 +25,9 @@ struct BasicSelectedFoothold {
 /// needs an exact equality to be decided (docs/model.md, "Ties").
 ///
 /// On straight paths KM is the minimum of linear functions (one per exit edge), so its maximum
-/// over a convex piece lies at a vertex of the piece cut by the lines where two of them are
-/// equal; these candidates are compared exactly. On arcs the piece vertices are ranked by their
+/// over a convex piece lies at a vertex of the piece or where an edge crosses a line on which
+/// two of them are equal; the crossing is taken clamped to its edge (a value, not a decision:
+/// outside the edge it is the edge's end, already a candidate), and the maximum is exact. On arcs the piece vertices are ranked by their
 /// (bracketed) margins. The exact maximiser is settled (geometry/exact.hpp); when the settled
 /// point falls outside its piece it is moved towards the piece's vertex mean until it is inside.
 template <class FT>

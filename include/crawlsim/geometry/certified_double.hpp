@@ -18,8 +18,10 @@ class UncertainDecision : public std::runtime_error {
 /// rounding (unit roundoff u = 2⁻⁵³) — no change of the FPU rounding mode, so it mixes freely
 /// with ordinary double code. Every bound below is the textbook first-order bound plus the
 /// rounding of its own evaluation (≤ 7 roundings, covered by the factor 1 + 2⁻⁴⁹) and an
-/// absolute 2⁻¹⁰⁶⁰ for underflow. Exact zeros stay exact (0·x = 0, 1 − 1 = 0), so that a
-/// coefficient that is zero by construction decides its comparisons. A comparison is certain when the difference of the midpoints
+/// absolute 2⁻¹⁰⁶⁰ for underflow. Operations on two exact doubles carry their exact rounding
+/// error (TwoSum, and an FMA for products), so an exact result stays exact (radius 0): zero
+/// coefficients, differences of coordinates and sums of settled values decide their comparisons
+/// and settle without the exact kernel. A comparison is certain when the difference of the midpoints
 /// exceeds the combined radius; otherwise it throws UncertainDecision.
 class CertifiedDouble {
  public:
@@ -31,21 +33,20 @@ class CertifiedDouble {
   double mid() const { return m_; }
   double radius() const { return r_; }
   /// Certified lower and upper bounds of the exact value.
-  double inf() const { return std::nextafter(m_ - r_, -HUGE_VAL); }
-  double sup() const { return std::nextafter(m_ + r_, HUGE_VAL); }
+  double inf() const { return r_ == 0.0 ? m_ : std::nextafter(m_ - r_, -HUGE_VAL); }
+  double sup() const { return r_ == 0.0 ? m_ : std::nextafter(m_ + r_, HUGE_VAL); }
 
   friend CertifiedDouble operator+(const CertifiedDouble& a, const CertifiedDouble& b) {
     const double m = a.m_ + b.m_;
+    if (a.r_ == 0.0 && b.r_ == 0.0) return {m, std::abs(two_sum_error(a.m_, b.m_, m))};
     return {m, bound(a.r_ + b.r_ + kU * std::abs(m))};
   }
-  friend CertifiedDouble operator-(const CertifiedDouble& a, const CertifiedDouble& b) {
-    const double m = a.m_ - b.m_;
-    return {m, bound(a.r_ + b.r_ + kU * std::abs(m))};
-  }
+  friend CertifiedDouble operator-(const CertifiedDouble& a, const CertifiedDouble& b) { return a + (-b); }
   friend CertifiedDouble operator*(const CertifiedDouble& a, const CertifiedDouble& b) {
     if (a.exact_zero() || b.exact_zero()) return {};
     const double m = a.m_ * b.m_;
-    if (a.r_ == 0.0 && b.r_ == 0.0) return {m, bound(kU * std::abs(m)) + (std::abs(m) < 0x1p-960 ? kTiny : 0.0)};
+    if (a.r_ == 0.0 && b.r_ == 0.0)
+      return {m, std::abs(std::fma(a.m_, b.m_, -m)) + (std::abs(m) < 0x1p-960 ? kTiny : 0.0)};
     return {m, bound(std::abs(a.m_) * b.r_ + std::abs(b.m_) * a.r_ + a.r_ * b.r_ + kU * std::abs(m)) + kTiny};
   }
   friend CertifiedDouble operator/(const CertifiedDouble& a, const CertifiedDouble& b) {
@@ -91,6 +92,11 @@ class CertifiedDouble {
   static constexpr double kU = 0x1p-53;
   CertifiedDouble(double m, double r) : m_(m), r_(r) {}
   static constexpr double kTiny = 0x1p-1060;
+  /// Knuth's TwoSum: the exact rounding error of m = fl(a + b) (round to nearest, no overflow).
+  static double two_sum_error(double a, double b, double m) {
+    const double bb = m - a;
+    return (a - (m - bb)) + (b - bb);
+  }
   bool exact_zero() const { return m_ == 0.0 && r_ == 0.0; }
   static double bound(double r) { return r > 0.0 ? r * (1.0 + 0x1p-49) + kTiny : 0.0; }
   /// compare() that answers 0 instead of throwing when undecided (or exactly equal).
