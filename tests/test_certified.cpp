@@ -65,7 +65,7 @@ TEST_CASE("a certified comparison is the exact one, and a near tie is refused", 
     for (double& x : v) x = draw(rng);
     // The second operand equals the first up to a tiny or exactly zero perturbation.
     std::array<double, 6> w = v;
-    const double eps = trial % 3 == 0 ? 0.0 : std::ldexp(1.0, -40 - trial % 20);
+    const double eps = trial % 3 == 0 ? 0.0 : std::ldexp(1.0, -20 - trial % 40);
     w[4] = v[4] + eps;
     const int kind = trial % 5;
     try {
@@ -78,7 +78,7 @@ TEST_CASE("a certified comparison is the exact one, and a near tie is refused", 
     }
   }
   CHECK(decided > 1000);
-  CHECK(refused > 100);  // exact ties of computed values cannot be certified: they must be refused
+  CHECK(refused > 1000);  // exact ties of computed values cannot be certified: they must be refused
 }
 
 TEST_CASE("exact zeros stay exact: 0 times anything and x minus x", "[certified]") {
