@@ -171,12 +171,12 @@ LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const B
     const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
     return seq[(npos + 1) % 4];
   }
-  std::optional<LegId> best;
-  for (LegId leg : seq) {
-    if (leg == lt || leg == nlt) continue;
-    if (!best || c.km[static_cast<std::size_t>(index(leg))] < c.km[static_cast<std::size_t>(index(*best))]) best = leg;
+  std::vector<Ranked<FT>> left;
+  for (int p = 0; p < kLegCount; ++p) {
+    const LegId leg = seq[static_cast<std::size_t>(p)];
+    if (leg != lt && leg != nlt) left.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, p});
   }
-  return *best;
+  return seq[static_cast<std::size_t>(rank_with_tolerance(left, params_.km_tolerance).front())];
 }
 
 FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,

@@ -5,12 +5,27 @@
 
 #include <Eigen/Geometry>
 
+#include "crawlsim/core/angle.hpp"
+
 namespace crawlsim {
+
+Vec2 unit_direction(double a) {
+  const double quarter = std::nearbyint(a / (0.5 * kPi));
+  if (std::abs(a - quarter * 0.5 * kPi) < kAxisSnap) {
+    switch (((static_cast<long>(quarter) % 4) + 4) % 4) {
+      case 0: return Vec2(1.0, 0.0);
+      case 1: return Vec2(0.0, 1.0);
+      case 2: return Vec2(-1.0, 0.0);
+      default: return Vec2(0.0, -1.0);
+    }
+  }
+  return Vec2(std::cos(a), std::sin(a));
+}
 
 namespace {
 Vec2 rotate(double a, const Vec2& v) {
-  const double c = std::cos(a), s = std::sin(a);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+  const Vec2 d = unit_direction(a);
+  return Vec2(d.x() * v.x() - d.y() * v.y(), d.y() * v.x() + d.x() * v.y());
 }
 }  // namespace
 
@@ -40,10 +55,10 @@ Pose2 MotionProfile::body_pose(double s) const {
 }
 
 Vec2 CrabMotion::com_W(double s) const {
-  return com_B_ + s * Vec2(std::cos(spec_.crab_angle), std::sin(spec_.crab_angle));
+  return com_B_ + s * unit_direction(spec_.crab_angle);
 }
 
-Vec2 CrabMotion::tangent_W(double) const { return Vec2(std::cos(spec_.crab_angle), std::sin(spec_.crab_angle)); }
+Vec2 CrabMotion::tangent_W(double) const { return unit_direction(spec_.crab_angle); }
 
 Vec2 CircularMotion::com_W(double s) const {
   const double phi = s / spec_.radius;

@@ -102,7 +102,8 @@ class GaitGenerator {
   /// The nominal foothold of `leg` in B at path length s (GaitParams::nominal_stroke_front).
   Vec2 nominal_B(LegId leg, double s) const;
   /// The leg expected to follow NLT: next in the wave sequence (wave), else the lower-KM one of
-  /// the two legs left (random mode's preference by rising KM).
+  /// the two legs left (random mode's preference by rising KM; within km_tolerance, the earlier
+  /// in the wave sequence).
   template <class FT>
   LegId next_after(const std::array<LegId, kLegCount>& seq, const BasicStepContext<FT>& c, LegId lt, LegId nlt) const;
 

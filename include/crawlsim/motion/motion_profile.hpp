@@ -9,6 +9,12 @@
 
 namespace crawlsim {
 
+/// Angles within this of a quarter turn are that quarter turn exactly [rad] (docs/model.md).
+inline constexpr double kAxisSnap = 1e-12;
+/// (cos a, sin a), exactly an axis vector for angles within kAxisSnap of a multiple of π/2, so
+/// that a motion along an axis is parallel to the areas' axis-aligned edges exactly.
+Vec2 unit_direction(double a);
+
 /// @brief A planar rigid-body pose: the body frame B's origin in W [m] and its yaw [rad].
 struct Pose2 {
   Vec2 origin_W{0.0, 0.0};
