@@ -129,7 +129,7 @@ std::optional<BasicSelectedFoothold<FT>> select_foothold(const BasicStepContext<
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const BasicConvexRegion<FT>& piece = pieces[k];
     if (piece.empty()) continue;
-    std::vector<Point> pts = piece.vertices();
+    std::vector<Point> pts(piece.vertices().begin(), piece.vertices().end());
     const std::size_t n = piece.vertices().size();
     for (const Line& cut : cuts)
       for (std::size_t i = 0; i < n; ++i) {

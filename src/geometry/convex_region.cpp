@@ -24,7 +24,7 @@ BasicConvexRegion<FT> BasicConvexRegion<FT>::from_convex_ccw_unchecked(const std
   BasicConvexRegion r;
   const std::size_t n = points.size();
   if (n < 3) return r;
-  r.vertices_ = points;
+  r.vertices_.assign(points.begin(), points.end());
   r.lines_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) r.lines_.emplace_back(points[i], points[(i + 1) % n]);
   return r;
@@ -41,7 +41,7 @@ std::optional<BasicConvexRegion<FT>> BasicConvexRegion<FT>::from_edge_lines(cons
       if (!(p.a() * q.b() - q.a() * p.b() > 0)) return std::nullopt;
     }
     BasicConvexRegion r;
-    r.lines_ = lines;
+    r.lines_.assign(lines.begin(), lines.end());
     r.vertices_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) r.vertices_.push_back(intersect(lines[(i + n - 1) % n], lines[i]));
     for (std::size_t i = 0; i < n; ++i) {
@@ -58,7 +58,7 @@ template <class FT>
 BasicConvexRegion<FT> BasicConvexRegion<FT>::clipped(const Line& keep) const {
   if (empty()) return *this;
   const std::size_t n = vertices_.size();
-  std::vector<int> side(n);
+  boost::container::small_vector<int, 16> side(n);
   bool all_in = true, all_out = true;
   for (std::size_t i = 0; i < n; ++i) {
     side[i] = keep.side(vertices_[i]);

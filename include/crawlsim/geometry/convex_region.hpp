@@ -4,6 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "crawlsim/geometry/exact.hpp"
 
 namespace crawlsim {
@@ -21,6 +23,9 @@ class BasicConvexRegion {
   using Point = BasicPoint<FT>;
   using Vector = BasicVector<FT>;
   using Line = BasicLine<FT>;
+  /// Vertex and line storage without a heap allocation for up to 12 edges (most pieces).
+  using Vertices = boost::container::small_vector<Point, 12>;
+  using Lines = boost::container::small_vector<Line, 12>;
 
   BasicConvexRegion() = default;
   /// From the vertices of a convex polygon, counter-clockwise.
@@ -36,9 +41,9 @@ class BasicConvexRegion {
   static std::optional<BasicConvexRegion> from_edge_lines(const std::vector<Line>& lines);
 
   bool empty() const { return vertices_.size() < 3; }
-  const std::vector<Point>& vertices() const { return vertices_; }
+  const Vertices& vertices() const { return vertices_; }
   /// Edge i runs from vertex i to vertex i+1; its interior is on the line's positive (left) side.
-  const std::vector<Line>& edge_lines() const { return lines_; }
+  const Lines& edge_lines() const { return lines_; }
 
   /// The part on the closed positive (left) side of `keep_left`.
   BasicConvexRegion clipped(const Line& keep_left) const;
@@ -54,8 +59,8 @@ class BasicConvexRegion {
   Vec2 centroid() const;                ///< settled vertex average
 
  private:
-  std::vector<Point> vertices_;
-  std::vector<Line> lines_;
+  Vertices vertices_;
+  Lines lines_;
 };
 
 using ConvexRegion = BasicConvexRegion<exact::FT>;
