@@ -29,7 +29,9 @@ TEST_CASE("an inscribed disk has every vertex exactly inside the circle and most
     const ConvexRegion d = inscribed_disk(centre, r2, n);
     REQUIRE(d.vertices().size() == static_cast<std::size_t>(n));
     for (const Point& v : d.vertices()) CHECK((v - centre).squared_length() <= r2);
-    CHECK(d.area() == Approx(inscribed_polygon_area_ratio(n) * 3.14159265358979323846 * 0.25 * 0.25).epsilon(1e-6));
+    // vertices at (1 - 2^-18) of the radius (20-bit settled radius, then proven inside)
+    const double shrink = (1.0 - std::ldexp(1.0, -18)) * (1.0 - std::ldexp(1.0, -18));
+    CHECK(d.area() == Approx(inscribed_polygon_area_ratio(n) * 3.14159265358979323846 * 0.25 * 0.25 * shrink).epsilon(1e-6));
   }
   CHECK(inscribed_polygon_area_ratio(16) > 0.97);
   CHECK(inscribed_disk(centre, FT(-1), 16).empty());

@@ -50,8 +50,9 @@ BasicPoint<FT> nearest_on_segment(const BasicPoint<FT>& a, const BasicPoint<FT>&
   return a + d * t;
 }
 
-/// Squared distances [m²] closer than this count as equal: the first such candidate wins.
-constexpr double kNearTie2 = 1e-12;
+/// Squared distances [m²] closer than this count as equal: the first such candidate wins (far
+/// above the filtered kernel's error radii, ~1e-12 m², so that it decides).
+constexpr double kNearTie2 = 1e-9;
 
 /// The first of the points whose squared distance to q is within kNearTie2 of the smallest.
 template <class FT>

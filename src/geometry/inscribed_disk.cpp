@@ -10,12 +10,12 @@ namespace crawlsim {
 template <class FT>
 BasicConvexRegion<FT> inscribed_disk(const BasicPoint<FT>& centre, const FT& radius_squared, int n) {
   if (!(radius_squared > 0) || n < 3) return BasicConvexRegion<FT>();
-  const double r = std::sqrt(settle(radius_squared));
+  const double r = std::sqrt(settle(radius_squared, 20));
   std::vector<BasicPoint<FT>> pts;
   pts.reserve(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const double phi = 2.0 * kPi * k / n;
-    double scale = 1.0 - 0x1p-28;
+    double scale = 1.0 - 0x1p-18;
     for (;;) {
       const BasicVector<FT> d(FT(r * scale * std::cos(phi)), FT(r * scale * std::sin(phi)));
       if (d.squared_length() <= radius_squared) {

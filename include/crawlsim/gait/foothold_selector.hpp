@@ -20,7 +20,7 @@ struct BasicSelectedFoothold {
 /// @brief Foothold selection of paper Fig. 8: the maximum kinematic margin of LT over the
 /// combined area (a union of convex pieces), with an exact, deterministic tie-break:
 /// nearest to `nominal_W` (the area's nominal foothold) or lexicographically smallest. Among
-/// points whose squared distances to the nominal foothold differ by less than 1e-12 m², the
+/// points whose squared distances to the nominal foothold differ by less than 1e-9 m², the
 /// first (in piece, then edge order) is taken, so that a point shared by several pieces never
 /// needs an exact equality to be decided (docs/model.md, "Ties").
 ///

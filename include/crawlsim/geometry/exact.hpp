@@ -70,14 +70,17 @@ BasicVector<FT> vector_of(const Vec2& v) {
 /// alone, so both kernels agree on it bit for bit: the exact kernel decides a value within one
 /// double of a rounding boundary by an exact comparison; the filtered kernel throws
 /// UncertainDecision when its interval straddles one (docs/performance.md, "Settled doubles").
-double settle(const exact::FT& x);
-double settle(const filtered::FT& x);
+/// `bits` < 32 gives a coarser grid for a quantity known only to a few more digits (a radius
+/// after cancellation), so that the filtered kernel rarely needs the exact one to round it.
+double settle(const exact::FT& x, int bits = 32);
+double settle(const filtered::FT& x, int bits = 32);
 template <class FT>
 Vec2 settle(const BasicPoint<FT>& p) {
   return Vec2(settle(p.x()), settle(p.y()));
 }
-/// 32-bit rounding of a double (the rounding settle() applies to the exact value).
-double round_to_settled(double x);
+/// Rounding of a double to `bits` significant bits, |x| < 2⁻⁴⁰ to 0 (what settle() applies to
+/// the exact value).
+double round_to_settled(double x, int bits = 32);
 
 /// A number not smaller than the non-negative double `x` times (1 + rel) — used where a
 /// conservative upper bound of an inexact quantity (a norm, a rotation error) is needed.

@@ -7,8 +7,8 @@ namespace crawlsim {
 
 /// @brief A regular n-gon inscribed in the closed disk |P − centre| ≤ radius, with rational
 /// vertices proven (exactly) to lie inside the circle: an inner approximation of the disk
-/// (docs/model.md, soundness rule): its vertices are placed at (1 − 2⁻²⁸) of the radius, and
-/// moved inward further until proven inside. Used for area D and the "landed by s_L" pieces.
+/// (docs/model.md, soundness rule): its vertices are placed at (1 − 2⁻¹⁸) of the radius (settled
+/// to 20 bits), and moved inward further until proven inside. Used for area D and the "landed by s_L" pieces.
 /// `radius_squared` is the exact square of the radius; a negative radius gives the empty region.
 template <class FT>
 BasicConvexRegion<FT> inscribed_disk(const BasicPoint<FT>& centre, const FT& radius_squared, int vertex_count);
