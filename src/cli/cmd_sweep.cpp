@@ -155,13 +155,14 @@ int cmd_sweep(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     print_help("crawlsim sweep --motion crab|turn|crab-turn [--robot R.json] [--gait wave|random|periodic|both|all]\n"
                "                      [--angles FROM:TO:STEP] [--radii FROM:TO:STEP] [--speeds FROM:TO:STEP]\n"
-               "                      [--duration 25] [--jobs N] [--resume] [--shard K/N] --out DIR",
+               "                      [--duration 25] [--jobs N] [--kernel filtered|exact] [--resume] [--shard K/N] --out DIR",
                desc,
                "  crawlsim sweep --motion crab --out sweeps/crab                  # Fig. 13a, all three gaits\n"
                "  crawlsim sweep --motion crab --angles 0:90deg:22.5deg --gait wave --jobs 2 --out sweeps/q1\n"
                "  crawlsim sweep --motion turn --radii 0.5:4:0.5 --direction both --out sweeps/turn\n"
                "  crawlsim sweep --motion crab --shard 2/4 --out shards/2          # then: crawlsim merge shards/* --out all\n"
                "  crawlsim sweep --out sweeps/crab --resume                        # after an interruption (sweep from the folder)\n"
+               "  crawlsim sweep --motion crab --kernel exact --out sweeps/ref     # exact rationals throughout: the same runs.csv\n"
                "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json);\n"
                "with body.mass in the robot, max_velocity.csv also gives the peak forces and joint torques of each\n"
                "curve's fastest successful run\n");
@@ -215,6 +216,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
     print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json]", desc,
                "  crawlsim reproduce                     # the paper's Fig. 13 a-c and eq. (5) into results/\n"
                "  crawlsim reproduce --out r --speeds 0.05:1.1:0.1 --angles 0:345deg:45deg   # a quick look\n"
+               "  crawlsim reproduce --out r-exact --kernel exact   # the exact reference: the same files, slower\n"
                "writes OUT/{crab,turn,crab-turn}/ sweeps, OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg\n");
     return kExitOk;
   }
