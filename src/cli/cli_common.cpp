@@ -96,6 +96,8 @@ GaitParams gait_name_or_file(const std::string& text, const std::string& extra) 
   return load_gait_file(text);
 }
 
+bool kernel_given(const po::variables_map& vm) { return vm.count("kernel") && !vm["kernel"].defaulted(); }
+
 KernelKind kernel_option(const po::variables_map& vm) {
   if (!vm.count("kernel")) return KernelKind::Filtered;
   const std::string k = vm["kernel"].as<std::string>();

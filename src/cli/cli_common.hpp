@@ -44,11 +44,13 @@ void exclusive(const po::variables_map& vm, const char* a, const char* b);
 MotionSpec motion_name_or_file(const std::string& text);
 /// --gait NAME or file (as motion_name_or_file); `extra` lists more accepted names for the message.
 GaitParams gait_name_or_file(const std::string& text, const std::string& extra = "");
-/// The --kernel option's value (filtered unless given).
+/// The --kernel option's value (its default is filtered).
 KernelKind kernel_option(const po::variables_map& vm);
+/// Whether --kernel was given (not defaulted).
+bool kernel_given(const po::variables_map& vm);
 /// Help text of --kernel.
 inline constexpr const char* kKernelHelp =
-    "number kernel: filtered (certified intervals, exact fallback) | exact (reference); same results";
+    "number kernel: filtered (certified doubles, exact fallback) | exact (reference); the same results";
 
 int cmd_vmax(const std::vector<std::string>& args);
 int cmd_simulate(const std::vector<std::string>& args);

@@ -41,7 +41,7 @@ int cmd_explain(const std::vector<std::string>& args) {
       ("robot", po::value<std::string>(), "with --state: robot config (default: embedded)")
       ("motion", po::value<std::string>(), "with --state: motion file")
       ("gait", po::value<std::string>(), "with --state: gait file")
-      ("kernel", po::value<std::string>(), kKernelHelp)
+      ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("out", po::value<std::string>(), "output folder (required)");
   const auto vm = parse_options("explain", desc, args);
   if (vm.count("help")) {

@@ -38,7 +38,7 @@ void add_grid_options(po::options_description& desc) {
       ("speeds", po::value<std::string>()->default_value(kDefaultSpeeds), "speed grid FROM:TO:STEP [m/s]")
       ("duration", po::value<double>()->default_value(25.0), "run length [s]")
       ("jobs,j", po::value<int>(), "worker processes (default: all cores)")
-      ("kernel", po::value<std::string>(), kKernelHelp)
+      ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("quiet,q", "no progress bar");
 }
 
@@ -81,6 +81,7 @@ SweepOptions make_options(const po::variables_map& vm, const std::string& out, c
   if (o.jobs < 1 || o.jobs > limits::kMaxJobs) throw UsageError("--jobs must be from 1 to " + std::to_string(limits::kMaxJobs));
   o.progress = !vm.count("quiet") && ::isatty(STDERR_FILENO);
   o.kernel = kernel_option(vm);
+  o.kernel_given = kernel_given(vm);
   o.label = label;
   o.command_line = command_line;
   return o;

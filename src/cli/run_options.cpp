@@ -23,7 +23,7 @@ void add_run_options(po::options_description& desc) {
       ("direction", po::value<std::string>(), "left | right (turns; default left)")
       ("duration", po::value<double>(), "run length [s] (default 25)")
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
-      ("kernel", po::value<std::string>(), kKernelHelp);
+      ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp);
 }
 
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {

@@ -148,7 +148,25 @@ nlohmann::json RunRecord::to_json() const {
                       {"peak_joint_speed_rad_s", actuators->peak_joint_speed_rad_s},
                       {"peak_power_W", actuators->peak_power_W},
                       {"limit_excursions", actuators->limit_excursions}};
+  if (!kernel.empty()) {
+    j["kernel"] = kernel;
+    j["kernel_decisions"] = kernel_decisions;
+    j["kernel_fallbacks"] = kernel_fallbacks;
+  }
   return j;
+}
+
+nlohmann::json kernel_summary(const std::vector<RunRecord>& records) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const RunRecord& r : records) {
+    const std::string k = r.kernel.empty() ? "unrecorded" : r.kernel;
+    nlohmann::json& e = out[k];
+    if (e.is_null()) e = {{"runs", 0}, {"decisions", 0}, {"fallbacks", 0}};
+    e["runs"] = e["runs"].get<long>() + 1;
+    e["decisions"] = e["decisions"].get<long>() + r.kernel_decisions;
+    e["fallbacks"] = e["fallbacks"].get<long>() + r.kernel_fallbacks;
+  }
+  return out;
 }
 
 std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
@@ -186,6 +204,11 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
       e.peak_power_W = a.number_in("peak_power_W", 0.0, big);
       e.limit_excursions = a.at("limit_excursions").as_integer_in(0, 1 << 30);
       r.actuators = e;
+    }
+    if (j.contains("kernel")) {
+      r.kernel = n.one_of("kernel", {"filtered", "exact"});
+      r.kernel_decisions = n.at("kernel_decisions").as_integer_in(0, 1 << 30);
+      r.kernel_fallbacks = n.at("kernel_fallbacks").as_integer_in(0, static_cast<int>(r.kernel_decisions));
     }
     return r;
   } catch (const ConfigError&) {
@@ -278,6 +301,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   rec.distance = r.distance;
   rec.min_margin = std::isfinite(r.min_margin) ? r.min_margin : 0.0;
   if (r.actuators) rec.actuators = r.actuators->envelope();
+  rec.kernel = kernel_name(kernel);
   rec.kernel_decisions = r.kernel.decisions;
   rec.kernel_fallbacks = r.kernel.fallbacks;
   return rec;

@@ -35,8 +35,6 @@ namespace {
 struct SharedCounters {
   std::atomic<long> next;
   std::atomic<long> done;
-  std::atomic<long> decisions;
-  std::atomic<long> fallbacks;
 };
 
 void append_line(int fd, const std::string& line) {
@@ -222,6 +220,12 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   std::vector<long> todo;
   for (long id : mine)
     if (!done.count(id)) todo.push_back(id);
+  KernelKind kernel = opt.kernel;
+  if (opt.resume && !opt.kernel_given && !done.empty()) {
+    const std::string first = done.begin()->second.kernel;
+    const bool one = std::all_of(done.begin(), done.end(), [&](const auto& e) { return e.second.kernel == first; });
+    if (one && parse_kernel(first)) kernel = *parse_kernel(first);
+  }
 
   const int fd = ::open(ckpt_path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
   if (fd < 0) throw IoError("cannot open " + ckpt_path);
@@ -230,17 +234,13 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   auto* counters = new (mem) SharedCounters{};
   counters->next = 0;
   counters->done = 0;
-  counters->decisions = 0;
-  counters->fallbacks = 0;
   const long total = static_cast<long>(todo.size());
   auto work = [&]() {
     for (;;) {
       const long i = counters->next.fetch_add(1);
       if (i >= total) break;
-      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], opt.kernel);
+      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], kernel);
       append_line_unsignalled(fd, rec.to_json().dump());
-      counters->decisions.fetch_add(rec.kernel_decisions);
-      counters->fallbacks.fetch_add(rec.kernel_fallbacks);
       counters->done.fetch_add(1);
     }
   };
@@ -259,7 +259,6 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   bool failed = false;
   const int stop = supervise(children, opt, *counters, total, t_start, failed);
   const long finished = counters->done.load();
-  const long decisions = counters->decisions.load(), fallbacks = counters->fallbacks.load();
   ::munmap(mem, sizeof(SharedCounters));
   ::close(fd);
   if (stop != 0 || g_stop_signal != 0) {
@@ -280,8 +279,8 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
     records.push_back(it->second);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const nlohmann::json provenance{{"command_line", opt.command_line}, {"jobs", opt.jobs}, {"kernel", kernel_name(opt.kernel)},
-                                  {"kernel_decisions", decisions}, {"kernel_fallbacks", fallbacks},
+  const nlohmann::json provenance{{"command_line", opt.command_line}, {"jobs", opt.jobs}, {"kernel", kernel_name(kernel)},
+                                  {"kernels", kernel_summary(records)},
                                   {"wall_time_s", wall}, {"runs_executed", total},
                                   {"runs_resumed", static_cast<long>(mine.size()) - total}};
   if (opt.shard_n == 1) write_outputs(opt.out_dir, spec, records, robot.model, provenance);
@@ -356,7 +355,8 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   std::string ckpt;
   for (const RunRecord& r : records) ckpt += r.to_json().dump() + "\n";
   write_file_atomic(out_dir + "/checkpoint.jsonl", ckpt);
-  write_outputs(out_dir, spec, records, robot.model, {{"command_line", command_line}, {"merged_from", dirs}});
+  write_outputs(out_dir, spec, records, robot.model,
+                {{"command_line", command_line}, {"merged_from", dirs}, {"kernels", kernel_summary(records)}});
 }
 
 }  // namespace crawlsim

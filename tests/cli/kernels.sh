@@ -40,6 +40,21 @@ for n in 1 3 7; do
   diff -r "$tmp/ex$n-filtered" "$tmp/ex$n-exact" >/dev/null || fail "explain --decision $n differs between the kernels"
 done
 
+# A resumed sweep keeps the kernel of its finished runs unless --kernel is given; provenance
+# counts the runs, decisions and fallbacks of every kernel that contributed.
+rargs=(--motion crab --angles 0:90deg:90deg --speeds 0.2:0.4:0.2 --duration 4 --quiet)
+"$bin" sweep "${rargs[@]}" --gait wave --jobs 1 --kernel exact --out "$tmp/res" >/dev/null || fail "sweep --kernel exact for resume"
+head -n 2 "$tmp/res/checkpoint.jsonl" > "$tmp/ck" && mv "$tmp/ck" "$tmp/res/checkpoint.jsonl"
+"$bin" sweep --out "$tmp/res" --resume --quiet >/dev/null || fail "sweep --resume"
+grep -q '"kernel": "exact"' "$tmp/res/provenance.json" || fail "resume did not keep the exact kernel"
+grep -q '"runs": 4' "$tmp/res/provenance.json" || fail "provenance does not count all runs by kernel"
+head -n 1 "$tmp/res/checkpoint.jsonl" > "$tmp/ck" && mv "$tmp/ck" "$tmp/res/checkpoint.jsonl"
+"$bin" sweep --out "$tmp/res" --resume --kernel filtered --quiet >/dev/null || fail "sweep --resume --kernel filtered"
+grep -q '"filtered"' "$tmp/res/provenance.json" && grep -q '"exact"' "$tmp/res/provenance.json" ||
+  fail "provenance of a mixed resume must name both kernels"
+cmp -s "$tmp/res/runs.csv" <("$bin" sweep "${rargs[@]}" --gait wave --jobs 1 --out "$tmp/res2" >/dev/null && cat "$tmp/res2/runs.csv") ||
+  fail "a resumed mixed-kernel sweep differs from an uninterrupted one"
+
 "$bin" simulate --kernel fast --out "$tmp/bad" >/dev/null 2>&1; [ $? -eq 2 ] || fail "--kernel fast must exit 2"
 [ ! -e "$tmp/bad" ] || fail "a refused --kernel left a folder behind"
 [ $fails -eq 0 ] && echo "kernels: all identical" || exit 1

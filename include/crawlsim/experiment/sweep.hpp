@@ -77,7 +77,8 @@ struct RunRecord {
   double distance = 0.0;
   double min_margin = 0.0;
   std::optional<ActuatorEnvelope> actuators;  ///< when the robot has a body mass
-  long kernel_decisions = 0;  ///< not stored: the run's decisions and exact fallbacks
+  std::string kernel;         ///< the number kernel that computed it ("" in old checkpoints)
+  long kernel_decisions = 0;  ///< its decisions and exact fallbacks (checkpoint only, not results)
   long kernel_fallbacks = 0;
 
   nlohmann::json to_json() const;
@@ -88,6 +89,9 @@ std::vector<RunSpec> enumerate_runs(const SweepSpec& spec);
 /// Runs one simulation (no timeline) and returns its record.
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
                       KernelKind kernel = KernelKind::Filtered);
+
+/// Per kernel over the records: {"filtered": {"runs", "decisions", "fallbacks"}, ...} (provenance).
+nlohmann::json kernel_summary(const std::vector<RunRecord>& records);
 
 /// runs.csv text for complete records (sorted by id).
 std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);

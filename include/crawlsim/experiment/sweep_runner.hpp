@@ -20,6 +20,8 @@ struct SweepOptions {
   std::string label;       ///< shown in the progress bar
   std::string command_line;
   KernelKind kernel = KernelKind::Filtered;  ///< number kernel (same results either way)
+  /// false: a --resume continues with the kernel of the finished runs when they share one.
+  bool kernel_given = false;
 };
 
 /// @brief SIGINT or SIGTERM stopped a sweep: its workers were stopped and waited for, and the
