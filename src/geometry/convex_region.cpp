@@ -115,7 +115,8 @@ BasicConvexRegion<FT> BasicConvexRegion<FT>::translated(const Vector& d) const {
 template <class FT>
 BasicLine<FT> shifted_inward(const BasicLine<FT>& l, double margin) {
   if (margin <= 0.0) return l;
-  const double norm = std::hypot(settle(l.a()), settle(l.b()));
+  const auto above = [](double v) { return std::abs(v) * (1.0 + 0x1p-19) + 0x1p-40; };  // |x| ≤ this
+  const double norm = std::hypot(above(settle(l.a(), 20)), above(settle(l.b(), 20)));
   const FT shift = upper_bound<FT>(norm * margin, 1e-9);
   return BasicLine<FT>(l.a(), l.b(), l.c() - shift);
 }

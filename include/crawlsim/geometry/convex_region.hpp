@@ -65,7 +65,8 @@ class BasicConvexRegion {
 
 using ConvexRegion = BasicConvexRegion<exact::FT>;
 
-/// Half-plane moved inward (towards its positive side) by at least `margin` [m].
+/// Half-plane moved inward (towards its positive side) by at least `margin` [m]: by margin
+/// times an upper bound of |(a, b)| from 20-bit settled coefficients.
 template <class FT>
 BasicLine<FT> shifted_inward(const BasicLine<FT>& line, double margin);
 
