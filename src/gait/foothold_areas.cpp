@@ -146,8 +146,8 @@ BasicConvexRegion<FT> abc_piece(const BasicStepContext<FT>& c, LegId nlt, const 
 }
 
 template <class FT>
-BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2, const FT& s_lift,
-                                     const BasicConvexRegion<FT>& piece, double fraction) {
+std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2,
+                                                           const FT& s_lift, double fraction) {
   using Region = BasicConvexRegion<FT>;
   using Point = BasicPoint<FT>;
   LegId other = LegId::LF;
@@ -156,7 +156,7 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
   const auto i2 = static_cast<std::size_t>(index(nlt2));
   const auto io = static_cast<std::size_t>(index(other));
   FT s2 = min_of(c.km[i2], c.km[io]) - c.td_min;
-  if (s2 < s_lift + c.td_min) return Region();
+  if (s2 < s_lift + c.td_min) return std::nullopt;
   s2 = s_lift + c.td_min + (s2 - (s_lift + c.td_min)) * FT(fraction);
   const Region reach = c.frame->area_at(nlt, s_lift);
   const BasicVector<FT> u = c.frame->com_at(s_lift + 1) - c.frame->com_at(s_lift);
@@ -170,16 +170,33 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
     const FT t = -l.value(nominal) / k;
     t_exit = t_exit ? min_of(*t_exit, t) : t;
   }
-  if (!t_exit) return Region();
+  if (!t_exit) return std::nullopt;
   const Point est = nominal + u * *t_exit;
-  Region out = piece;
+  std::vector<BasicLine<FT>> lines;
   for (const Point& q : critical_points(c.frame->com_at(s2), c.safety_margin)) {
     const auto wedge = lift_wedge(q, c.feet[io], est);
-    if (!wedge) return Region();
-    out = out.clipped(wedge->first).clipped(wedge->second);
+    if (!wedge) return std::nullopt;
+    lines.push_back(wedge->first);
+    lines.push_back(wedge->second);
+  }
+  return lines;
+}
+
+template <class FT>
+BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>& piece, const std::optional<std::vector<BasicLine<FT>>>& lines) {
+  if (!lines) return BasicConvexRegion<FT>();
+  BasicConvexRegion<FT> out = piece;
+  for (const BasicLine<FT>& l : *lines) {
     if (out.empty()) break;
+    out = out.clipped(l);
   }
   return out;
+}
+
+template <class FT>
+BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2, const FT& s_lift,
+                                     const BasicConvexRegion<FT>& piece, double fraction) {
+  return clip_by(piece, next_lift_wedges(c, nlt, nlt2, s_lift, fraction));
 }
 
 #define CRAWLSIM_INSTANTIATE(FT)                                                                                 \
@@ -192,7 +209,10 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
                                            const BasicConvexRegion<FT>*, int, double, BasicPieceTrace<FT>*,      \
                                            const BasicConvexRegion<FT>*, const std::pair<FT, FT>*);              \
   template BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>&, LegId, LegId, const FT&,            \
-                                                const BasicConvexRegion<FT>&, double);
+                                                const BasicConvexRegion<FT>&, double);                           \
+  template std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContext<FT>&, LegId, LegId,  \
+                                                                      const FT&, double);                        \
+  template BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>&, const std::optional<std::vector<BasicLine<FT>>>&);
 CRAWLSIM_INSTANTIATE(exact::FT)
 CRAWLSIM_INSTANTIATE(filtered::FT)
 #undef CRAWLSIM_INSTANTIATE

@@ -272,10 +272,14 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
       const FT& sl = lift.s;
       const FT& r_lift = lift.travel;
       BasicPieceTrace<FT> pt;
+      std::optional<std::optional<std::vector<BasicLine<FT>>>> wedges;  // next-lift half-planes, once per instant
       const auto abc = [&](const std::pair<FT, FT>* o_span) {
         Region base = abc_piece(c, nlt, lift, lookahead, static_cast<const Region*>(nullptr), params_.disk_vertices,
                                 params_.arc_sample_step, trace ? &pt : nullptr, trace ? &trace->window : nullptr, o_span);
-        if (next_lift && !base.empty()) base = clip_next_lift(c, nlt, nlt2, sl, base, params_.next_lift_fraction);
+        if (next_lift && !base.empty()) {
+          if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, sl, params_.next_lift_fraction);
+          base = clip_by(base, *wedges);
+        }
         return base;
       };
       if (trace && next_lift) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction);

@@ -74,6 +74,16 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
 
 using StepContext = BasicStepContext<exact::FT>;
 
+/// clip_next_lift's half-planes (two per critical point of the CoM at s_L2), independent of the
+/// piece they clip: computed once per lift instant and applied to each ring's piece. Nothing
+/// when the next lift is impossible.
+template <class FT>
+std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2,
+                                                           const FT& s_lift, double fraction = 0.5);
+/// `piece` clipped by each line in turn (positive sides); empty when `lines` is nothing.
+template <class FT>
+BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>& piece, const std::optional<std::vector<BasicLine<FT>>>& lines);
+
 /// The two stance legs other than LT and NLT.
 std::array<LegId, 2> remaining_pair(LegId lt, LegId nlt);
 
