@@ -22,6 +22,12 @@ double draw(std::mt19937_64& rng) {
   return std::ldexp(mant(rng), exp(rng));
 }
 
+std::array<double, 6> draw6(std::mt19937_64& rng) {
+  std::array<double, 6> v;
+  for (double& x : v) x = draw(rng);
+  return v;
+}
+
 /// One random expression of the shapes the geometry evaluates (line values, intersections).
 template <class FT>
 FT expression(int kind, const std::array<double, 6>& v) {
@@ -40,8 +46,7 @@ TEST_CASE("certified doubles enclose the exact value of random expressions", "[c
   std::mt19937_64 rng(11);
   int checked = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    std::array<double, 6> v;
-    for (double& x : v) x = draw(rng);
+    const std::array<double, 6> v = draw6(rng);
     const int kind = trial % 5;
     Fd f;
     try {
@@ -61,8 +66,7 @@ TEST_CASE("a certified comparison is the exact one, and a near tie is refused", 
   std::mt19937_64 rng(12);
   int decided = 0, refused = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    std::array<double, 6> v;
-    for (double& x : v) x = draw(rng);
+    const std::array<double, 6> v = draw6(rng);
     // The second operand equals the first up to a tiny or exactly zero perturbation.
     std::array<double, 6> w = v;
     const double eps = trial % 3 == 0 ? 0.0 : std::ldexp(1.0, -20 - trial % 40);
@@ -95,8 +99,7 @@ TEST_CASE("settled doubles of both kernels agree bit for bit", "[certified]") {
   std::mt19937_64 rng(13);
   int agreed = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    std::array<double, 6> v;
-    for (double& x : v) x = draw(rng);
+    const std::array<double, 6> v = draw6(rng);
     const int kind = trial % 5;
     try {
       const double f = settle(expression<Fd>(kind, v));

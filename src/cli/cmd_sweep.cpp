@@ -214,7 +214,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   add_grid_options(desc);
   const auto vm = parse_options("reproduce", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json]", desc,
+    print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json] [--kernel filtered|exact] [--resume]", desc,
                "  crawlsim reproduce                     # the paper's Fig. 13 a-c and eq. (5) into results/\n"
                "  crawlsim reproduce --out r --speeds 0.05:1.1:0.1 --angles 0:345deg:45deg   # a quick look\n"
                "  crawlsim reproduce --out r-exact --kernel exact   # the exact reference: the same files, slower\n"
