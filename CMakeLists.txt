@@ -30,6 +30,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# report.html: GitHub-flavoured Markdown (tables) rendered by Debian's cmark-gfm.
+pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
+find_library(CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
 
 # The default robot is embedded in the binary from the shipped config file.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/configs/robots/dresscher2014.json CRAWLSIM_DEFAULT_ROBOT_JSON)
@@ -76,8 +80,11 @@ add_library(crawlsim_core STATIC
   src/theory/directional_vmax.cpp
   src/experiment/sweep.cpp
   src/experiment/sweep_runner.cpp
+  src/experiment/start_stance.cpp
   src/report/svg_writer.cpp
   src/report/report.cpp
+  src/report/markdown_html.cpp
+  src/report/robot_drawing.cpp
   src/report/explain.cpp
   src/report/run_drawing.cpp
   src/report/actuator_table.cpp
@@ -86,7 +93,7 @@ add_library(crawlsim_core STATIC
 )
 target_include_directories(crawlsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crawlsim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                    PRIVATE CGAL::CGAL)
+                                    PRIVATE CGAL::CGAL PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS})
 target_compile_options(crawlsim_core PRIVATE -Wall -Wextra)
 # Sweeps parallelise with processes, never share CGAL objects between threads: CGAL's
 # thread-safe lazy evaluation (std::call_once per exact evaluation) costs ~30 % of a run.

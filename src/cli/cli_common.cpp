@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -58,6 +59,38 @@ void bounded_option(const po::variables_map& vm, const char* name, double lo, do
   const double v = vm[name].as<double>();
   if (!(v >= lo && v <= hi)) throw UsageError(std::string("--") + name + " must be " + limits::range_text(lo, hi));
   target = v;
+}
+
+void add_start_options(po::options_description& desc, bool sweep) {
+  if (sweep)
+    desc.add_options()("starts", po::value<int>()->default_value(1),
+                       "starts per cell: 0 is the config's stance, 1..N-1 random (or --perturb) stances");
+  desc.add_options()("seed", po::value<std::string>()->default_value("0"), "seed of the starts' random stances (0 ... 2^53-1)")
+      ("perturb", po::value<double>(), "starts: the config's stance with each foot moved <= E [m], not random stances")
+      ("start-margin", po::value<double>()->default_value(0.0), "random stances: keep feet this far inside their areas [m]");
+}
+
+StartSpec start_options(const po::variables_map& vm) {
+  StartSpec s;
+  if (vm.count("starts")) {
+    s.count = vm["starts"].as<int>();
+    if (s.count < 1 || s.count > limits::kMaxStarts)
+      throw UsageError("--starts must be from 1 to " + std::to_string(limits::kMaxStarts));
+  }
+  const std::string seed = vm["seed"].as<std::string>();
+  const bool digits = !seed.empty() && seed.size() <= 16 &&
+                      std::all_of(seed.begin(), seed.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits || std::stod(seed) > limits::kMaxSeed)
+    throw UsageError("--seed: expected a whole number from 0 to 9007199254740991, got '" + seed + "'");
+  s.seed = std::stoull(seed);
+  double perturb = 0.0;
+  bounded_option(vm, "perturb", 0.0, limits::kMaxLength, perturb);
+  if (vm.count("perturb") && !(perturb > 0.0)) throw UsageError("--perturb must be positive [m]");
+  s.perturb = perturb;
+  bounded_option(vm, "start-margin", 0.0, limits::kMaxLength, s.margin);
+  if (vm.count("perturb") && given(vm, "start-margin"))
+    throw UsageError("--start-margin applies to random stances; --perturb moves the config's stance");
+  return s;
 }
 
 bool given(const po::variables_map& vm, const char* name) { return vm.count(name) && !vm[name].defaulted(); }

@@ -6,6 +6,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/robot_config.hpp"
@@ -51,6 +52,11 @@ bool kernel_given(const po::variables_map& vm);
 /// Help text of --kernel.
 inline constexpr const char* kKernelHelp =
     "number kernel: filtered (certified doubles, exact fallback) | exact (reference); the same results";
+
+/// --seed S, --perturb E, --start-margin M (and --starts N for sweeps): how starts are drawn.
+void add_start_options(po::options_description& desc, bool sweep);
+/// The StartSpec of those options (count 1 unless --starts); UsageError when out of bounds.
+StartSpec start_options(const po::variables_map& vm);
 
 int cmd_vmax(const std::vector<std::string>& args);
 int cmd_simulate(const std::vector<std::string>& args);

@@ -20,13 +20,15 @@ int cmd_simulate(const std::vector<std::string>& args) {
   if (vm.count("help")) {
     print_help("crawlsim simulate [--robot R.json] --motion crab|turn|crab-turn|M.json [--gait wave|random|periodic|G.json]\n"
                "                         [--speed v] [--crab-angle a] [--radius m] [--direction left|right]\n"
-               "                         [--duration s] [--sample-period s] [--kernel filtered|exact] --out DIR",
+               "                         [--duration s] [--sample-period s] [--kernel filtered|exact]\n"
+               "                         [--start K [--seed S] [--perturb E]] --out DIR",
                desc,
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --out runs/crab45   # fails (exit 1)\n"
                "  crawlsim simulate --motion turn --radius 2 --speed 0.1 --direction right --out runs/turn2\n"
                "  crawlsim simulate --robot configs/robots/three-dof-leg.json --speed 0.3 --out runs/3dof --svg\n"
                "  crawlsim simulate --speed 0.3 --kernel exact --out runs/forward-exact   # same files as runs/forward\n"
+               "  crawlsim simulate --speed 0.5 --start 3 --seed 1 --out runs/s3   # start 3 of a sweep with --seed 1\n"
                "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json (and with --svg run.svg, gait.svg; without it\n"
                "older drawings in DIR are removed); exit 1 when the run fails.\n"
                "With body.mass in the robot: leg forces (and for three-dof legs torques) in the timeline and summary;\n"

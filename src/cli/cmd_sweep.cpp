@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
 #include "cli_common.hpp"
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/version.hpp"
 #include "crawlsim/experiment/sweep_runner.hpp"
 #include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/io/atomic_file.hpp"
@@ -40,6 +42,7 @@ void add_grid_options(po::options_description& desc) {
       ("jobs,j", po::value<int>(), "worker processes (default: all cores)")
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("quiet,q", "no progress bar");
+  add_start_options(desc, true);
 }
 
 SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotConfig& robot, const std::string& params,
@@ -68,8 +71,10 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   spec.duration = vm["duration"].as<double>();
   if (!(spec.duration > 0.0 && spec.duration <= limits::kMaxDuration))
     throw UsageError("--duration must be " + limits::range_text(0, limits::kMaxDuration) + " s (and positive)");
+  spec.starts = start_options(vm);
   spec.robot_source = robot.source;
   check_sweep_size(spec, "crawlsim sweep");
+  for (int k = 1; k < spec.starts.count; ++k) start_stance(robot.model, spec.starts, k);
   return spec;
 }
 
@@ -92,7 +97,8 @@ MotionType motion_option(const std::string& m) {
   throw UsageError("--motion: expected crab, turn or crab-turn, got '" + m + "'");
 }
 
-constexpr const char* kGridOptions[] = {"robot", "gait", "speeds", "duration", "angles", "radii", "direction"};
+constexpr const char* kGridOptions[] = {"robot", "gait",   "speeds",  "duration",     "angles",
+                                        "radii", "direction", "starts", "seed", "perturb", "start-margin"};
 
 bool any_grid_option(const po::variables_map& vm) {
   for (const char* o : kGridOptions)
@@ -164,7 +170,11 @@ int cmd_sweep(const std::vector<std::string>& args) {
                "  crawlsim sweep --motion crab --shard 2/4 --out shards/2          # then: crawlsim merge shards/* --out all\n"
                "  crawlsim sweep --out sweeps/crab --resume                        # after an interruption (sweep from the folder)\n"
                "  crawlsim sweep --motion crab --kernel exact --out sweeps/ref     # exact rationals throughout: the same runs.csv\n"
-               "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/sweep.json (+ checkpoint.jsonl, provenance.json);\n"
+               "  crawlsim sweep --motion crab --gait both --starts 16 --seed 1 --out sweeps/s16   # 16 stances per cell\n"
+               "  crawlsim sweep --motion crab --angles 45deg --starts 8 --perturb 0.001 --out sweeps/tie   # 1-mm nudges\n"
+               "writes DIR/runs.csv, DIR/max_velocity.csv, DIR/success_rate.csv, DIR/starts.csv, DIR/sweep.json\n"
+               "(+ checkpoint.jsonl, provenance.json); with --starts N each cell runs N stances (the periodic gait\n"
+               "places its feet by its schedule and runs start 0 only) and max_velocity.csv adds quartiles over starts;\n"
                "with body.mass in the robot, max_velocity.csv also gives the peak forces and joint torques of each\n"
                "curve's fastest successful run\n");
     return kExitOk;
@@ -214,10 +224,12 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   add_grid_options(desc);
   const auto vm = parse_options("reproduce", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json] [--kernel filtered|exact] [--resume]", desc,
+    print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json] [--starts N [--seed S]]\n"
+               "                          [--kernel filtered|exact] [--resume]", desc,
                "  crawlsim reproduce                     # the paper's Fig. 13 a-c and eq. (5) into results/\n"
                "  crawlsim reproduce --out r --speeds 0.05:1.1:0.1 --angles 0:345deg:45deg   # a quick look\n"
                "  crawlsim reproduce --out r-exact --kernel exact   # the exact reference: the same files, slower\n"
+               "  crawlsim reproduce --starts 16 --out r16         # 16 stances per cell: medians, quartile bands\n"
                "writes OUT/{crab,turn,crab-turn}/ sweeps, OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg\n");
     return kExitOk;
   }
@@ -252,6 +264,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
                                    {"crab_angle_curve", curve},
                                    {"periodic_top_speed", periodic_top}}
                             .dump(2) + "\n");
+  const auto t_start = std::chrono::steady_clock::now();
   for (const auto& [m, spec] : sweeps) {
     SweepOptions opt = base;
     opt.out_dir = out + "/" + motion_type_name(m);
@@ -259,6 +272,11 @@ int cmd_reproduce(const std::vector<std::string>& args) {
     opt.resume = vm.count("resume") > 0;
     run_sweep(robot, spec, opt);
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  write_file_atomic(out + "/provenance.json",
+                    nlohmann::json{{"crawlsim_version", std::string(version())}, {"command_line", base.command_line},
+                                   {"jobs", base.jobs}, {"kernel", kernel_name(base.kernel)}, {"wall_time_s", wall}}
+                            .dump(2) + "\n");
   const std::string report = write_report(out);
   std::cout << "report: " << report << "\n";
   return kExitOk;

@@ -9,8 +9,15 @@
 namespace crawlsim::cli {
 
 nlohmann::json RunInputs::config() const {
-  return {{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
-          {"gait", gait_to_json(gait)}, {"sample_period", options.sample_period}};
+  nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
+                   {"gait", gait_to_json(gait)}, {"sample_period", options.sample_period}};
+  if (start) {
+    j["start"] = start->to_json();
+    j["start"]["seed"] = start_spec.seed;
+    j["start"]["perturb"] = start_spec.perturb;
+    j["start"]["margin"] = start_spec.margin;
+  }
+  return j;
 }
 
 void add_run_options(po::options_description& desc) {
@@ -23,12 +30,14 @@ void add_run_options(po::options_description& desc) {
       ("direction", po::value<std::string>(), "left | right (turns; default left)")
       ("duration", po::value<double>(), "run length [s] (default 25)")
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
-      ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp);
+      ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
+      ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)");
+  add_start_options(desc, false);
 }
 
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
   RunInputs in{load_robot_option(vm), motion_name_or_file(vm["motion"].as<std::string>()),
-               gait_name_or_file(vm["gait"].as<std::string>()), {}};
+               gait_name_or_file(vm["gait"].as<std::string>()), {}, std::nullopt, {}};
   bounded_option(vm, "speed", limits::kMinSpeed, limits::kMaxSpeed, in.motion.speed);
   bounded_option(vm, "radius", limits::kMinRadius, limits::kMaxRadius, in.motion.radius);
   positive_option(vm, "duration", in.motion.duration);
@@ -41,6 +50,15 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
   }
   bounded_option(vm, "sample-period", limits::kMinPeriod, limits::kMaxSamplePeriod, in.options.sample_period);
   in.options.kernel = kernel_option(vm);
+  in.start_spec = start_options(vm);
+  if (vm.count("start")) {
+    const int k = vm["start"].as<int>();
+    if (k < 0 || k >= limits::kMaxStarts) throw UsageError("--start must be from 0 to " + std::to_string(limits::kMaxStarts - 1));
+    in.start = start_stance(in.robot.model, in.start_spec, k);
+    in.robot.model = with_stance(in.robot.model, *in.start);
+  } else if (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")) {
+    throw UsageError("--seed, --perturb and --start-margin choose the stance of a start: give --start K");
+  }
   limits::check_run_work(in.motion, in.gait, in.options.sample_period, command);
   return in;
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
@@ -16,11 +18,15 @@ struct RunInputs {
   MotionSpec motion;
   GaitParams gait;
   SimOptions options;
+  /// --start K: the stance the robot's feet start from (robot.model carries it) and its draw.
+  std::optional<StartStance> start;
+  StartSpec start_spec;
   /// The `config` object of summary.json.
   nlohmann::json config() const;
 };
 
-/// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period.
+/// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period,
+/// --kernel, --start with --seed, --perturb, --start-margin.
 void add_run_options(po::options_description& desc);
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command);
 

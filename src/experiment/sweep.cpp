@@ -103,10 +103,13 @@ std::pair<int, int> read_shard(const nlohmann::json& doc, const std::string& fil
   return *kn;
 }
 
+int SweepSpec::starts_of(GaitMode g) const { return g == GaitMode::Periodic ? 1 : starts.count; }
+
 long SweepSpec::run_count() const {
   const double dirs = motion == MotionType::Crab ? 1.0 : static_cast<double>(directions.size());
-  const double n = static_cast<double>(gaits.size()) * static_cast<double>(params.size()) * dirs *
-                   static_cast<double>(speeds.size());
+  double cells = 0.0;
+  for (GaitMode g : gaits) cells += static_cast<double>(starts_of(g));
+  const double n = cells * static_cast<double>(params.size()) * dirs * static_cast<double>(speeds.size());
   return n > 1e15 ? static_cast<long>(1e15) : static_cast<long>(n);
 }
 
@@ -132,6 +135,7 @@ nlohmann::json SweepSpec::to_json() const {
   nlohmann::json gait_json = gait_to_json(gait);
   gait_json.erase("mode");
   j["gait"] = gait_json;
+  if (starts.count > 1) j["starts"] = starts.to_json();
   j["robot"] = robot_source;
   return j;
 }
@@ -216,14 +220,30 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
   }
 }
 
+namespace {
+StartSpec read_starts(const JsonNode& n) {
+  n.require_object();
+  n.allow_only({"count", "seed", "perturb", "margin"});
+  StartSpec s;
+  s.count = n.at("count").as_integer_in(1, limits::kMaxStarts);
+  const JsonNode seed = n.at("seed");
+  const double v = seed.as_number_in(0.0, limits::kMaxSeed);
+  if (v != std::floor(v)) seed.fail("expected a whole number");
+  s.seed = static_cast<std::uint64_t>(v);
+  s.perturb = n.number_in("perturb", 0.0, limits::kMaxLength);
+  s.margin = n.number_in("margin", 0.0, limits::kMaxLength);
+  return s;
+}
+}  // namespace
+
 SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
   const std::string motion = root.one_of("motion", {"crab", "turn", "crab-turn"});
   const bool crab = motion == "crab";
   const char* params_key = crab ? "crab_angles" : "radii";
-  root.allow_only({"motion", "gaits", crab ? "crab_angles" : "radii", "directions", "speeds", "duration", "gait", "robot",
-                   "crawlsim_version", "shard"});
+  root.allow_only({"motion", "gaits", crab ? "crab_angles" : "radii", "directions", "speeds", "duration", "gait", "starts",
+                   "robot", "crawlsim_version", "shard"});
   SweepSpec spec;
   spec.motion = *parse_motion_type(motion);
   auto array_of = [&](const char* key, auto read) {
@@ -256,6 +276,7 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& fil
   if (!gait.is_object()) root.at("gait").fail("expected an object");
   gait["mode"] = "wave";
   spec.gait = parse_gait(gait, file + "#/gait");
+  if (root.has("starts")) spec.starts = read_starts(root.at("starts"));
   spec.robot_source = root.at("robot").raw();
   parse_robot(spec.robot_source, file + "#/robot");
   try {
@@ -273,7 +294,8 @@ std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
   for (GaitMode g : spec.gaits)
     for (double p : spec.params)
       for (int d : dirs)
-        for (double v : spec.speeds) runs.push_back(RunSpec{id++, g, p, d, v});
+        for (int k = 0; k < spec.starts_of(g); ++k)
+          for (double v : spec.speeds) runs.push_back(RunSpec{id++, g, p, d, k, v});
   return runs;
 }
 
@@ -290,7 +312,8 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   SimOptions o;
   o.record = false;
   o.kernel = kernel;
-  const RunResult r = Simulator(robot, m, g, o).run();
+  const RunResult r = run.start == 0 ? Simulator(robot, m, g, o).run()
+                                     : Simulator(with_stance(robot, start_stance(robot, spec.starts, run.start)), m, g, o).run();
   RunRecord rec;
   rec.id = run.id;
   rec.success = r.success;
@@ -309,72 +332,150 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
 
 std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
   std::string out = "id,motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad" : "radius_m") +
-                    ",direction,speed_mps,success,end_time_s,failure_reason,failure_leg,transfers,distance_m,min_margin_m\n";
+                    ",direction,start,speed_mps,success,end_time_s,failure_reason,failure_leg,transfers,distance_m,min_margin_m\n";
   for (const RunRecord& r : records) {
     const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
     out += std::to_string(r.id) + "," + motion_type_name(spec.motion) + "," + gait_mode_name(s.gait) + "," +
-           fmt(s.param) + "," + (s.direction > 0 ? "left" : "right") + "," + fmt(s.speed) + "," +
-           (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_text(r.reason) + "," + r.leg + "," +
+           fmt(s.param) + "," + (s.direction > 0 ? "left" : "right") + "," + std::to_string(s.start) + "," +
+           fmt(s.speed) + "," + (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_text(r.reason) + "," + r.leg + "," +
            std::to_string(r.transfers) + "," + fmt17(r.distance) + "," + fmt17(r.min_margin) + "\n";
   }
   return out;
 }
 
-std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, double vmax,
-                             const std::vector<std::optional<double>>& vmax_alpha) {
-  struct Key {
-    int gait_index;
-    std::size_t param_index;
-    int direction;
-    bool operator<(const Key& o) const {
-      return std::tie(gait_index, param_index, direction) < std::tie(o.gait_index, o.param_index, o.direction);
+namespace {
+
+struct CellKey {
+  int gait_index;
+  std::size_t param_index;
+  int direction;
+  bool operator<(const CellKey& o) const {
+    return std::tie(gait_index, param_index, direction) < std::tie(o.gait_index, o.param_index, o.direction);
+  }
+};
+
+/// The speed curve of one start in one cell: highest successful speed, highest contiguous one,
+/// first failure and the fastest successful run.
+struct StartCurve {
+  double best = 0.0, contiguous = 0.0, first_fail = 0.0;
+  bool any_fail = false;
+  std::string first_reason;
+  const RunRecord* fastest = nullptr;
+};
+
+StartCurve curve_of(std::vector<std::pair<double, const RunRecord*>> list) {
+  std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  StartCurve c;
+  for (const auto& [v, r] : list) {
+    if (r->success) {
+      c.best = v;
+      c.fastest = r;
+      if (!c.any_fail) c.contiguous = v;
+    } else if (!c.any_fail) {
+      c.any_fail = true;
+      c.first_fail = v;
+      c.first_reason = r->reason + (r->leg.empty() ? "" : " (" + r->leg + ")");
     }
-  };
-  std::map<Key, std::vector<std::pair<double, const RunRecord*>>> groups;
+  }
+  return c;
+}
+
+using Cells = std::map<CellKey, std::map<int, std::vector<std::pair<double, const RunRecord*>>>>;
+
+Cells cells_of(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
+  Cells cells;
   for (const RunRecord& r : records) {
     const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
     const int gi = static_cast<int>(std::find(spec.gaits.begin(), spec.gaits.end(), s.gait) - spec.gaits.begin());
     const std::size_t pi = static_cast<std::size_t>(std::find(spec.params.begin(), spec.params.end(), s.param) - spec.params.begin());
-    groups[{gi, pi, s.direction}].emplace_back(s.speed, &r);
+    cells[{gi, pi, s.direction}][s.start].emplace_back(s.speed, &r);
   }
-  std::string out = "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
-                    ",direction,max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
+  return cells;
+}
+
+std::string cell_columns(const SweepSpec& spec, const CellKey& key) {
+  const double param = spec.params[key.param_index];
+  return motion_type_name(spec.motion) + "," + gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]) + "," +
+         fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
+         (key.direction > 0 ? "left" : "right");
+}
+
+std::string cell_header(const SweepSpec& spec) {
+  return "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
+         ",direction";
+}
+
+}  // namespace
+
+double quantile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double h = static_cast<double>(values.size() - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
+                             const std::vector<RunRecord>& records, double vmax,
+                             const std::vector<std::optional<double>>& vmax_alpha) {
+  const bool many = spec.starts.count > 1;
+  std::string out = cell_header(spec) +
+                    ",max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
                     "ratio_to_vmax,vmax_eq4_mps" + std::string(vmax_alpha.empty() ? "" : ",vmax_alpha_mps") +
                     ",peak_normal_force_N,max_friction_coefficient,peak_torque_hip_yaw_Nm,"
-                    "peak_torque_hip_pitch_Nm,peak_torque_knee_Nm,peak_joint_speed_rad_s,peak_power_W\n";
-  for (auto& [key, list] : groups) {
-    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    double best = 0.0, contiguous = 0.0;
-    bool broken = false;
-    std::string first_reason;
-    double first_fail = 0.0;
-    bool any_fail = false;
-    const RunRecord* fastest = nullptr;
-    for (const auto& [v, r] : list) {
-      if (r->success) {
-        best = v;
-        fastest = r;
-        if (!broken) contiguous = v;
-      } else if (!broken) {
-        broken = true;
-        any_fail = true;
-        first_fail = v;
-        first_reason = r->reason + (r->leg.empty() ? "" : " (" + r->leg + ")");
-      }
-    }
-    const double param = spec.params[key.param_index];
-    std::string ratio = fmt(best / vmax), alpha_col;
+                    "peak_torque_hip_pitch_Nm,peak_torque_knee_Nm,peak_joint_speed_rad_s,peak_power_W" +
+                    std::string(many ? ",starts,max_success_speed_min_mps,max_success_speed_q1_mps,"
+                                       "max_success_speed_median_mps,max_success_speed_q3_mps,max_success_speed_max_mps"
+                                     : "") + "\n";
+  for (const auto& [key, starts] : cells_of(spec, runs, records)) {
+    std::vector<double> bests;
+    for (const auto& [k, list] : starts) bests.push_back(curve_of(list).best);
+    const StartCurve c = curve_of(starts.begin()->second);
+    std::string ratio = fmt(c.best / vmax), alpha_col;
     if (!vmax_alpha.empty()) {
       const auto& va = vmax_alpha[key.param_index];
-      ratio = va ? fmt(best / *va) : std::string();
+      ratio = va ? fmt(c.best / *va) : std::string();
       alpha_col = "," + (va ? fmt(*va) : std::string());
     }
-    out += motion_type_name(spec.motion) + "," + gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]) + "," +
-           fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
-           (key.direction > 0 ? "left" : "right") + "," + fmt(best) + "," + fmt(contiguous) + "," +
-           (any_fail ? fmt(first_fail) : std::string()) + "," + csv_text(first_reason) + "," + ratio + "," +
-           fmt(vmax) + alpha_col + actuator_columns(fastest) + "\n";
+    out += cell_columns(spec, key) + "," + fmt(c.best) + "," + fmt(c.contiguous) + "," +
+           (c.any_fail ? fmt(c.first_fail) : std::string()) + "," + csv_text(c.first_reason) + "," + ratio + "," +
+           fmt(vmax) + alpha_col + actuator_columns(c.fastest);
+    if (many) {
+      out += "," + std::to_string(bests.size());
+      for (double p : {0.0, 0.25, 0.5, 0.75, 1.0}) out += "," + fmt(quantile(bests, p));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
+  std::string out = cell_header(spec) + ",speed_mps,starts,successes,success_rate\n";
+  for (const auto& [key, starts] : cells_of(spec, runs, records)) {
+    std::map<double, std::pair<int, int>> by_speed;
+    for (const auto& [k, list] : starts)
+      for (const auto& [v, r] : list) {
+        auto& [n, ok] = by_speed[v];
+        ++n;
+        ok += r->success ? 1 : 0;
+      }
+    for (const auto& [v, counts] : by_speed)
+      out += cell_columns(spec, key) + "," + fmt(v) + "," + std::to_string(counts.first) + "," + std::to_string(counts.second) +
+             "," + fmt(static_cast<double>(counts.second) / counts.first) + "\n";
+  }
+  return out;
+}
+
+std::string starts_csv(const RobotModel& robot, const SweepSpec& spec) {
+  std::string out = "start,kind,draws";
+  for (LegId leg : kAllLegs) out += "," + std::string(leg_name(leg)) + "_x_B_m," + std::string(leg_name(leg)) + "_y_B_m";
+  out += "\n";
+  for (int k = 0; k < spec.starts.count; ++k) {
+    const StartStance s = start_stance(robot, spec.starts, k);
+    out += std::to_string(k) + "," + s.kind + "," + std::to_string(s.draws);
+    for (const Vec2& f : s.feet_B) out += "," + fmt17(f.x()) + "," + fmt17(f.y());
+    out += "\n";
   }
   return out;
 }

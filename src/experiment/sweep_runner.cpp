@@ -83,11 +83,18 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
   if (spec.motion == MotionType::Crab)
     for (double alpha : spec.params) vmax_alpha.push_back(directional_vmax(robot, alpha).vmax);
   write_file_atomic(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax, vmax_alpha));
+  write_file_atomic(dir + "/success_rate.csv", success_rate_csv(spec, runs, records));
+  write_file_atomic(dir + "/starts.csv", starts_csv(robot, spec));
   nlohmann::json sweep{{"crawlsim_version", std::string(version())},
                        {"inputs", spec.to_json()},
                        {"vmax_eq4", vmax},
                        {"runs", records.size()},
                        {"successes", std::count_if(records.begin(), records.end(), [](const RunRecord& r) { return r.success; })}};
+  if (spec.starts.count > 1) {
+    nlohmann::json stances = nlohmann::json::array();
+    for (int k = 0; k < spec.starts.count; ++k) stances.push_back(start_stance(robot, spec.starts, k).to_json());
+    sweep["starts"] = stances;
+  }
   write_file_atomic(dir + "/sweep.json", sweep.dump(2) + "\n");
   write_file_atomic(dir + "/provenance.json", provenance.dump(2) + "\n");
 }
@@ -201,6 +208,7 @@ int supervise(std::vector<pid_t> children, const SweepOptions& opt, const Shared
 std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   check_sweep_size(spec, "sweep");
+  for (int k = 1; k < spec.starts.count; ++k) start_stance(robot.model, spec.starts, k);
   const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
   StopSignals signals;
   const int lock = claim_folder(opt, spec_document(spec, opt.shard_k, opt.shard_n));

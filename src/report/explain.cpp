@@ -320,6 +320,10 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   ExplainInput in{parse_robot(config.at("robot").raw(), dir + "/summary.json#/config/robot"),
                   parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion"),
                   parse_gait(config.at("gait").raw(), dir + "/summary.json#/config/gait")};
+  if (config.has("start")) {
+    const JsonNode feet = config.at("start").at("feet_B");
+    for (LegId l : kAllLegs) in.robot.model.legs[static_cast<std::size_t>(index(l))].initial_foot_B = feet.vec2(std::string(leg_name(l)));
+  }
   for (LegId l : kAllLegs) in.feet_W[static_cast<std::size_t>(index(l))] = in.robot.model.leg(l).initial_foot_B;
   const std::string events_path = dir + "/events.jsonl";
   int count = 0;

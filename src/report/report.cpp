@@ -15,6 +15,10 @@
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"
+#include "crawlsim/experiment/sweep.hpp"
+#include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/report/markdown_html.hpp"
+#include "crawlsim/report/robot_drawing.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/format.hpp"
 
@@ -75,6 +79,16 @@ std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, con
   return out;
 }
 
+bool spread_of(const std::vector<MaxVelocityRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [](const MaxVelocityRow& r) { return r.spread && r.starts > 1; });
+}
+
+std::string spread_note(const std::vector<MaxVelocityRow>& rows) {
+  int n = 1;
+  for (const auto& r : rows) n = std::max(n, r.starts);
+  return "thick: median over " + std::to_string(n) + " starts; band: quartiles; thin dashed: start 0 (the config's stance)";
+}
+
 void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& paper_label = "paper, wave gait") {
   svg.begin_group("legend");
   svg.rect(x - 8, y - 16, 210, paper ? 106 : 88, "#999", "white");
@@ -112,6 +126,16 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
   std::array<std::optional<std::size_t>, kActuatorColumns.size()> c_act;
   for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
     if (csv.has_column(kActuatorColumns[k])) c_act[k] = csv.column(kActuatorColumns[k]);
+  constexpr std::array<const char*, 5> kSpread{"max_success_speed_min_mps", "max_success_speed_q1_mps",
+                                                "max_success_speed_median_mps", "max_success_speed_q3_mps",
+                                                "max_success_speed_max_mps"};
+  const bool spread = csv.has_column("starts");
+  std::array<std::size_t, 5> c_spread{};
+  std::size_t c_starts = 0;
+  if (spread) {
+    c_starts = csv.column("starts");
+    for (std::size_t k = 0; k < 5; ++k) c_spread[k] = csv.column(kSpread[k]);
+  }
   if (csv.rows() == 0) throw ConfigError(path, "", "no rows after the header (an unfinished or truncated sweep?)");
   std::vector<MaxVelocityRow> rows;
   for (std::size_t i = 0; i < csv.rows(); ++i) {
@@ -132,9 +156,93 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
       }
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
       r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
+    if (spread) {
+      const double n = bounded(i, c_starts, 1, limits::kMaxStarts);
+      if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of starts");
+      r.starts = static_cast<int>(n);
+      std::array<double, 5> q{};
+      for (std::size_t k = 0; k < 5; ++k) {
+        q[k] = bounded(i, c_spread[k], 0.0, limits::kMaxSpeed);
+        if (k > 0 && q[k] < q[k - 1]) csv.fail(i, c_spread[k], "quantiles must not decrease (min <= q1 <= median <= q3 <= max)");
+      }
+      r.spread = q;
+    }
     rows.push_back(r);
   }
   return rows;
+}
+
+std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
+  const CsvTable csv = CsvTable::load(path);
+  const bool crab = csv.has_column("crab_angle_rad");
+  const std::size_t c_param = csv.column(crab ? "crab_angle_rad" : "radius_m"), c_gait = csv.column("gait"),
+                    c_dir = csv.column("direction"), c_speed = csv.column("speed_mps"), c_n = csv.column("starts"),
+                    c_ok = csv.column("successes");
+  auto whole = [&](std::size_t r, std::size_t c, int lo, int hi) {
+    const double v = csv.number(r, c);
+    if (!(v >= lo && v <= hi) || v != std::floor(v)) csv.fail(r, c, "expected a whole number " + limits::range_text(lo, hi));
+    return static_cast<int>(v);
+  };
+  std::vector<SuccessRateRow> rows;
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    SuccessRateRow r;
+    r.gait = csv.text(i, c_gait);
+    r.direction = csv.text(i, c_dir);
+    r.param = csv.number(i, c_param);
+    if (std::abs(r.param) > limits::kMaxRadius) csv.fail(i, c_param, "out of range");
+    r.speed = csv.number(i, c_speed);
+    if (!(r.speed >= 0.0 && r.speed <= limits::kMaxSpeed)) csv.fail(i, c_speed, "must be " + limits::range_text(0.0, limits::kMaxSpeed));
+    r.starts = whole(i, c_n, 1, limits::kMaxStarts);
+    r.successes = whole(i, c_ok, 0, r.starts);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double crab_angle, const std::string& title) {
+  const double W = 640, H = 440, x0 = 70, y0 = 330, pw = 520, ph = 260;
+  double vtop = 0.5;
+  for (const auto& r : rows) vtop = std::max(vtop, r.speed);
+  vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
+  auto X = [&](double v) { return x0 + pw * v / vtop; };
+  auto Y = [&](double p) { return y0 - ph * p; };
+  SvgWriter svg(W, H, title);
+  svg.text(W / 2, 28, title, 15, "middle", "#222", true);
+  svg.begin_group("axes");
+  for (int p = 0; p <= 100; p += 25) {
+    svg.line(x0, Y(p / 100.0), x0 + pw, Y(p / 100.0), SvgWriter::kGrid);
+    svg.text(x0 - 8, Y(p / 100.0) + 4, std::to_string(p) + " %", 11, "end");
+  }
+  for (double v = 0; v <= vtop + 1e-9; v += axis_step(vtop, 0.1)) {
+    svg.line(X(v), y0, X(v), y0 - ph, SvgWriter::kGrid);
+    svg.text(X(v), y0 + 18, f2(v), 11, "middle");
+  }
+  svg.line(x0, y0, x0 + pw, y0, "#222", 1.5);
+  svg.line(x0, y0, x0, y0 - ph, "#222", 1.5);
+  svg.text(x0 + pw / 2, y0 + 40, "commanded CoM speed [m/s]", 12, "middle");
+  svg.vertical_text(24, y0 - ph / 2, "starts that walk 25 s", 12);
+  svg.end_group();
+  double ly = 60;
+  for (const std::string gait : {"periodic", "wave", "random"}) {
+    std::vector<std::pair<double, double>> pts;
+    int starts = 0;
+    for (const auto& r : rows)
+      if (r.gait == gait && r.direction == "left" && std::abs(r.param - crab_angle) < 1e-9) {
+        pts.emplace_back(X(r.speed), Y(static_cast<double>(r.successes) / r.starts));
+        starts = std::max(starts, r.starts);
+      }
+    if (pts.empty()) continue;
+    std::sort(pts.begin(), pts.end());
+    const char* colour = gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
+    svg.begin_group("gait-" + gait);
+    svg.polyline(pts, colour, 2.0);
+    for (const auto& [x, y] : pts) svg.circle(x, y, 2.5, colour, colour);
+    svg.line(x0 + pw - 170, ly, x0 + pw - 146, ly, colour, 2.5);
+    svg.text(x0 + pw - 140, ly + 4, gait + " (" + std::to_string(starts) + (starts == 1 ? " start)" : " starts)"), 11);
+    svg.end_group();
+    ly += 18;
+  }
+  return svg.str();
 }
 
 std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax, const VmaxCurve& curve) {
@@ -180,15 +288,26 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   for (const std::string gait : {"periodic", "wave", "random"}) {
     const auto g = of_gait(rows, gait);
     if (g.empty()) continue;
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& r : g) pts.emplace_back(cx + R * r.max_success / vscale * std::cos(r.param),
-                                             cy - R * r.max_success / vscale * std::sin(r.param));
+    auto polar = [&](const auto& speed) {
+      std::vector<std::pair<double, double>> pts;
+      for (const auto& r : g) pts.emplace_back(cx + R * speed(r) / vscale * std::cos(r.param), cy - R * speed(r) / vscale * std::sin(r.param));
+      return pts;
+    };
+    const auto pts = polar([](const MaxVelocityRow& r) { return r.curve_speed(); });
     svg.begin_group("gait-" + gait);
     const char* colour = gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
-    svg.polyline(pts, colour, 2.5, true, colour, "", 0.12);
+    if (spread_of(g)) {
+      svg.band({polar([](const MaxVelocityRow& r) { return (*r.spread)[3]; }), polar([](const MaxVelocityRow& r) { return (*r.spread)[1]; })},
+               colour, 0.2);
+      svg.polyline(polar([](const MaxVelocityRow& r) { return r.max_success; }), colour, 1.2, true, "none", "4,3");
+      svg.polyline(pts, colour, 2.5, true);
+    } else {
+      svg.polyline(pts, colour, 2.5, true, colour, "", 0.12);
+    }
     for (const auto& [x, y] : pts) svg.circle(x, y, 2.5, colour, colour);
     svg.end_group();
   }
+  if (spread_of(rows)) svg.text(12, H - 20, spread_note(rows), 10, "start", SvgWriter::kTheory);
   svg.begin_group("paper");
   for (const auto& [v, deg] : {std::pair<double, double>{0.4, 0.0}, {0.75, 45.0}}) {
     const double a = deg * kPi / 180.0;
@@ -242,17 +361,150 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   for (const std::string gait : {"periodic", "wave", "random"}) {
     const auto g = of_gait(rows, gait);
     if (g.empty()) continue;
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& r : g) pts.emplace_back(X(r.param), Y(r.max_success));
+    std::vector<std::pair<double, double>> pts, start0, band;
+    for (const auto& r : g) {
+      pts.emplace_back(X(r.param), Y(r.curve_speed()));
+      start0.emplace_back(X(r.param), Y(r.max_success));
+    }
     svg.begin_group("gait-" + gait);
     const char* colour = gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
+    if (spread_of(g)) {
+      for (const auto& r : g) band.emplace_back(X(r.param), Y((*r.spread)[3]));
+      for (auto it = g.rbegin(); it != g.rend(); ++it) band.emplace_back(X(it->param), Y((*it->spread)[1]));
+      svg.band({band}, colour, 0.2);
+      svg.polyline(start0, colour, 1.2, false, "none", "4,3");
+    }
     svg.polyline(pts, colour, 2.5);
     for (const auto& [x, y] : pts) svg.circle(x, y, 3, colour, colour);
     svg.end_group();
   }
   legend(svg, x0 + pw - 210, y0 + 58, mark_paper_turns, "paper (turns)");
+  if (spread_of(rows)) svg.text(12, H - 6, spread_note(rows), 10, "start", SvgWriter::kTheory);
   return svg.str();
 }
+
+namespace {
+
+constexpr const char* kMotions[] = {"crab", "turn", "crab-turn"};
+
+/// The first sweep of DIR (crab, turn, crab-turn): its spec file, or "" when none has one.
+std::string first_spec_file(const std::string& dir) {
+  for (const char* m : kMotions)
+    if (std::filesystem::exists(dir + "/" + m + "/sweep-spec.json")) return dir + "/" + m + "/sweep-spec.json";
+  return "";
+}
+
+/// robot.svg from the first sweep's robot and starts; the Markdown that shows it.
+std::string robot_section(const std::string& dir) {
+  const std::string file = first_spec_file(dir);
+  if (file.empty()) return "";
+  const SweepSpec spec = SweepSpec::from_json(load_json_file(file), file);
+  const RobotModel robot = parse_robot(spec.robot_source, file + "#/robot").model;
+  std::vector<std::array<Vec2, kLegCount>> stances;
+  for (int k = 1; k < spec.starts.count; ++k) stances.push_back(start_stance(robot, spec.starts, k).feet_B);
+  write_file_atomic(dir + "/robot.svg", robot_top_view(robot, "The robot swept: " + robot.name + " (top view, frame B)", stances));
+  std::string md = "[![Top view of the robot: body, pivots, reachable areas, initial stance and CoM](robot.svg)](robot.svg)\n\n";
+  if (spec.starts.count > 1)
+    md += "Each cell of the sweeps ran " + std::to_string(spec.starts.count) + " starts (seed " + std::to_string(spec.starts.seed) +
+          "): start 0 is the stance drawn in blue, starts 1–" + std::to_string(spec.starts.count - 1) +
+          (spec.starts.perturb > 0.0 ? " move each of its feet by at most " + format_double(spec.starts.perturb, "%g") + " m"
+                                     : " are random stances (red dots)") +
+          "; their feet are listed in `starts.csv` of each sweep. The periodic gait places its feet by its schedule and runs "
+          "start 0 only.\n\n";
+  return md;
+}
+
+std::string cell(const JsonNode& n, const char* key) {
+  if (!n.has(key)) return "—";
+  const auto& v = n.at(key).raw();
+  if (v.is_string()) return "`" + v.get<std::string>() + "`";
+  if (v.is_number()) return format_double(v.get<double>(), "%.1f");
+  return "—";
+}
+
+/// Version, command line, wall time and kernel of the executions that wrote DIR.
+std::string provenance_section(const std::string& dir) {
+  std::string rows;
+  std::string version;
+  if (std::filesystem::exists(dir + "/provenance.json")) {
+    const auto j = load_json_file(dir + "/provenance.json");
+    const JsonNode p(j, dir + "/provenance.json", "");
+    p.require_object();
+    rows += "| all | " + cell(p, "command_line") + " | " + cell(p, "wall_time_s") + " | " + cell(p, "kernel") + " | |\n";
+    if (p.has("crawlsim_version")) version = p.string("crawlsim_version");
+  }
+  for (const char* m : kMotions) {
+    const std::string path = dir + "/" + m + "/provenance.json";
+    if (!std::filesystem::exists(path)) continue;
+    const auto j = load_json_file(path);
+    const JsonNode p(j, path, "");
+    p.require_object();
+    std::string kernels;
+    if (p.has("kernels") && p.at("kernels").raw().is_object())
+      for (const auto& [name, k] : p.at("kernels").raw().items()) {
+        const JsonNode e = p.at("kernels").at(name);
+        kernels += name + ": " + format_double(e.number_or("runs", 0.0), "%.0f") + " runs, " +
+                   format_double(e.number_or("fallbacks", 0.0), "%.0f") + " of " +
+                   format_double(e.number_or("decisions", 0.0), "%.0f") + " decisions exact; ";
+      }
+    if (kernels.size() >= 2) kernels.resize(kernels.size() - 2);
+    rows += std::string("| ") + m + " | " + cell(p, "command_line") + " | " + cell(p, "wall_time_s") + " | " + cell(p, "kernel") +
+            " | " + kernels + " |\n";
+    if (version.empty() && std::filesystem::exists(dir + "/" + m + "/sweep.json")) {
+      const auto sj = load_json_file(dir + "/" + m + "/sweep.json");
+      const JsonNode sn(sj, dir + "/" + m + "/sweep.json", "");
+      if (sn.has("crawlsim_version")) version = sn.string("crawlsim_version");
+    }
+  }
+  if (rows.empty()) return "";
+  return "## Provenance\n\ncrawlsim " + (version.empty() ? std::string("(version not recorded)") : "`" + version + "`") +
+         ". This section is the only part of the report that differs between executions of the same sweeps.\n\n"
+         "| sweep | command | wall time [s] | kernel | decisions |\n|---|---|---|---|---|\n" + rows + "\n";
+}
+
+/// The starts table of issue "robust answers": at four crab angles, per free gait, the median
+/// and quartiles of the highest successful speed and the fraction of starts that walk 0.75 m/s.
+std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::vector<SuccessRateRow>& success) {
+  if (!spread_of(crab)) return "";
+  std::string out;
+  for (const auto& [deg, name] : {std::pair<double, const char*>{0.0, "forward (0)"}, {45.0, "π/4"}, {90.0, "π/2"}, {180.0, "π"}}) {
+    const double a = deg * kPi / 180.0;
+    out += std::string("| ") + name;
+    for (const std::string gait : {"wave", "random"}) {
+      const MaxVelocityRow* row = nullptr;
+      for (const auto& r : crab)
+        if (r.gait == gait && r.direction == "left" && std::abs(r.param - a) < 1e-6 && r.spread) row = &r;
+      std::string reach = "(0.75 m/s not swept)";
+      for (const auto& s : success)
+        if (s.gait == gait && s.direction == "left" && std::abs(s.param - a) < 1e-6 && std::abs(s.speed - 0.75) < 1e-9)
+          reach = std::to_string(s.successes) + "/" + std::to_string(s.starts) + " (" +
+                  format_double(100.0 * s.successes / s.starts, "%.0f") + " %)";
+      out += row ? " | " + f2((*row->spread)[2]) + " m/s (" + f2((*row->spread)[1]) + "–" + f2((*row->spread)[3]) + ") | " + reach +
+                       " | " + f2(row->max_success) + " m/s"
+                 : std::string(" | (not swept) | | ");
+    }
+    out += " |\n";
+  }
+  return "## Starts: capability or luck?\n\nThe paper calls its 0.75 m/s at π/4 a \"lucky coincidence\" of the initial "
+         "condition. Over the starts of each cell: the median (quartiles) of the highest speed that walked 25 s, the "
+         "fraction of starts that walk at 0.75 m/s, and start 0 (the config's stance).\n\n"
+         "| crab angle | wave: median (quartiles) | wave: starts walking 0.75 m/s | wave: start 0 | random: median "
+         "(quartiles) | random: starts walking 0.75 m/s | random: start 0 |\n|---|---|---|---|---|---|---|\n" + out +
+         "\n[![Success rate against speed, forward](success_forward.svg)](success_forward.svg)\n\n";
+}
+
+/// Links to every figure and result file in DIR.
+std::string files_section(const std::string& dir) {
+  std::string out = "## Files\n\n";
+  for (const std::string f : {"robot.svg", "fig13a.svg", "fig13b.svg", "fig13c.svg", "success_forward.svg", "vmax.json", "provenance.json"})
+    if (std::filesystem::exists(dir + "/" + f)) out += "- [" + f + "](" + f + ")\n";
+  for (const char* m : kMotions)
+    for (const std::string f : {"runs.csv", "max_velocity.csv", "success_rate.csv", "starts.csv", "sweep.json", "provenance.json"})
+      if (std::filesystem::exists(dir + "/" + m + "/" + f)) out += "- [" + std::string(m) + "/" + f + "](" + m + "/" + f + ")\n";
+  return out;
+}
+
+}  // namespace
 
 std::string write_report(const std::string& dir) {
   namespace fs = std::filesystem;
@@ -324,6 +576,9 @@ std::string write_report(const std::string& dir) {
   }
   if (!robot_line.empty() && robot_line.back() != '.') robot_line += ".";
   md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line) + "\n\n";
+  md += robot_section(dir);
+  md += provenance_section(dir);
+  md += "## Results\n\n";
   md += "Maximum speed = the highest grid "
         "speed whose 25-s run succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
         "speed below which every grid speed succeeded).\n\n";
@@ -371,46 +626,29 @@ std::string write_report(const std::string& dir) {
     write_file_atomic(dir + "/fig13c.svg", radius_speed_figure(t, "Fig. 13c — crab turn: maximum stable speed against radius", false));
     figs += "fig13c.svg ";
   }
+  md += "\nThe per-run results are in `*/runs.csv`, the per-curve maxima in `*/max_velocity.csv`.\n\n";
+  for (const std::string f : {"fig13a.svg", "fig13b.svg", "fig13c.svg"})
+    if (figs.find(f) != std::string::npos) md += "[![" + f + "](" + f + ")](" + f + ")\n\n";
+  if (panels.count("crab") && fs::exists(dir + "/crab/success_rate.csv")) {
+    const auto success = read_success_rate(dir + "/crab/success_rate.csv");
+    const std::string section = starts_section(panels["crab"], success);
+    if (!section.empty()) {
+      write_file_atomic(dir + "/success_forward.svg", success_rate_figure(success, 0.0, "Starts that walk 25 s against speed, forward"));
+      md += section;
+    }
+  }
+  if (md.find("success_forward.svg") == std::string::npos) fs::remove(dir + "/success_forward.svg");
   for (const std::string m : {"crab", "turn", "crab-turn"})
     if (panels.count(m)) md += actuator_section(m, panels[m]);
-  md += "\nFigures: " + figs + "\n\nThe per-run results are in `*/runs.csv`, the per-curve maxima in `*/max_velocity.csv`.\n";
-  for (const std::string f : {"fig13a.svg", "fig13b.svg", "fig13c.svg"})
-    if (figs.find(f) != std::string::npos) md += "\n![" + f + "](" + f + ")\n";
+  md += "\n" + files_section(dir);
   write_file_atomic(dir + "/report.md", md);
 
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crawlsim report</title>\n"
                      "<style>body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;max-width:900px;margin:2em auto;color:#222}"
                      "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:4px 8px;text-align:left}"
-                     "th{background:#eee}img{max-width:100%;margin:1em 0;border:1px solid #ddd}</style></head><body>\n";
-  std::istringstream lines(md);
-  std::string l;
-  bool in_table = false, header = true;
-  while (std::getline(lines, l)) {
-    if (l.rfind("|---", 0) == 0) continue;
-    if (l.rfind("| ", 0) == 0) {
-      if (!in_table) { html += "<table>\n"; in_table = true; header = true; }
-      std::string row = "<tr>";
-      std::stringstream cells(l.substr(2, l.size() - 4));
-      std::string cell;
-      while (std::getline(cells, cell, '|')) {
-        const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-        const std::string c = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
-        row += std::string(header ? "<th>" : "<td>") + xml_escape(c) + (header ? "</th>" : "</td>");
-      }
-      html += row + "</tr>\n";
-      header = false;
-      continue;
-    }
-    if (in_table) { html += "</table>\n"; in_table = false; }
-    if (l.rfind("# ", 0) == 0) html += "<h1>" + xml_escape(l.substr(2)) + "</h1>\n";
-    else if (l.rfind("## ", 0) == 0) html += "<h2>" + xml_escape(l.substr(3)) + "</h2>\n";
-    else if (l.rfind("![", 0) == 0) {
-      const auto p = l.find("](");
-      const std::string src = l.substr(p + 2, l.size() - p - 3);
-      html += "<img src=\"" + xml_escape(src) + "\" alt=\"" + xml_escape(src) + "\">\n";
-    } else if (!l.empty()) html += "<p>" + xml_escape(l) + "</p>\n";
-  }
-  if (in_table) html += "</table>\n";
+                     "th{background:#eee}img{max-width:100%;margin:1em 0;border:1px solid #ddd}"
+                     "code{background:#f4f4f4;padding:0 3px;border-radius:3px}</style></head><body>\n";
+  html += markdown_to_html(md);
   html += "</body></html>\n";
   write_file_atomic(dir + "/report.html", html);
   return dir + "/report.html";

@@ -55,6 +55,19 @@ void SvgWriter::polyline(const std::vector<std::pair<double, double>>& pts, cons
            "\" stroke-linejoin=\"round\"" + dash_attr(dash) + "/>\n";
 }
 
+void SvgWriter::band(const std::vector<std::vector<std::pair<double, double>>>& rings, const std::string& fill,
+                     double opacity) {
+  std::string d;
+  for (const auto& ring : rings) {
+    if (ring.empty()) continue;
+    for (std::size_t i = 0; i < ring.size(); ++i) d += (i == 0 ? "M" : "L") + n(ring[i].first) + "," + n(ring[i].second) + " ";
+    d += "Z ";
+  }
+  if (d.empty()) return;
+  body_ += "<path d=\"" + d + "\" fill=\"" + fill + "\" fill-opacity=\"" + n(opacity) +
+           "\" fill-rule=\"evenodd\" stroke=\"none\"/>\n";
+}
+
 void SvgWriter::circle(double cx, double cy, double r, const std::string& stroke, const std::string& fill, double width,
                        const std::string& dash) {
   body_ += "<circle cx=\"" + n(cx) + "\" cy=\"" + n(cy) + "\" r=\"" + n(r) + "\" stroke=\"" + stroke + "\" fill=\"" +

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -42,14 +43,18 @@ struct SweepSpec {
   std::vector<double> speeds;      ///< [m/s]
   double duration = 25.0;          ///< [s]
   GaitParams gait;                 ///< settings shared by all modes (mode overridden)
+  StartSpec starts;                ///< initial stances per cell (written only when count > 1)
   nlohmann::json robot_source;
 
   nlohmann::json to_json() const;
   /// Reads and validates the document to_json() writes (sweep-spec.json; `crawlsim_version` and
   /// `shard` are allowed and ignored). ConfigError naming `file` and the JSON pointer.
   static SweepSpec from_json(const nlohmann::json& doc, const std::string& file);
-  /// Number of runs of the full sweep (gaits × parameters × directions × speeds).
+  /// Number of runs of the full sweep (gaits × parameters × directions × starts × speeds; the
+  /// periodic gait runs start 0 only: its schedule places the feet).
   long run_count() const;
+  /// Starts run by a gait: spec.starts.count, 1 for the periodic gait.
+  int starts_of(GaitMode gait) const;
 };
 
 /// Refuses a sweep of more than limits::kMaxGridRuns runs or whose runs exceed the per-run
@@ -57,12 +62,13 @@ struct SweepSpec {
 void check_sweep_size(const SweepSpec& spec, const std::string& where);
 
 /// One simulation of a sweep, identified by its index in the enumeration order
-/// (gait, parameter, direction, speed).
+/// (gait, parameter, direction, start, speed).
 struct RunSpec {
   long id = 0;
   GaitMode gait = GaitMode::Wave;
   double param = 0.0;
   int direction = 1;
+  int start = 0;
   double speed = 0.0;
 };
 
@@ -86,9 +92,11 @@ struct RunRecord {
 };
 
 std::vector<RunSpec> enumerate_runs(const SweepSpec& spec);
-/// Runs one simulation (no timeline) and returns its record.
+/// Runs one simulation (no timeline) from the stance of run.start and returns its record.
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
                       KernelKind kernel = KernelKind::Filtered);
+/// starts.csv: one row per start (index, kind, draws, the four feet in B).
+std::string starts_csv(const RobotModel& robot, const SweepSpec& spec);
 
 /// Per kernel over the records: {"filtered": {"runs", "decisions", "fallbacks"}, ...} (provenance).
 nlohmann::json kernel_summary(const std::vector<RunRecord>& records);
@@ -100,8 +108,17 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
 /// then (crab sweeps) V_max(α), then the actuator peaks of the fastest successful run (empty
 /// without a body mass). `vmax_alpha` holds V_max(α) per crab angle of spec.params (empty for
 /// turns; nullopt where the theory does not apply); the ratio is taken to it for crab sweeps.
+/// With starts (spec.starts.count > 1) these columns describe start 0 and six more follow: the
+/// number of starts and the min, quartiles (linear interpolation, quantile()), median and max over
+/// starts of each start's highest successful speed.
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
                              const std::vector<RunRecord>& records, double vmax,
                              const std::vector<std::optional<double>>& vmax_alpha = {});
+/// success_rate.csv: per gait, parameter, direction and grid speed, the number of starts run, of
+/// those that succeeded, and their ratio.
+std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);
+/// The p-quantile (0 ≤ p ≤ 1) with linear interpolation between order statistics (R's type 7):
+/// x[⌊h⌋] + (h − ⌊h⌋)(x[⌊h⌋+1] − x[⌊h⌋]), h = (n − 1)p. 0 for no values.
+double quantile(std::vector<double> values, double p);
 
 }  // namespace crawlsim

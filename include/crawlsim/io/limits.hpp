@@ -46,6 +46,8 @@ inline constexpr double kMaxPieceArea = 1.0;         ///< min_piece_area [m²]
 inline constexpr long kMaxGridValues = 100000;       ///< values on one grid axis
 inline constexpr long kMaxGridRuns = 1000000;        ///< runs of one sweep
 inline constexpr int kMaxJobs = 256;                 ///< sweep worker processes
+inline constexpr int kMaxStarts = 10000;             ///< --starts: starts per sweep cell
+inline constexpr double kMaxSeed = 9007199254740991.0;  ///< --seed: 0 … 2^53 − 1 (exact in JSON)
 
 /// A point [x, y] in W with both coordinates within ±kMaxWorldCoordinate (ConfigError otherwise).
 Vec2 world_point(const JsonNode& n);

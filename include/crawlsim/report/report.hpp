@@ -21,7 +21,24 @@ struct MaxVelocityRow {
   /// force [N], friction coefficient needed, peak |τ| hip yaw, hip pitch, knee [N·m], peak |q̇|
   /// [rad/s], peak |τ·q̇| [W].
   std::array<double, 7> actuators{};
+  /// With starts: their number and, over starts, the highest successful speed's min, first
+  /// quartile, median, third quartile and max [m/s]. max_success etc. are then start 0's.
+  int starts = 1;
+  std::optional<std::array<double, 5>> spread;
+  /// The curve drawn in the figures: the median over starts, or the one start's maximum.
+  double curve_speed() const { return spread ? (*spread)[2] : max_success; }
 };
+
+/// One row of a sweep's success_rate.csv: the starts run and succeeded at one grid speed.
+struct SuccessRateRow {
+  std::string gait, direction;
+  double param = 0.0, speed = 0.0;
+  int starts = 0, successes = 0;
+};
+std::vector<SuccessRateRow> read_success_rate(const std::string& path);
+
+/// Success rate over starts against speed at one crab angle [rad], one line per gait.
+std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double crab_angle, const std::string& title);
 
 /// V_max(α) [m/s] sampled over crab angles [rad] (nullopt where the theory does not apply).
 using VmaxCurve = std::vector<std::pair<double, std::optional<double>>>;
@@ -34,9 +51,12 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
 /// Fig. 13b/c: maximum speed against turn radius, both gaits, the paper's finding marked.
 std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns);
 
-/// @brief Renders DIR/report.md and DIR/report.html (with DIR/fig13{a,b,c}.svg) from
-/// DIR/{crab,turn,crab-turn}/max_velocity.csv and DIR/vmax.json; panels whose sweep is missing
-/// are left out. Returns the path of report.html.
+/// @brief Renders DIR/report.md and DIR/report.html (HTML by cmark-gfm from the Markdown) with
+/// DIR/robot.svg (top view of the robot the sweeps ran), DIR/fig13{a,b,c}.svg and, with starts,
+/// DIR/success_forward.svg, from DIR/{crab,turn,crab-turn}/{max_velocity,success_rate}.csv,
+/// sweep-spec.json, provenance.json and DIR/vmax.json; panels whose sweep is missing are left
+/// out. Everything but the "Provenance" section is a function of the results.
+/// Returns the path of report.html.
 std::string write_report(const std::string& dir);
 
 }  // namespace crawlsim

@@ -19,6 +19,8 @@ class SvgWriter {
             const std::string& dash = "");
   void polyline(const std::vector<std::pair<double, double>>& pts, const std::string& stroke, double width,
                 bool closed = false, const std::string& fill = "none", const std::string& dash = "", double opacity = 1.0);
+  /// A filled region bounded by closed rings under the even-odd rule (an annulus from two rings).
+  void band(const std::vector<std::vector<std::pair<double, double>>>& rings, const std::string& fill, double opacity);
   void circle(double cx, double cy, double r, const std::string& stroke, const std::string& fill, double width = 1.0,
               const std::string& dash = "");
   void rect(double x, double y, double w, double h, const std::string& stroke, const std::string& fill);

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/robot/robot_model.hpp"
+
+namespace crawlsim {
+
+/// @brief How the initial stances of a sweep's starts are drawn (docs/model.md "Starts").
+/// Start 0 is always the robot config's own stance. Starts 1…count−1 are random stances
+/// (`perturb` = 0: each foot uniform in its reachable area shrunk by `margin`) or the config's
+/// stance with each foot moved by a random vector of length ≤ `perturb` [m].
+struct StartSpec {
+  int count = 1;           ///< N: starts per sweep cell (1…limits::kMaxStarts)
+  std::uint64_t seed = 0;  ///< S: with the start index, the only input of the random numbers
+  double perturb = 0.0;    ///< E [m]; 0: random stances
+  double margin = 0.0;     ///< random stances: distance kept from the area boundary [m]
+
+  bool random() const { return count > 1 && perturb == 0.0; }
+  nlohmann::json to_json() const;
+};
+
+/// @brief A counter-based random stream keyed by (seed, start): SplitMix64 over a counter
+/// whose origin is a hash of both keys, so a start's numbers never depend on which process,
+/// shard or order computes it.
+class StartRandom {
+ public:
+  StartRandom(std::uint64_t seed, int start);
+  /// Uniform in [0, 1) with 53 random bits.
+  double uniform();
+
+ private:
+  std::uint64_t state_;
+};
+
+/// @brief The initial feet of one start, in B [m], and how they were found.
+struct StartStance {
+  int start = 0;
+  std::string kind;  ///< "config", "random" or "perturbed"
+  std::array<Vec2, kLegCount> feet_B{};
+  int draws = 0;  ///< stances drawn until one was accepted (0 for the config's stance)
+
+  nlohmann::json to_json() const;
+};
+
+/// The stance of start `start` (0 ≤ start < spec.count). A drawn stance is accepted when every
+/// foot is in its reachable area (exact) and the CoM is inside the support pattern of the four
+/// feet eroded by the safety margin (exact); up to kMaxStanceDraws draws, then UsageError.
+StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start);
+inline constexpr int kMaxStanceDraws = 100000;
+
+/// The robot with its initial feet replaced by the stance's.
+RobotModel with_stance(RobotModel robot, const StartStance& stance);
+
+}  // namespace crawlsim

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/experiment/start_stance.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/format.hpp"
+#include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/io/config_error.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+Vec2 uniform_in_polygon(const std::vector<Vec2>& v, StartRandom& rng) {
+  std::vector<double> cumulative;
+  double total = 0.0;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    total += 0.5 * std::abs(cross(v[i] - v[0], v[i + 1] - v[0]));
+    cumulative.push_back(total);
+  }
+  const double pick = rng.uniform() * total;
+  std::size_t t = 0;
+  while (t + 1 < cumulative.size() && cumulative[t] <= pick) ++t;
+  const double r1 = std::sqrt(rng.uniform()), r2 = rng.uniform();
+  return (1.0 - r1) * v[0] + r1 * (1.0 - r2) * v[t + 1] + r1 * r2 * v[t + 2];
+}
+
+Vec2 uniform_in_disk(double radius, StartRandom& rng) {
+  const double r = radius * std::sqrt(rng.uniform()), phi = 2.0 * kPi * rng.uniform();
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+bool acceptable(const RobotModel& robot, const std::array<Vec2, kLegCount>& feet_B, double margin) {
+  for (LegId leg : kAllLegs) {
+    const auto& area = robot.leg(leg).area;
+    const Vec2& f = feet_B[static_cast<std::size_t>(index(leg))];
+    if (!area.contains_B(f) || area.inner_distance_B(f) < margin) return false;
+  }
+  return supports({feet_B.begin(), feet_B.end()}, robot.com_B, robot.safety_margin);
+}
+
+}  // namespace
+
+nlohmann::json StartSpec::to_json() const {
+  return {{"count", count}, {"seed", seed}, {"perturb", perturb}, {"margin", margin}};
+}
+
+StartRandom::StartRandom(std::uint64_t seed, int start)
+    : state_(mix64(mix64(seed ^ 0x6372617766ULL) + kGamma * (static_cast<std::uint64_t>(start) + 1))) {}
+
+double StartRandom::uniform() {
+  state_ += kGamma;
+  return static_cast<double>(mix64(state_) >> 11) * 0x1.0p-53;
+}
+
+nlohmann::json StartStance::to_json() const {
+  nlohmann::json feet = nlohmann::json::object();
+  for (LegId leg : kAllLegs) {
+    const Vec2& f = feet_B[static_cast<std::size_t>(index(leg))];
+    feet[std::string(leg_name(leg))] = {f.x(), f.y()};
+  }
+  return {{"start", start}, {"kind", kind}, {"draws", draws}, {"feet_B", feet}};
+}
+
+StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start) {
+  StartStance s;
+  s.start = start;
+  for (LegId leg : kAllLegs) s.feet_B[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
+  if (start == 0) {
+    s.kind = "config";
+    return s;
+  }
+  s.kind = spec.perturb > 0.0 ? "perturbed" : "random";
+  StartRandom rng(spec.seed, start);
+  for (s.draws = 1; s.draws <= kMaxStanceDraws; ++s.draws) {
+    std::array<Vec2, kLegCount> feet{};
+    for (LegId leg : kAllLegs) {
+      const auto i = static_cast<std::size_t>(index(leg));
+      feet[i] = spec.perturb > 0.0 ? Vec2(robot.leg(leg).initial_foot_B + uniform_in_disk(spec.perturb, rng))
+                                   : uniform_in_polygon(robot.leg(leg).area.vertices_B(), rng);
+    }
+    if (acceptable(robot, feet, spec.perturb > 0.0 ? 0.0 : spec.margin)) {
+      s.feet_B = feet;
+      return s;
+    }
+  }
+  throw UsageError("start " + std::to_string(start) + ": no " + s.kind + " stance with every foot in reach" +
+                   (spec.margin > 0.0 ? " (" + format_double(spec.margin, "%g") + " m inside)" : std::string()) +
+                   " and the CoM supported in " + std::to_string(kMaxStanceDraws) + " draws (seed " +
+                   std::to_string(spec.seed) + ")");
+}
+
+RobotModel with_stance(RobotModel robot, const StartStance& stance) {
+  for (LegId leg : kAllLegs) {
+    const auto i = static_cast<std::size_t>(index(leg));
+    robot.legs[i].initial_foot_B = stance.feet_B[i];
+  }
+  return robot;
+}
+
+}  // namespace crawlsim
