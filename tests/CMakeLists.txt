@@ -11,6 +11,7 @@ add_executable(crawlsim_tests
   test_statics.cpp
   test_hardening.cpp
   test_certified.cpp
+  test_starts.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
@@ -31,3 +32,6 @@ add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh 
 add_test(NAME cli.actuators COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/actuators.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.explain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/explain.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.kernels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernels.sh $<TARGET_FILE:crawlsim>)
+add_test(NAME cli.starts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/starts.sh $<TARGET_FILE:crawlsim>)
+add_test(NAME cli.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)

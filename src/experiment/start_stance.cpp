@@ -2,6 +2,7 @@
 #include "crawlsim/experiment/start_stance.hpp"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "crawlsim/core/angle.hpp"
@@ -42,13 +43,15 @@ Vec2 uniform_in_disk(double radius, StartRandom& rng) {
   return {r * std::cos(phi), r * std::sin(phi)};
 }
 
-bool acceptable(const RobotModel& robot, const std::array<Vec2, kLegCount>& feet_B, double margin) {
-  for (LegId leg : kAllLegs) {
-    const auto& area = robot.leg(leg).area;
-    const Vec2& f = feet_B[static_cast<std::size_t>(index(leg))];
-    if (!area.contains_B(f) || area.inner_distance_B(f) < margin) return false;
+/// A foot of `leg` drawn until it lies in its reachable area at least `margin` inside (exact
+/// containment); nullopt after kMaxStanceDraws tries.
+std::optional<Vec2> draw_foot(const LegModel& leg, const StartSpec& spec, StartRandom& rng) {
+  for (int i = 0; i < kMaxStanceDraws; ++i) {
+    const Vec2 f = spec.perturb > 0.0 ? Vec2(leg.initial_foot_B + uniform_in_disk(spec.perturb, rng))
+                                      : uniform_in_polygon(leg.area.vertices_B(), rng);
+    if (leg.area.contains_B(f) && (spec.perturb > 0.0 || leg.area.inner_distance_B(f) >= spec.margin)) return f;
   }
-  return supports({feet_B.begin(), feet_B.end()}, robot.com_B, robot.safety_margin);
+  return std::nullopt;
 }
 
 }  // namespace
@@ -86,12 +89,17 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
   StartRandom rng(spec.seed, start);
   for (s.draws = 1; s.draws <= kMaxStanceDraws; ++s.draws) {
     std::array<Vec2, kLegCount> feet{};
+    bool found = true;
     for (LegId leg : kAllLegs) {
-      const auto i = static_cast<std::size_t>(index(leg));
-      feet[i] = spec.perturb > 0.0 ? Vec2(robot.leg(leg).initial_foot_B + uniform_in_disk(spec.perturb, rng))
-                                   : uniform_in_polygon(robot.leg(leg).area.vertices_B(), rng);
+      const auto foot = draw_foot(robot.leg(leg), spec, rng);
+      if (!foot) {
+        found = false;
+        break;
+      }
+      feet[static_cast<std::size_t>(index(leg))] = *foot;
     }
-    if (acceptable(robot, feet, spec.perturb > 0.0 ? 0.0 : spec.margin)) {
+    if (!found) break;
+    if (supports({feet.begin(), feet.end()}, robot.com_B, robot.safety_margin)) {
       s.feet_B = feet;
       return s;
     }

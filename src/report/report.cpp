@@ -86,7 +86,7 @@ bool spread_of(const std::vector<MaxVelocityRow>& rows) {
 std::string spread_note(const std::vector<MaxVelocityRow>& rows) {
   int n = 1;
   for (const auto& r : rows) n = std::max(n, r.starts);
-  return "thick: median over " + std::to_string(n) + " starts; band: quartiles; thin dashed: start 0 (the config's stance)";
+  return "thick: median over " + std::to_string(n) + " starts; band: quartiles; thin dashed: start 0";
 }
 
 void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& paper_label = "paper, wave gait") {

@@ -66,11 +66,11 @@ std::string robot_top_view(const RobotModel& robot, const std::string& title,
   svg.end_group();
   svg.begin_group("scale");
   const double bar = std::pow(10.0, std::floor(std::log10(span / 2)));
-  svg.line(pad, H - 22, pad + scale * bar, H - 22, "#222", 2.0);
-  svg.text(pad + scale * bar / 2, H - 28, format_double(bar, "%g") + " m", 10, "middle");
-  svg.text(W - pad, H - 10,
-           "grey: reachable areas; blue: initial stance and its support pattern; yellow: CoM" +
-               std::string(other_stances.empty() ? "" : "; red dots: the starts' feet"),
+  svg.line(12, H - 12, 12 + scale * bar, H - 12, "#222", 2.0);
+  svg.text(12 + scale * bar / 2, H - 18, format_double(bar, "%g") + " m", 10, "middle");
+  svg.text(W - 12, H - 24, "grey: reachable areas; dark: body and pivots; yellow: CoM", 10, "end", "#555");
+  svg.text(W - 12, H - 10,
+           "blue: initial stance and its support pattern" + std::string(other_stances.empty() ? "" : "; red dots: the starts' feet"),
            10, "end", "#555");
   svg.end_group();
   return svg.str();

@@ -48,9 +48,11 @@ struct StartStance {
   nlohmann::json to_json() const;
 };
 
-/// The stance of start `start` (0 ≤ start < spec.count). A drawn stance is accepted when every
-/// foot is in its reachable area (exact) and the CoM is inside the support pattern of the four
-/// feet eroded by the safety margin (exact); up to kMaxStanceDraws draws, then UsageError.
+/// The stance of start `start` (0 ≤ start < spec.count). Each foot is drawn until it is in its
+/// reachable area (exact) and, for random stances, `margin` inside it; the stance is redrawn
+/// until the CoM is inside the support pattern of the four feet eroded by the safety margin
+/// (exact). Up to kMaxStanceDraws draws of each, then UsageError. The leg-lift rule of the gait
+/// is not required: a stance from which the gait cannot start is an answer, not an error.
 StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start);
 inline constexpr int kMaxStanceDraws = 100000;
 
