@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// max_velocity.csv through the report's reader, and any CSV through the generic table.
+// max_velocity.csv and success_rate.csv through the report's readers, and any CSV through the generic table.
+#include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/report.hpp"
 #include "fuzz_common.hpp"
@@ -9,6 +10,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const crawlsim::CsvTable t = crawlsim::CsvTable::parse(text, "table.csv");
     for (std::size_t r = 0; r < t.rows(); ++r)
       if (t.has_column("t")) t.number_or_empty(r, t.column("t"));
-    crawlsim::read_max_velocity(crawlsim::fuzz::scratch_file("max_velocity.csv", text));
+    const std::string path = crawlsim::fuzz::scratch_file("max_velocity.csv", text);
+    try {
+      crawlsim::read_max_velocity(path);
+    } catch (const crawlsim::ConfigError&) {
+    }
+    crawlsim::read_success_rate(path);
   });
 }

@@ -19,8 +19,9 @@ seeds() {  # seeds TARGET DIR: the seed corpus of one target (file names prefixe
     fuzz_robot) files=(configs/robots/*.json tests/data/bad/*.json) ;;
     fuzz_motion) files=(configs/motions/*.json tests/data/bad/motion/*.json) ;;
     fuzz_gait) files=(configs/gaits/*.json tests/data/bad/gait/*.json) ;;
-    fuzz_sweep_spec) files=(tests/data/fuzz-seeds/sweep-spec.json tests/data/bad/sweep-spec/*.json) ;;
-    fuzz_csv) files=(tests/data/fuzz-seeds/*.csv tests/data/bad/max_velocity/*.csv tests/data/bad/timeline/*.csv) ;;
+    fuzz_sweep_spec) files=(tests/data/fuzz-seeds/sweep-spec*.json tests/data/bad/sweep-spec/*.json) ;;
+    fuzz_csv) files=(tests/data/fuzz-seeds/*.csv tests/data/bad/max_velocity/*.csv tests/data/bad/success_rate/*.csv
+              tests/data/bad/timeline/*.csv) ;;
     fuzz_events) files=(tests/data/fuzz-seeds/events.jsonl tests/data/bad/events/*.jsonl) ;;
   esac
   for f in "${files[@]}"; do cp "$f" "$2/$(basename "$(dirname "$f")")-$(basename "$f")"; done

@@ -74,7 +74,7 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   spec.starts = start_options(vm);
   spec.robot_source = robot.source;
   check_sweep_size(spec, "crawlsim sweep");
-  for (int k = 1; k < spec.starts.count; ++k) start_stance(robot.model, spec.starts, k);
+  start_stances(robot.model, spec.starts);
   return spec;
 }
 
@@ -293,7 +293,8 @@ int cmd_report(const std::vector<std::string>& args) {
                "  crawlsim report results      # DIR/{crab,turn,crab-turn}/max_velocity.csv -> DIR/report.html, report.md\n");
     return vm.count("help") ? kExitOk : kExitBadInput;
   }
-  std::cout << "report: " << write_report(vm["dir"].as<std::string>()) << "\n";
+  const std::string report = write_report(vm["dir"].as<std::string>());
+  std::cout << "report: " << report << "\n";
   return kExitOk;
 }
 

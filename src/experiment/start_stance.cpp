@@ -45,8 +45,8 @@ Vec2 uniform_in_disk(double radius, StartRandom& rng) {
 
 /// A foot of `leg` drawn until it lies in its reachable area at least `margin` inside (exact
 /// containment); nullopt after kMaxStanceDraws tries.
-std::optional<Vec2> draw_foot(const LegModel& leg, const StartSpec& spec, StartRandom& rng) {
-  for (int i = 0; i < kMaxStanceDraws; ++i) {
+std::optional<Vec2> draw_foot(const LegModel& leg, const StartSpec& spec, StartRandom& rng, int& budget) {
+  while (budget-- > 0) {
     const Vec2 f = spec.perturb > 0.0 ? Vec2(leg.initial_foot_B + uniform_in_disk(spec.perturb, rng))
                                       : uniform_in_polygon(leg.area.vertices_B(), rng);
     if (leg.area.contains_B(f) && (spec.perturb > 0.0 || leg.area.inner_distance_B(f) >= spec.margin)) return f;
@@ -87,11 +87,12 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
   }
   s.kind = spec.perturb > 0.0 ? "perturbed" : "random";
   StartRandom rng(spec.seed, start);
-  for (s.draws = 1; s.draws <= kMaxStanceDraws; ++s.draws) {
+  int budget = kMaxStanceDraws;
+  for (s.draws = 1; budget > 0; ++s.draws) {
     std::array<Vec2, kLegCount> feet{};
     bool found = true;
     for (LegId leg : kAllLegs) {
-      const auto foot = draw_foot(robot.leg(leg), spec, rng);
+      const auto foot = draw_foot(robot.leg(leg), spec, rng, budget);
       if (!foot) {
         found = false;
         break;
@@ -106,8 +107,14 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
   }
   throw UsageError("start " + std::to_string(start) + ": no " + s.kind + " stance with every foot in reach" +
                    (spec.margin > 0.0 ? " (" + format_double(spec.margin, "%g") + " m inside)" : std::string()) +
-                   " and the CoM supported in " + std::to_string(kMaxStanceDraws) + " draws (seed " +
+                   " and the CoM supported in " + std::to_string(kMaxStanceDraws) + " foot draws (seed " +
                    std::to_string(spec.seed) + ")");
+}
+
+std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec) {
+  std::vector<StartStance> out;
+  for (int k = 0; k < spec.count; ++k) out.push_back(start_stance(robot, spec, k));
+  return out;
 }
 
 RobotModel with_stance(RobotModel robot, const StartStance& stance) {

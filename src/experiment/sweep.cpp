@@ -299,7 +299,8 @@ std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
   return runs;
 }
 
-RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run, KernelKind kernel) {
+RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
+                      const std::vector<StartStance>& stances, KernelKind kernel) {
   MotionSpec m;
   m.type = spec.motion;
   m.speed = run.speed;
@@ -313,7 +314,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   o.record = false;
   o.kernel = kernel;
   const RunResult r = run.start == 0 ? Simulator(robot, m, g, o).run()
-                                     : Simulator(with_stance(robot, start_stance(robot, spec.starts, run.start)), m, g, o).run();
+                                     : Simulator(with_stance(robot, stances.at(static_cast<std::size_t>(run.start))), m, g, o).run();
   RunRecord rec;
   rec.id = run.id;
   rec.success = r.success;
@@ -471,9 +472,8 @@ std::string starts_csv(const RobotModel& robot, const SweepSpec& spec) {
   std::string out = "start,kind,draws";
   for (LegId leg : kAllLegs) out += "," + std::string(leg_name(leg)) + "_x_B_m," + std::string(leg_name(leg)) + "_y_B_m";
   out += "\n";
-  for (int k = 0; k < spec.starts.count; ++k) {
-    const StartStance s = start_stance(robot, spec.starts, k);
-    out += std::to_string(k) + "," + s.kind + "," + std::to_string(s.draws);
+  for (const StartStance& s : start_stances(robot, spec.starts)) {
+    out += std::to_string(s.start) + "," + s.kind + "," + std::to_string(s.draws);
     for (const Vec2& f : s.feet_B) out += "," + fmt17(f.x()) + "," + fmt17(f.y());
     out += "\n";
   }

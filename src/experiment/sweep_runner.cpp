@@ -92,7 +92,7 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
                        {"successes", std::count_if(records.begin(), records.end(), [](const RunRecord& r) { return r.success; })}};
   if (spec.starts.count > 1) {
     nlohmann::json stances = nlohmann::json::array();
-    for (int k = 0; k < spec.starts.count; ++k) stances.push_back(start_stance(robot, spec.starts, k).to_json());
+    for (const StartStance& s : start_stances(robot, spec.starts)) stances.push_back(s.to_json());
     sweep["starts"] = stances;
   }
   write_file_atomic(dir + "/sweep.json", sweep.dump(2) + "\n");
@@ -208,7 +208,7 @@ int supervise(std::vector<pid_t> children, const SweepOptions& opt, const Shared
 std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   check_sweep_size(spec, "sweep");
-  for (int k = 1; k < spec.starts.count; ++k) start_stance(robot.model, spec.starts, k);
+  const std::vector<StartStance> stances = start_stances(robot.model, spec.starts);
   const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
   StopSignals signals;
   const int lock = claim_folder(opt, spec_document(spec, opt.shard_k, opt.shard_n));
@@ -247,7 +247,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
     for (;;) {
       const long i = counters->next.fetch_add(1);
       if (i >= total) break;
-      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], kernel);
+      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], stances, kernel);
       append_line_unsignalled(fd, rec.to_json().dump());
       counters->done.fetch_add(1);
     }

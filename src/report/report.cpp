@@ -395,14 +395,15 @@ std::string first_spec_file(const std::string& dir) {
 }
 
 /// robot.svg from the first sweep's robot and starts; the Markdown that shows it.
-std::string robot_section(const std::string& dir) {
+std::string robot_section(const std::string& dir, std::map<std::string, std::string>& pending) {
   const std::string file = first_spec_file(dir);
   if (file.empty()) return "";
   const SweepSpec spec = SweepSpec::from_json(load_json_file(file), file);
   const RobotModel robot = parse_robot(spec.robot_source, file + "#/robot").model;
   std::vector<std::array<Vec2, kLegCount>> stances;
-  for (int k = 1; k < spec.starts.count; ++k) stances.push_back(start_stance(robot, spec.starts, k).feet_B);
-  write_file_atomic(dir + "/robot.svg", robot_top_view(robot, "The robot swept: " + robot.name + " (top view, frame B)", stances));
+  for (const StartStance& s : start_stances(robot, spec.starts))
+    if (s.start > 0) stances.push_back(s.feet_B);
+  pending[dir + "/robot.svg"] = (robot_top_view(robot, "The robot swept: " + robot.name + " (top view, frame B)", stances));
   std::string md = "[![Top view of the robot: body, pivots, reachable areas, initial stance and CoM](robot.svg)](robot.svg)\n\n";
   if (spec.starts.count > 1)
     md += "Each cell of the sweeps ran " + std::to_string(spec.starts.count) + " starts (seed " + std::to_string(spec.starts.seed) +
@@ -494,10 +495,11 @@ std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::v
 }
 
 /// Links to every figure and result file in DIR.
-std::string files_section(const std::string& dir) {
+std::string files_section(const std::string& dir, const std::map<std::string, std::string>& pending) {
   std::string out = "## Files\n\n";
   for (const std::string f : {"robot.svg", "fig13a.svg", "fig13b.svg", "fig13c.svg", "success_forward.svg", "vmax.json", "provenance.json"})
-    if (std::filesystem::exists(dir + "/" + f)) out += "- [" + f + "](" + f + ")\n";
+    if (pending.count(dir + "/" + f) || (f.find(".svg") == std::string::npos && std::filesystem::exists(dir + "/" + f)))
+      out += "- [" + f + "](" + f + ")\n";
   for (const char* m : kMotions)
     for (const std::string f : {"runs.csv", "max_velocity.csv", "success_rate.csv", "starts.csv", "sweep.json", "provenance.json"})
       if (std::filesystem::exists(dir + "/" + m + "/" + f)) out += "- [" + std::string(m) + "/" + f + "](" + m + "/" + f + ")\n";
@@ -576,7 +578,8 @@ std::string write_report(const std::string& dir) {
   }
   if (!robot_line.empty() && robot_line.back() != '.') robot_line += ".";
   md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line) + "\n\n";
-  md += robot_section(dir);
+  std::map<std::string, std::string> pending;
+  md += robot_section(dir, pending);
   md += provenance_section(dir);
   md += "## Results\n\n";
   md += "Maximum speed = the highest grid "
@@ -604,7 +607,7 @@ std::string write_report(const std::string& dir) {
             f2(100 * v0 / vmax_geom) + " % of V_max)" +
             (periodic_top > 0 ? "; its β = 3/4 limit with the CoM centred is " + f2(periodic_top) + " m/s" : std::string()) + " |\n";
     }
-    write_file_atomic(dir + "/fig13a.svg", polar_speed_figure(c, vmax_geom, curve));
+    pending[dir + "/fig13a.svg"] = polar_speed_figure(c, vmax_geom, curve);
     figs += "fig13a.svg ";
   }
   if (panels.count("turn")) {
@@ -613,7 +616,7 @@ std::string write_report(const std::string& dir) {
           turn_threshold(t, "random") + " |\n";
     md += "| normal turns: better gait | random | wave best " + f2(best(t, "wave", nullptr)) + " m/s, random best " +
           f2(best(t, "random", nullptr)) + " m/s |\n";
-    write_file_atomic(dir + "/fig13b.svg", radius_speed_figure(t, "Fig. 13b — normal turn: maximum stable speed against radius", true));
+    pending[dir + "/fig13b.svg"] = radius_speed_figure(t, "Fig. 13b — normal turn: maximum stable speed against radius", true);
     figs += "fig13b.svg ";
   }
   if (panels.count("crab-turn")) {
@@ -623,7 +626,7 @@ std::string write_report(const std::string& dir) {
     md += "| crab turns | too unpredictable to be useful | wave best " + f2(best(t, "wave", nullptr)) + " m/s, random best " +
           f2(best(t, "random", nullptr)) + " m/s; " + std::to_string(irregular) + " of " + std::to_string(t.size()) +
           " curves non-monotone in speed |\n";
-    write_file_atomic(dir + "/fig13c.svg", radius_speed_figure(t, "Fig. 13c — crab turn: maximum stable speed against radius", false));
+    pending[dir + "/fig13c.svg"] = radius_speed_figure(t, "Fig. 13c — crab turn: maximum stable speed against radius", false);
     figs += "fig13c.svg ";
   }
   md += "\nThe per-run results are in `*/runs.csv`, the per-curve maxima in `*/max_velocity.csv`.\n\n";
@@ -633,15 +636,14 @@ std::string write_report(const std::string& dir) {
     const auto success = read_success_rate(dir + "/crab/success_rate.csv");
     const std::string section = starts_section(panels["crab"], success);
     if (!section.empty()) {
-      write_file_atomic(dir + "/success_forward.svg", success_rate_figure(success, 0.0, "Starts that walk 25 s against speed, forward"));
+      pending[dir + "/success_forward.svg"] = success_rate_figure(success, 0.0, "Starts that walk 25 s against speed, forward");
       md += section;
     }
   }
-  if (md.find("success_forward.svg") == std::string::npos) fs::remove(dir + "/success_forward.svg");
   for (const std::string m : {"crab", "turn", "crab-turn"})
     if (panels.count(m)) md += actuator_section(m, panels[m]);
-  md += "\n" + files_section(dir);
-  write_file_atomic(dir + "/report.md", md);
+  md += "\n" + files_section(dir, pending);
+  pending[dir + "/report.md"] = md;
 
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>crawlsim report</title>\n"
                      "<style>body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;max-width:900px;margin:2em auto;color:#222}"
@@ -650,7 +652,9 @@ std::string write_report(const std::string& dir) {
                      "code{background:#f4f4f4;padding:0 3px;border-radius:3px}</style></head><body>\n";
   html += markdown_to_html(md);
   html += "</body></html>\n";
-  write_file_atomic(dir + "/report.html", html);
+  pending[dir + "/report.html"] = html;
+  for (const auto& [path, text] : pending) write_file_atomic(path, text);
+  if (!pending.count(dir + "/success_forward.svg")) fs::remove(dir + "/success_forward.svg");
   return dir + "/report.html";
 }
 

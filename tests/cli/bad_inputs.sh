@@ -43,6 +43,11 @@ for f in "$dir"/max_velocity/*.csv; do
   rm -rf "$tmp/case"; mkdir -p "$tmp/case/crab"; cp "$f" "$tmp/case/crab/max_velocity.csv"
   check "$f" "${f%.csv}.expect" "$tmp/case" "$bin" report "$tmp/case"
 done
+for f in "$dir"/success_rate/*.csv; do
+  rm -rf "$tmp/case"; mkdir -p "$tmp/case/crab"; cp "$f" "$tmp/case/crab/success_rate.csv"
+  cp "$dir/../fuzz-seeds/max_velocity-starts.csv" "$tmp/case/crab/max_velocity.csv"
+  check "$f" "${f%.csv}.expect" "$tmp/case" "$bin" report "$tmp/case"
+done
 for f in "$dir"/sweep-spec/*.json; do
   rm -rf "$tmp/case"; cp -r "$tmp/sweep" "$tmp/case"; cp "$f" "$tmp/case/sweep-spec.json"
   check "$f" "${f%.json}.expect" "$tmp/case" "$bin" merge "$tmp/case" --out "$tmp/out"

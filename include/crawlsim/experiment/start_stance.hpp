@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -51,10 +52,12 @@ struct StartStance {
 /// The stance of start `start` (0 ≤ start < spec.count). Each foot is drawn until it is in its
 /// reachable area (exact) and, for random stances, `margin` inside it; the stance is redrawn
 /// until the CoM is inside the support pattern of the four feet eroded by the safety margin
-/// (exact). Up to kMaxStanceDraws draws of each, then UsageError. The leg-lift rule of the gait
+/// (exact). Up to kMaxStanceDraws foot draws in all, then UsageError. The leg-lift rule of the gait
 /// is not required: a stance from which the gait cannot start is an answer, not an error.
 StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start);
 inline constexpr int kMaxStanceDraws = 100000;
+/// The stances of starts 0 … spec.count − 1.
+std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec);
 
 /// The robot with its initial feet replaced by the stance's.
 RobotModel with_stance(RobotModel robot, const StartStance& stance);

@@ -92,9 +92,10 @@ struct RunRecord {
 };
 
 std::vector<RunSpec> enumerate_runs(const SweepSpec& spec);
-/// Runs one simulation (no timeline) from the stance of run.start and returns its record.
+/// Runs one simulation (no timeline) from stances[run.start] (start_stances of the spec) and
+/// returns its record.
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
-                      KernelKind kernel = KernelKind::Filtered);
+                      const std::vector<StartStance>& stances, KernelKind kernel = KernelKind::Filtered);
 /// starts.csv: one row per start (index, kind, draws, the four feet in B).
 std::string starts_csv(const RobotModel& robot, const SweepSpec& spec);
 
