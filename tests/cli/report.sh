@@ -6,17 +6,31 @@ bin=$1; fails=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 "$bin" reproduce --out "$tmp/r" --angles 0:270deg:90deg --radii 1:2:1 --speeds 0.1:0.5:0.2 --duration 4 --quiet >/dev/null \
   || { echo "FAIL: reproduce"; exit 1; }
-for f in report.html report.md vmax.json fig13a.svg fig13b.svg fig13c.svg; do
+for f in report.html report.md vmax.json provenance.json robot.svg fig13a.svg fig13b.svg fig13c.svg; do
   [ -s "$tmp/r/$f" ] || { echo "FAIL: $f missing"; fails=$((fails + 1)); }
 done
 for f in "$tmp"/r/*.svg; do
   xmllint --noout "$f" || { echo "FAIL: $f is not valid XML"; fails=$((fails + 1)); }
+done
+for id in areas body initial-stance com; do
+  grep -q "id=\"$id\"" "$tmp/r/robot.svg" || { echo "FAIL: robot.svg lacks layer $id"; fails=$((fails + 1)); }
+done
+[ ! -e "$tmp/r/success_forward.svg" ] || { echo "FAIL: a one-start report has a success-rate figure"; fails=$((fails + 1)); }
+for f in "$tmp"/r/fig13*.svg; do
   for id in gait-wave gait-random gait-periodic vmax legend; do
     grep -q "id=\"$id\"" "$f" || { echo "FAIL: $f lacks layer $id"; fails=$((fails + 1)); }
   done
 done
 grep -q 'id="paper"' "$tmp/r/fig13a.svg" || { echo "FAIL: fig13a lacks the paper's values"; fails=$((fails + 1)); }
 xmllint --html --noout "$tmp/r/report.html" 2>/dev/null || { echo "FAIL: report.html does not parse"; fails=$((fails + 1)); }
+for link in robot.svg fig13a.svg fig13b.svg fig13c.svg vmax.json crab/runs.csv turn/max_velocity.csv crab-turn/success_rate.csv; do
+  grep -q "href=\"$link\"" "$tmp/r/report.html" || { echo "FAIL: report.html does not link $link"; fails=$((fails + 1)); }
+done
+grep -q '<img src="fig13a.svg"' "$tmp/r/report.html" || { echo "FAIL: report.html does not show fig13a"; fails=$((fails + 1)); }
+grep -q '<code>' "$tmp/r/report.html" || { echo "FAIL: inline code is not rendered as <code>"; fails=$((fails + 1)); }
+! grep -q '`' "$tmp/r/report.html" || { echo "FAIL: report.html shows raw backticks"; fails=$((fails + 1)); }
+grep -q "## Provenance" "$tmp/r/report.md" && grep -q "crawlsim reproduce --out" "$tmp/r/report.md" ||
+  { echo "FAIL: the report lacks its provenance (command line)"; fails=$((fails + 1)); }
 grep -q "0.4 m/s" "$tmp/r/report.md" || { echo "FAIL: report lacks the paper's 0.4 m/s"; fails=$((fails + 1)); }
 echo "report: $fails problems"
 [ "$fails" -eq 0 ]

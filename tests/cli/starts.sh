@@ -29,6 +29,9 @@ same "$tmp/j1" "$tmp/merged"
 setsid "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/killed" & pid=$!
 for _ in $(seq 1 400); do [ -f "$tmp/killed/checkpoint.jsonl" ] && [ "$(wc -l < "$tmp/killed/checkpoint.jsonl")" -ge 10 ] && break; sleep 0.02; done
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+for _ in $(seq 1 100); do  # the workers die with their parent (PR_SET_PDEATHSIG) and release the folder's lock
+  [ -z "$(ps -eo sid=,stat= | awk -v s="$pid" '$1 == s && $2 !~ /^Z/')" ] && break; sleep 0.05
+done
 "$bin" sweep --out "$tmp/killed" --resume --quiet || fail "resume from the folder"
 same "$tmp/j1" "$tmp/killed"
 
