@@ -79,6 +79,33 @@ std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, con
   return out;
 }
 
+/// A Cartesian plot area: origin (x0, y0) in SVG units, pw × ph wide, values 0…x_top, 0…y_top.
+struct PlotArea {
+  double x0, y0, pw, ph, x_top, y_top;
+  double X(double x) const { return x0 + pw * x / x_top; }
+  double Y(double y) const { return y0 - ph * y / y_top; }
+};
+
+/// Grid lines every x_step / y_step, tick labels (y ticks through `y_text`), axes and labels.
+template <class YText>
+void draw_axes(SvgWriter& svg, const PlotArea& a, double x_step, double y_step, const std::string& x_label,
+               const std::string& y_label, YText y_text) {
+  svg.begin_group("axes");
+  for (double y = 0; y <= a.y_top + 1e-9; y += y_step) {
+    svg.line(a.x0, a.Y(y), a.x0 + a.pw, a.Y(y), SvgWriter::kGrid);
+    svg.text(a.x0 - 8, a.Y(y) + 4, y_text(y), 11, "end");
+  }
+  for (double x = 0; x <= a.x_top + 1e-9; x += x_step) {
+    svg.line(a.X(x), a.y0, a.X(x), a.y0 - a.ph, SvgWriter::kGrid);
+    svg.text(a.X(x), a.y0 + 18, f2(x), 11, "middle");
+  }
+  svg.line(a.x0, a.y0, a.x0 + a.pw, a.y0, "#222", 1.5);
+  svg.line(a.x0, a.y0, a.x0, a.y0 - a.ph, "#222", 1.5);
+  svg.text(a.x0 + a.pw / 2, a.y0 + 40, x_label, 12, "middle");
+  svg.vertical_text(24, a.y0 - a.ph / 2, y_label, 12);
+  svg.end_group();
+}
+
 bool spread_of(const std::vector<MaxVelocityRow>& rows) {
   return std::any_of(rows.begin(), rows.end(), [](const MaxVelocityRow& r) { return r.spread && r.starts > 1; });
 }
@@ -204,24 +231,13 @@ std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double 
   double vtop = 0.5;
   for (const auto& r : rows) vtop = std::max(vtop, r.speed);
   vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
-  auto X = [&](double v) { return x0 + pw * v / vtop; };
-  auto Y = [&](double p) { return y0 - ph * p; };
+  const PlotArea area{x0, y0, pw, ph, vtop, 1.0};
+  auto X = [&](double v) { return area.X(v); };
+  auto Y = [&](double p) { return area.Y(p); };
   SvgWriter svg(W, H, title);
   svg.text(W / 2, 28, title, 15, "middle", "#222", true);
-  svg.begin_group("axes");
-  for (int p = 0; p <= 100; p += 25) {
-    svg.line(x0, Y(p / 100.0), x0 + pw, Y(p / 100.0), SvgWriter::kGrid);
-    svg.text(x0 - 8, Y(p / 100.0) + 4, std::to_string(p) + " %", 11, "end");
-  }
-  for (double v = 0; v <= vtop + 1e-9; v += axis_step(vtop, 0.1)) {
-    svg.line(X(v), y0, X(v), y0 - ph, SvgWriter::kGrid);
-    svg.text(X(v), y0 + 18, f2(v), 11, "middle");
-  }
-  svg.line(x0, y0, x0 + pw, y0, "#222", 1.5);
-  svg.line(x0, y0, x0, y0 - ph, "#222", 1.5);
-  svg.text(x0 + pw / 2, y0 + 40, "commanded CoM speed [m/s]", 12, "middle");
-  svg.vertical_text(24, y0 - ph / 2, "starts that walk 25 s", 12);
-  svg.end_group();
+  draw_axes(svg, area, axis_step(vtop, 0.1), 0.25, "commanded CoM speed [m/s]", "starts that walk 25 s",
+            [](double p) { return format_double(100 * p, "%.0f") + " %"; });
   double ly = 60;
   for (const std::string gait : {"periodic", "wave", "random"}) {
     std::vector<std::pair<double, double>> pts;
@@ -325,28 +341,17 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   vtop = std::max(vtop, vmax);
   for (const auto& r : rows) {
     rmax = std::max(rmax, r.param);
-    vtop = std::max(vtop, r.max_success);
+    vtop = std::max({vtop, r.max_success, r.spread ? (*r.spread)[4] : 0.0});
   }
   vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
   rmax = std::ceil(rmax);
-  auto X = [&](double r) { return x0 + pw * r / rmax; };
-  auto Y = [&](double v) { return y0 - ph * v / vtop; };
+  const PlotArea area{x0, y0, pw, ph, rmax, vtop};
+  auto X = [&](double r) { return area.X(r); };
+  auto Y = [&](double v) { return area.Y(v); };
   SvgWriter svg(W, H, title);
   svg.text(W / 2, 28, title, 15, "middle", "#222", true);
-  svg.begin_group("axes");
-  for (double v = 0; v <= vtop + 1e-9; v += axis_step(vtop, 0.25)) {
-    svg.line(x0, Y(v), x0 + pw, Y(v), SvgWriter::kGrid);
-    svg.text(x0 - 8, Y(v) + 4, f2(v), 11, "end");
-  }
-  for (double r = 0; r <= rmax + 1e-9; r += axis_step(rmax, 0.5)) {
-    svg.line(X(r), y0, X(r), y0 - ph, SvgWriter::kGrid);
-    svg.text(X(r), y0 + 18, f2(r), 11, "middle");
-  }
-  svg.line(x0, y0, x0 + pw, y0, "#222", 1.5);
-  svg.line(x0, y0, x0, y0 - ph, "#222", 1.5);
-  svg.text(x0 + pw / 2, y0 + 40, "turn radius of the CoM path [m]", 12, "middle");
-  svg.vertical_text(24, y0 - ph / 2, "max. stable speed [m/s]", 12);
-  svg.end_group();
+  draw_axes(svg, area, axis_step(rmax, 0.5), axis_step(vtop, 0.25), "turn radius of the CoM path [m]", "max. stable speed [m/s]",
+            [](double v) { return f2(v); });
   svg.begin_group("vmax");
   svg.line(x0, Y(vmax), x0 + pw, Y(vmax), SvgWriter::kTheory, 1.5, "6,4");
   svg.text(x0 + pw - 4, Y(vmax) - 6, "eq. (4) V_max (straight motion) " + f2(vmax) + " m/s", 10, "end", SvgWriter::kTheory);
