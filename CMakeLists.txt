@@ -44,6 +44,7 @@ configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ver
 add_library(crawlsim_core STATIC
   src/core/leg_id.cpp
   src/core/angle.cpp
+  src/core/counter_random.cpp
   src/core/format.cpp
   src/geometry/exact.cpp
   src/geometry/convex_region.cpp
@@ -81,6 +82,9 @@ add_library(crawlsim_core STATIC
   src/experiment/sweep.cpp
   src/experiment/sweep_runner.cpp
   src/experiment/start_stance.cpp
+  src/terrain/terrain.cpp
+  src/terrain/forbidden_cut.cpp
+  src/io/terrain_config.cpp
   src/report/svg_writer.cpp
   src/report/report.cpp
   src/report/markdown_html.cpp

@@ -64,7 +64,7 @@ void bounded_option(const po::variables_map& vm, const char* name, double lo, do
 void add_start_options(po::options_description& desc, bool sweep) {
   if (sweep)
     desc.add_options()("starts", po::value<int>()->default_value(1),
-                       "starts per cell: 0 is the config's stance, 1..N-1 random (or --perturb) stances");
+                       "N >= 1 stances per cell: start 0 is the config's, starts 1..N-1 random (or --perturb) ones");
   desc.add_options()("seed", po::value<std::string>()->default_value("0"), "seed of the starts' random stances (0 ... 2^53-1)")
       ("perturb", po::value<double>(), "starts: the config's stance with each foot moved <= E [m], not random stances")
       ("start-margin", po::value<double>()->default_value(0.0), "random stances: keep feet this far inside their areas [m]");

@@ -72,9 +72,14 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   if (!(spec.duration > 0.0 && spec.duration <= limits::kMaxDuration))
     throw UsageError("--duration must be " + limits::range_text(0, limits::kMaxDuration) + " s (and positive)");
   spec.starts = start_options(vm);
+  if (spec.starts.count == 1 && (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")))
+    throw UsageError("--seed, --perturb and --start-margin choose the stances of starts 1..N-1: give --starts N (N > 1)");
+  if (spec.starts.count > 1 && spec.gaits == std::vector<GaitMode>{GaitMode::Periodic})
+    throw UsageError("--starts does not apply to the periodic gait alone: its schedule places the feet");
   spec.robot_source = robot.source;
   check_sweep_size(spec, "crawlsim sweep");
-  start_stances(robot.model, spec.starts);
+  sweep_terrains(spec, robot.model);
+  sweep_stances(spec, robot.model);
   return spec;
 }
 
@@ -124,6 +129,9 @@ std::pair<RobotConfig, SweepSpec> spec_from_folder(const po::variables_map& vm, 
 
 /// The sweep the grid options describe (--motion required; options of the other motion refused).
 std::pair<RobotConfig, SweepSpec> sweep_from_options(const po::variables_map& vm) {
+  if (!vm.count("motion") && vm.count("resume"))
+    throw UsageError("crawlsim sweep --resume continues the folder's sweep without grid options; with them, give the whole "
+                     "sweep again (--motion ... as first run)");
   if (!vm.count("motion")) throw UsageError("crawlsim sweep: --motion is required (see --help)");
   const MotionType motion = motion_option(vm["motion"].as<std::string>());
   const bool crab = motion == MotionType::Crab;

@@ -5,12 +5,17 @@
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"
+#include "crawlsim/io/terrain_config.hpp"
 
 namespace crawlsim::cli {
 
 nlohmann::json RunInputs::config() const {
   nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
                    {"gait", gait_to_json(gait)}, {"sample_period", options.sample_period}};
+  if (!terrain_source.is_null()) {
+    j["terrain"] = terrain_source;
+    j["terrain_file"] = terrain_file;
+  }
   if (start) {
     j["start"] = start->to_json();
     j["start"]["seed"] = start_spec.seed;
@@ -31,7 +36,8 @@ void add_run_options(po::options_description& desc) {
       ("duration", po::value<double>(), "run length [s] (default 25)")
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
-      ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)");
+      ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)")
+      ("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones the feet must avoid (crawlsim terrain)");
   add_start_options(desc, false);
 }
 
@@ -51,10 +57,19 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
   bounded_option(vm, "sample-period", limits::kMinPeriod, limits::kMaxSamplePeriod, in.options.sample_period);
   in.options.kernel = kernel_option(vm);
   in.start_spec = start_options(vm);
+  if (vm.count("terrain")) {
+    TerrainConfig t = load_terrain_file(vm["terrain"].as<std::string>());
+    check_terrain_for_robot(t.terrain, in.robot.model, t.file);
+    in.terrain_source = t.source;
+    in.terrain_file = t.file;
+    in.options.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
+  }
   if (vm.count("start")) {
     const int k = vm["start"].as<int>();
     if (k < 0 || k >= limits::kMaxStarts) throw UsageError("--start must be from 0 to " + std::to_string(limits::kMaxStarts - 1));
-    in.start = start_stance(in.robot.model, in.start_spec, k);
+    if (in.gait.mode == GaitMode::Periodic)
+      throw UsageError("--start does not apply to the periodic gait: its schedule places the feet");
+    in.start = start_stance(in.robot.model, in.start_spec, k, in.options.terrain.get());
     in.robot.model = with_stance(in.robot.model, *in.start);
   } else if (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")) {
     throw UsageError("--seed, --perturb and --start-margin choose the stance of a start: give --start K");

@@ -21,12 +21,15 @@ struct RunInputs {
   /// --start K: the stance the robot's feet start from (robot.model carries it) and its draw.
   std::optional<StartStance> start;
   StartSpec start_spec;
+  /// --terrain T.json (its document for summary.json; the terrain is options.terrain).
+  nlohmann::json terrain_source;
+  std::string terrain_file;
   /// The `config` object of summary.json.
   nlohmann::json config() const;
 };
 
 /// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period,
-/// --kernel, --start with --seed, --perturb, --start-margin.
+/// --kernel, --start with --seed, --perturb, --start-margin, --terrain.
 void add_run_options(po::options_description& desc);
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command);
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/counter_random.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/config_error.hpp"
@@ -13,14 +14,6 @@
 namespace crawlsim {
 
 namespace {
-
-std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -45,11 +38,13 @@ Vec2 uniform_in_disk(double radius, StartRandom& rng) {
 
 /// A foot of `leg` drawn until it lies in its reachable area at least `margin` inside (exact
 /// containment); nullopt after kMaxStanceDraws tries.
-std::optional<Vec2> draw_foot(const LegModel& leg, const StartSpec& spec, StartRandom& rng, int& budget) {
+std::optional<Vec2> draw_foot(const LegModel& leg, const StartSpec& spec, const Terrain* terrain, StartRandom& rng, int& budget) {
   while (budget-- > 0) {
     const Vec2 f = spec.perturb > 0.0 ? Vec2(leg.initial_foot_B + uniform_in_disk(spec.perturb, rng))
                                       : uniform_in_polygon(leg.area.vertices_B(), rng);
-    if (leg.area.contains_B(f) && (spec.perturb > 0.0 || leg.area.inner_distance_B(f) >= spec.margin)) return f;
+    if (leg.area.contains_B(f) && (spec.perturb > 0.0 || leg.area.inner_distance_B(f) >= spec.margin) &&
+        !(terrain && terrain->forbidden(f)))
+      return f;
   }
   return std::nullopt;
 }
@@ -61,11 +56,11 @@ nlohmann::json StartSpec::to_json() const {
 }
 
 StartRandom::StartRandom(std::uint64_t seed, int start)
-    : state_(mix64(mix64(seed ^ 0x6372617766ULL) + kGamma * (static_cast<std::uint64_t>(start) + 1))) {}
+    : state_(mix64(mix64(seed ^ 0x6372617766ULL) + kSplitMixGamma * (static_cast<std::uint64_t>(start) + 1))) {}
 
 double StartRandom::uniform() {
-  state_ += kGamma;
-  return static_cast<double>(mix64(state_) >> 11) * 0x1.0p-53;
+  state_ += kSplitMixGamma;
+  return unit_double(mix64(state_));
 }
 
 nlohmann::json StartStance::to_json() const {
@@ -77,7 +72,7 @@ nlohmann::json StartStance::to_json() const {
   return {{"start", start}, {"kind", kind}, {"draws", draws}, {"feet_B", feet}};
 }
 
-StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start) {
+StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start, const Terrain* terrain) {
   StartStance s;
   s.start = start;
   for (LegId leg : kAllLegs) s.feet_B[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
@@ -92,7 +87,7 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
     std::array<Vec2, kLegCount> feet{};
     bool found = true;
     for (LegId leg : kAllLegs) {
-      const auto foot = draw_foot(robot.leg(leg), spec, rng, budget);
+      const auto foot = draw_foot(robot.leg(leg), spec, terrain, rng, budget);
       if (!foot) {
         found = false;
         break;
@@ -107,13 +102,13 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
   }
   throw UsageError("start " + std::to_string(start) + ": no " + s.kind + " stance with every foot in reach" +
                    (spec.margin > 0.0 ? " (" + format_double(spec.margin, "%g") + " m inside)" : std::string()) +
-                   " and the CoM supported in " + std::to_string(kMaxStanceDraws) + " foot draws (seed " +
+                   std::string(terrain ? " on allowed ground" : "") + " and the CoM supported in " + std::to_string(kMaxStanceDraws) + " foot draws (seed " +
                    std::to_string(spec.seed) + ")");
 }
 
-std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec) {
+std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain) {
   std::vector<StartStance> out;
-  for (int k = 0; k < spec.count; ++k) out.push_back(start_stance(robot, spec, k));
+  for (int k = 0; k < spec.count; ++k) out.push_back(start_stance(robot, spec, k, terrain));
   return out;
 }
 

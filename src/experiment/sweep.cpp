@@ -13,6 +13,7 @@
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/io/terrain_config.hpp"
 #include "crawlsim/sim/simulator.hpp"
 #include "crawlsim/core/format.hpp"
 
@@ -103,19 +104,25 @@ std::pair<int, int> read_shard(const nlohmann::json& doc, const std::string& fil
   return *kn;
 }
 
+nlohmann::json TerrainSweep::to_json() const {
+  if (!generated()) return {{"file", file_source}};
+  return {{"densities", densities}, {"seeds", seeds}, {"seed", seed}, {"cell", cell}, {"clearance", clearance}};
+}
+
 int SweepSpec::starts_of(GaitMode g) const { return g == GaitMode::Periodic ? 1 : starts.count; }
 
 long SweepSpec::run_count() const {
   const double dirs = motion == MotionType::Crab ? 1.0 : static_cast<double>(directions.size());
   double cells = 0.0;
   for (GaitMode g : gaits) cells += static_cast<double>(starts_of(g));
-  const double n = cells * static_cast<double>(params.size()) * dirs * static_cast<double>(speeds.size());
+  const double n = cells * static_cast<double>(params.size()) * dirs * static_cast<double>(terrain.count()) *
+                   static_cast<double>(speeds.size());
   return n > 1e15 ? static_cast<long>(1e15) : static_cast<long>(n);
 }
 
 void check_sweep_size(const SweepSpec& spec, const std::string& where) {
   if (spec.run_count() > limits::kMaxGridRuns)
-    throw UsageError(where + ": " + std::to_string(spec.run_count()) + " runs (gaits × parameters × directions × speeds), more than " +
+    throw UsageError(where + ": " + std::to_string(spec.run_count()) + " runs (gaits × parameters × directions × terrains × starts × speeds), more than " +
                      std::to_string(limits::kMaxGridRuns));
   MotionSpec m;
   m.duration = spec.duration;
@@ -136,6 +143,7 @@ nlohmann::json SweepSpec::to_json() const {
   gait_json.erase("mode");
   j["gait"] = gait_json;
   if (starts.count > 1) j["starts"] = starts.to_json();
+  if (terrain.any()) j["terrain"] = terrain.to_json();
   j["robot"] = robot_source;
   return j;
 }
@@ -152,6 +160,7 @@ nlohmann::json RunRecord::to_json() const {
                       {"peak_joint_speed_rad_s", actuators->peak_joint_speed_rad_s},
                       {"peak_power_W", actuators->peak_power_W},
                       {"limit_excursions", actuators->limit_excursions}};
+  if (!spec.empty()) j["spec"] = spec;
   if (!kernel.empty()) {
     j["kernel"] = kernel;
     j["kernel_decisions"] = kernel_decisions;
@@ -209,6 +218,7 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
       e.limit_excursions = a.at("limit_excursions").as_integer_in(0, 1 << 30);
       r.actuators = e;
     }
+    if (j.contains("spec")) r.spec = n.string("spec");
     if (j.contains("kernel")) {
       r.kernel = n.one_of("kernel", {"filtered", "exact"});
       r.kernel_decisions = n.at("kernel_decisions").as_integer_in(0, 1 << 30);
@@ -224,6 +234,8 @@ namespace {
 StartSpec read_starts(const JsonNode& n) {
   n.require_object();
   n.allow_only({"count", "seed", "perturb", "margin"});
+  if (n.number_in("perturb", 0.0, limits::kMaxLength) > 0.0 && n.number_in("margin", 0.0, limits::kMaxLength) > 0.0)
+    n.at("margin").fail("margin applies to random stances; it cannot be combined with perturb");
   StartSpec s;
   s.count = n.at("count").as_integer_in(1, limits::kMaxStarts);
   const JsonNode seed = n.at("seed");
@@ -234,6 +246,30 @@ StartSpec read_starts(const JsonNode& n) {
   s.margin = n.number_in("margin", 0.0, limits::kMaxLength);
   return s;
 }
+TerrainSweep read_terrain_sweep(const JsonNode& n, const std::string& file) {
+  n.require_object();
+  TerrainSweep t;
+  if (n.has("file")) {
+    n.allow_only({"file"});
+    t.file_source = n.at("file").raw();
+    t.file = file + "#/terrain/file";
+    parse_terrain(t.file_source, t.file);
+    return t;
+  }
+  n.allow_only({"densities", "seeds", "seed", "cell", "clearance"});
+  const JsonNode d = n.at("densities");
+  const std::size_t count = d.array_size();
+  if (count == 0 || count > static_cast<std::size_t>(limits::kMaxGridValues)) d.fail("expected 1 to " + std::to_string(limits::kMaxGridValues) + " densities");
+  for (std::size_t i = 0; i < count; ++i) t.densities.push_back(d.at(i).as_number_in(0.0, limits::kMaxTerrainDensity));
+  t.seeds = n.at("seeds").as_integer_in(1, limits::kMaxTerrainSeeds);
+  const JsonNode seed = n.at("seed");
+  const double v = seed.as_number_in(0.0, limits::kMaxSeed);
+  if (v != std::floor(v)) seed.fail("expected a whole number");
+  t.seed = static_cast<std::uint64_t>(v);
+  t.cell = n.number_in("cell", limits::kMinTerrainCell, limits::kMaxTerrainCell);
+  t.clearance = n.number_in("clearance", 0.0, limits::kMaxTerrainClearance);
+  return t;
+}
 }  // namespace
 
 SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& file) {
@@ -243,7 +279,7 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& fil
   const bool crab = motion == "crab";
   const char* params_key = crab ? "crab_angles" : "radii";
   root.allow_only({"motion", "gaits", crab ? "crab_angles" : "radii", "directions", "speeds", "duration", "gait", "starts",
-                   "robot", "crawlsim_version", "shard"});
+                   "terrain", "robot", "crawlsim_version", "shard"});
   SweepSpec spec;
   spec.motion = *parse_motion_type(motion);
   auto array_of = [&](const char* key, auto read) {
@@ -277,6 +313,7 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& fil
   gait["mode"] = "wave";
   spec.gait = parse_gait(gait, file + "#/gait");
   if (root.has("starts")) spec.starts = read_starts(root.at("starts"));
+  if (root.has("terrain")) spec.terrain = read_terrain_sweep(root.at("terrain"), file);
   spec.robot_source = root.at("robot").raw();
   parse_robot(spec.robot_source, file + "#/robot");
   try {
@@ -287,6 +324,17 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& fil
   return spec;
 }
 
+std::string spec_fingerprint(const SweepSpec& spec) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : spec.to_json().dump()) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
   std::vector<RunSpec> runs;
   long id = 0;
@@ -294,13 +342,41 @@ std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
   for (GaitMode g : spec.gaits)
     for (double p : spec.params)
       for (int d : dirs)
-        for (int k = 0; k < spec.starts_of(g); ++k)
-          for (double v : spec.speeds) runs.push_back(RunSpec{id++, g, p, d, k, v});
+        for (int t = 0; t < spec.terrain.count(); ++t)
+          for (int k = 0; k < spec.starts_of(g); ++k)
+            for (double v : spec.speeds) runs.push_back(RunSpec{id++, g, p, d, t, k, v});
   return runs;
 }
 
+std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec, const RobotModel& robot) {
+  const TerrainSweep& ts = spec.terrain;
+  if (!ts.any()) return {nullptr};
+  std::vector<std::shared_ptr<const Terrain>> out;
+  if (!ts.generated()) {
+    auto cfg = parse_terrain(ts.file_source, ts.file);
+    check_terrain_for_robot(cfg.terrain, robot, ts.file);
+    out.push_back(std::make_shared<const Terrain>(std::move(cfg.terrain)));
+    return out;
+  }
+  for (double density : ts.densities)
+    for (int k = 0; k < ts.seeds; ++k) {
+      Terrain t;
+      t.clearance = ts.clearance;
+      t.cells = CellField{ts.cell, density, ts.seed + static_cast<std::uint64_t>(k), start_clear_box(robot, ts.cell)};
+      out.push_back(std::make_shared<const Terrain>(std::move(t)));
+    }
+  return out;
+}
+
+std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot) {
+  if (spec.terrain.generated() || !spec.terrain.any()) return start_stances(robot, spec.starts);
+  const auto terrain = sweep_terrains(spec, robot).front();
+  return start_stances(robot, spec.starts, terrain.get());
+}
+
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
-                      const std::vector<StartStance>& stances, KernelKind kernel) {
+                      const std::vector<StartStance>& stances, const std::vector<std::shared_ptr<const Terrain>>& terrains,
+                      KernelKind kernel) {
   MotionSpec m;
   m.type = spec.motion;
   m.speed = run.speed;
@@ -313,6 +389,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   SimOptions o;
   o.record = false;
   o.kernel = kernel;
+  o.terrain = terrains.at(static_cast<std::size_t>(run.terrain));
   const RunResult r = run.start == 0 ? Simulator(robot, m, g, o).run()
                                      : Simulator(with_stance(robot, stances.at(static_cast<std::size_t>(run.start))), m, g, o).run();
   RunRecord rec;
@@ -331,14 +408,24 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   return rec;
 }
 
+namespace {
+std::string terrain_columns(const SweepSpec& spec, const RunSpec& s) {
+  if (!spec.terrain.generated()) return "";
+  const int seeds = spec.terrain.seeds;
+  return fmt(spec.terrain.densities[static_cast<std::size_t>(s.terrain / seeds)]) + "," +
+         std::to_string(spec.terrain.seed + static_cast<std::uint64_t>(s.terrain % seeds)) + ",";
+}
+}  // namespace
+
 std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
   std::string out = "id,motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad" : "radius_m") +
-                    ",direction,start,speed_mps,success,end_time_s,failure_reason,failure_leg,transfers,distance_m,min_margin_m\n";
+                    ",direction," + std::string(spec.terrain.generated() ? "terrain_density,terrain_seed," : "") +
+                    "start,speed_mps,success,end_time_s,failure_reason,failure_leg,transfers,distance_m,min_margin_m\n";
   for (const RunRecord& r : records) {
     const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
     out += std::to_string(r.id) + "," + motion_type_name(spec.motion) + "," + gait_mode_name(s.gait) + "," +
-           fmt(s.param) + "," + (s.direction > 0 ? "left" : "right") + "," + std::to_string(s.start) + "," +
-           fmt(s.speed) + "," + (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_text(r.reason) + "," + r.leg + "," +
+           format_shortest(s.param) + "," + (s.direction > 0 ? "left" : "right") + "," + terrain_columns(spec, s) +
+           std::to_string(s.start) + "," + format_shortest(s.speed) + "," + (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_text(r.reason) + "," + r.leg + "," +
            std::to_string(r.transfers) + "," + fmt17(r.distance) + "," + fmt17(r.min_margin) + "\n";
   }
   return out;
@@ -350,8 +437,10 @@ struct CellKey {
   int gait_index;
   std::size_t param_index;
   int direction;
+  int density_index;  ///< generated terrains: index into TerrainSweep::densities, else 0
   bool operator<(const CellKey& o) const {
-    return std::tie(gait_index, param_index, direction) < std::tie(o.gait_index, o.param_index, o.direction);
+    return std::tie(gait_index, param_index, direction, density_index) <
+           std::tie(o.gait_index, o.param_index, o.direction, o.density_index);
   }
 };
 
@@ -389,7 +478,8 @@ Cells cells_of(const SweepSpec& spec, const std::vector<RunSpec>& runs, const st
     const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
     const int gi = static_cast<int>(std::find(spec.gaits.begin(), spec.gaits.end(), s.gait) - spec.gaits.begin());
     const std::size_t pi = static_cast<std::size_t>(std::find(spec.params.begin(), spec.params.end(), s.param) - spec.params.begin());
-    cells[{gi, pi, s.direction}][s.start].emplace_back(s.speed, &r);
+    const int seeds = spec.terrain.generated() ? spec.terrain.seeds : 1;
+    cells[{gi, pi, s.direction, s.terrain / seeds}][(s.terrain % seeds) * spec.starts.count + s.start].emplace_back(s.speed, &r);
   }
   return cells;
 }
@@ -398,12 +488,13 @@ std::string cell_columns(const SweepSpec& spec, const CellKey& key) {
   const double param = spec.params[key.param_index];
   return motion_type_name(spec.motion) + "," + gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]) + "," +
          fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
-         (key.direction > 0 ? "left" : "right");
+         (key.direction > 0 ? "left" : "right") +
+         (spec.terrain.generated() ? "," + fmt(spec.terrain.densities[static_cast<std::size_t>(key.density_index)]) : std::string());
 }
 
 std::string cell_header(const SweepSpec& spec) {
   return "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
-         ",direction";
+         ",direction" + (spec.terrain.generated() ? ",terrain_density" : "");
 }
 
 }  // namespace
@@ -420,13 +511,13 @@ double quantile(std::vector<double> values, double p) {
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
                              const std::vector<RunRecord>& records, double vmax,
                              const std::vector<std::optional<double>>& vmax_alpha) {
-  const bool many = spec.starts.count > 1;
+  const bool many = spec.starts.count > 1 || (spec.terrain.generated() && spec.terrain.seeds > 1);
   std::string out = cell_header(spec) +
                     ",max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
                     "ratio_to_vmax,vmax_eq4_mps" + std::string(vmax_alpha.empty() ? "" : ",vmax_alpha_mps") +
                     ",peak_normal_force_N,max_friction_coefficient,peak_torque_hip_yaw_Nm,"
                     "peak_torque_hip_pitch_Nm,peak_torque_knee_Nm,peak_joint_speed_rad_s,peak_power_W" +
-                    std::string(many ? ",starts,max_success_speed_min_mps,max_success_speed_q1_mps,"
+                    std::string(many ? ",samples,max_success_speed_min_mps,max_success_speed_q1_mps,"
                                        "max_success_speed_median_mps,max_success_speed_q3_mps,max_success_speed_max_mps"
                                      : "") + "\n";
   for (const auto& [key, starts] : cells_of(spec, runs, records)) {
@@ -452,7 +543,7 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
 }
 
 std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
-  std::string out = cell_header(spec) + ",speed_mps,starts,successes,success_rate\n";
+  std::string out = cell_header(spec) + ",speed_mps,samples,successes,success_rate\n";
   for (const auto& [key, starts] : cells_of(spec, runs, records)) {
     std::map<double, std::pair<int, int>> by_speed;
     for (const auto& [k, list] : starts)
@@ -472,7 +563,7 @@ std::string starts_csv(const RobotModel& robot, const SweepSpec& spec) {
   std::string out = "start,kind,draws";
   for (LegId leg : kAllLegs) out += "," + std::string(leg_name(leg)) + "_x_B_m," + std::string(leg_name(leg)) + "_y_B_m";
   out += "\n";
-  for (const StartStance& s : start_stances(robot, spec.starts)) {
+  for (const StartStance& s : sweep_stances(spec, robot)) {
     out += std::to_string(s.start) + "," + s.kind + "," + std::to_string(s.draws);
     for (const Vec2& f : s.feet_B) out += "," + fmt17(f.x()) + "," + fmt17(f.y());
     out += "\n";

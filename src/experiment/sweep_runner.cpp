@@ -92,7 +92,7 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
                        {"successes", std::count_if(records.begin(), records.end(), [](const RunRecord& r) { return r.success; })}};
   if (spec.starts.count > 1) {
     nlohmann::json stances = nlohmann::json::array();
-    for (const StartStance& s : start_stances(robot, spec.starts)) stances.push_back(s.to_json());
+    for (const StartStance& s : sweep_stances(spec, robot)) stances.push_back(s.to_json());
     sweep["starts"] = stances;
   }
   write_file_atomic(dir + "/sweep.json", sweep.dump(2) + "\n");
@@ -103,12 +103,12 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
 
 double sweep_vmax(const RobotModel& robot) { return compute_vmax(vmax_inputs_from_robot(robot, "")).vmax; }
 
-std::vector<RunRecord> read_checkpoint(const std::string& path) {
+std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint) {
   std::vector<RunRecord> out;
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line))
-    if (auto r = RunRecord::from_line(line)) out.push_back(*r);
+    if (auto r = RunRecord::from_line(line); r && r->spec == fingerprint) out.push_back(*r);
   return out;
 }
 
@@ -146,8 +146,18 @@ int claim_folder(const SweepOptions& opt, const nlohmann::json& doc) {
   if (std::filesystem::exists(spec_path)) {
     if (!opt.resume)
       throw UsageError(opt.out_dir + " already holds a sweep: continue it with --resume, or choose another --out");
-    if (load_json_file(spec_path) != doc)
-      throw UsageError(opt.out_dir + " holds a different sweep (sweep-spec.json differs): cannot --resume it with these options");
+    const nlohmann::json old = load_json_file(spec_path);
+    if (old != doc) {
+      std::string keys;
+      if (old.is_object())
+        for (const auto& [key, value] : doc.items())
+          if (!old.contains(key) || old.at(key) != value) keys += " /" + key;
+      if (old.is_object())
+        for (const auto& [key, value] : old.items())
+          if (!doc.contains(key)) keys += " /" + key;
+      throw UsageError(opt.out_dir + " holds a different sweep (sweep-spec.json differs in" + (keys.empty() ? " its layout" : keys) +
+                       "): cannot --resume it with these options");
+    }
   } else {
     write_file_atomic(spec_path, doc.dump(2) + "\n");
   }
@@ -208,7 +218,8 @@ int supervise(std::vector<pid_t> children, const SweepOptions& opt, const Shared
 std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   check_sweep_size(spec, "sweep");
-  const std::vector<StartStance> stances = start_stances(robot.model, spec.starts);
+  const auto terrains = sweep_terrains(spec, robot.model);
+  const std::vector<StartStance> stances = sweep_stances(spec, robot.model);
   const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
   StopSignals signals;
   const int lock = claim_folder(opt, spec_document(spec, opt.shard_k, opt.shard_n));
@@ -218,7 +229,8 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
     if (r.id % opt.shard_n == opt.shard_k - 1) mine.push_back(r.id);
 
   std::map<long, RunRecord> done;
-  for (const RunRecord& r : read_checkpoint(ckpt_path))
+  const std::string fingerprint = spec_fingerprint(spec);
+  for (const RunRecord& r : read_checkpoint(ckpt_path, fingerprint))
     if (r.id >= 0 && r.id < static_cast<long>(runs.size()) && r.id % opt.shard_n == opt.shard_k - 1) done.emplace(r.id, r);
   {
     std::string clean;
@@ -247,7 +259,9 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
     for (;;) {
       const long i = counters->next.fetch_add(1);
       if (i >= total) break;
-      const RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], stances, kernel);
+      RunRecord rec = execute_run(robot.model, spec, runs[static_cast<std::size_t>(todo[static_cast<std::size_t>(i)])], stances, terrains,
+                                        kernel);
+      rec.spec = fingerprint;
       append_line_unsignalled(fd, rec.to_json().dump());
       counters->done.fetch_add(1);
     }
@@ -278,7 +292,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   }
   if (failed) throw std::runtime_error("a sweep worker failed; finished runs are kept in " + ckpt_path + " (use --resume)");
 
-  for (const RunRecord& r : read_checkpoint(ckpt_path))
+  for (const RunRecord& r : read_checkpoint(ckpt_path, fingerprint))
     if (r.id % opt.shard_n == opt.shard_k - 1) done.emplace(r.id, r);
   std::vector<RunRecord> records;
   for (long id : mine) {
@@ -342,7 +356,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
     const std::string shard = std::to_string(f.k) + "/" + std::to_string(f.n);
     if (seen_shard[static_cast<std::size_t>(f.k - 1)]) throw UsageError("shard " + shard + " given twice");
     seen_shard[static_cast<std::size_t>(f.k - 1)] = true;
-    for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl"))
+    for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl", spec_fingerprint(SweepSpec::from_json(f.doc, d + "/sweep-spec.json"))))
       if (r.id % f.n == f.k - 1) all.emplace(r.id, r);
   }
   const int n = base->n;

@@ -10,6 +10,7 @@
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/gait/foothold_selector.hpp"
 #include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/terrain/forbidden_cut.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
@@ -63,8 +64,13 @@ double sequence_angle(const RobotModel& robot, double angle) {
 int crawl_sector(const RobotModel& robot, double angle) { return crab_sector(sequence_angle(robot, angle)); }
 
 GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
-                             KernelKind kernel)
-    : robot_(robot), motion_(motion), params_(params), kernel_(kernel), areas_(std::make_shared<KernelAreas>(robot)) {}
+                             KernelKind kernel, const Terrain* terrain)
+    : robot_(robot),
+      motion_(motion),
+      params_(params),
+      kernel_(kernel),
+      terrain_(terrain && !terrain->empty() ? terrain : nullptr),
+      areas_(std::make_shared<KernelAreas>(robot)) {}
 
 template <class Fn>
 auto GaitGenerator::with_kernel(bool exact_only, Fn fn) const {
@@ -259,6 +265,7 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
 
   const int lookahead = params_.mode == GaitMode::Wave ? params_.wave_lookahead : 1;
   const Vec2 nominal_W = motion_.body_pose(s).to_world(nominal_B(lt, s));
+  int forbidden_only = 0;  // NLT attempts whose pieces all lay on forbidden ground
   for (LegId nlt : nlts) {
     NltAttempt a;
     a.nlt = nlt;
@@ -304,11 +311,19 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
         if (!(ring.r < r_lift)) break;
       }
     }
+    std::vector<Region> uncut;
+    bool cut_away = false;
+    if (terrain_ && !pieces.empty()) {
+      if (trace) uncut = pieces;
+      pieces = cut_forbidden(pieces, *terrain_, params_.min_piece_area);
+      cut_away = pieces.empty();
+      forbidden_only += cut_away;
+    }
     a.pieces = static_cast<int>(pieces.size());
     if (instants.empty()) {
       a.rejected = "no lift instant: NLT or the remaining pair reach their limit within 2 TD_min";
     } else if (pieces.empty()) {
-      a.rejected = "A ∩ B ∩ C ∩ O ∩ D empty";
+      a.rejected = cut_away ? "A ∩ B ∩ C ∩ O ∩ D lies in forbidden zones" : "A ∩ B ∩ C ∩ O ∩ D empty";
     } else {
       const auto sel = select_foothold(c, pieces, nominal_W, params_.tie_break, params_.km_tolerance);
       if (!sel) {
@@ -318,6 +333,7 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
         d.found = true;
         d.nlt = nlt;
         if (trace) {
+          trace->uncut = uncut;
           trace->combined = pieces;
           trace->chosen = sel->point;
         }
@@ -328,7 +344,9 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
     }
     d.attempts.push_back(a);
   }
-  d.reason = "no NLT admits a foothold (A ∩ B ∩ C empty for every NLT)";
+  d.reason = forbidden_only > 0 && forbidden_only == static_cast<int>(d.attempts.size())
+                 ? "no foothold on allowed ground: every NLT's A ∩ B ∩ C ∩ O ∩ D lies in forbidden zones"
+                 : "no NLT admits a foothold (A ∩ B ∩ C empty for every NLT)";
   return d;
 }
 

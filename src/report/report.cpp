@@ -136,7 +136,7 @@ void legend(SvgWriter& svg, double x, double y, bool paper, const std::string& p
 
 }  // namespace
 
-std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
+std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std::string& motion) {
   const CsvTable csv = CsvTable::load(path);
   const bool crab = csv.has_column("crab_angle_rad");
   const std::size_t c_param = csv.column(crab ? "crab_angle_rad" : "radius_m");
@@ -156,11 +156,11 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
   constexpr std::array<const char*, 5> kSpread{"max_success_speed_min_mps", "max_success_speed_q1_mps",
                                                 "max_success_speed_median_mps", "max_success_speed_q3_mps",
                                                 "max_success_speed_max_mps"};
-  const bool spread = csv.has_column("starts");
+  const bool spread = csv.has_column("samples");
   std::array<std::size_t, 5> c_spread{};
   std::size_t c_starts = 0;
   if (spread) {
-    c_starts = csv.column("starts");
+    c_starts = csv.column("samples");
     for (std::size_t k = 0; k < 5; ++k) c_spread[k] = csv.column(kSpread[k]);
   }
   if (csv.rows() == 0) throw ConfigError(path, "", "no rows after the header (an unfinished or truncated sweep?)");
@@ -168,8 +168,14 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
   for (std::size_t i = 0; i < csv.rows(); ++i) {
     MaxVelocityRow r;
     r.motion = csv.text(i, c_motion);
+    if (!motion.empty() && r.motion != motion)
+      csv.fail(i, c_motion, "expected motion " + motion + " (the folder's name), found \"" + r.motion + "\"");
     r.gait = csv.text(i, c_gait);
+    if (r.gait != "wave" && r.gait != "random" && r.gait != "periodic")
+      csv.fail(i, c_gait, "expected wave, random or periodic, found \"" + r.gait + "\"");
     r.direction = csv.text(i, c_dir);
+    if (!motion.empty() && (motion == "crab") != crab)
+      csv.fail(i, c_param, std::string("a ") + motion + " sweep has column " + (motion == "crab" ? "crab_angle_rad" : "radius_m"));
     r.param = crab ? bounded(i, c_param, -limits::kMaxAngle, limits::kMaxAngle)
                    : bounded(i, c_param, limits::kMinRadius, limits::kMaxRadius);
     r.max_success = bounded(i, c_max, 0.0, limits::kMaxSpeed);
@@ -184,8 +190,8 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path) {
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
       r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
     if (spread) {
-      const double n = bounded(i, c_starts, 1, limits::kMaxStarts);
-      if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of starts");
+      const double n = bounded(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
+      if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of samples");
       r.starts = static_cast<int>(n);
       std::array<double, 5> q{};
       for (std::size_t k = 0; k < 5; ++k) {
@@ -203,8 +209,8 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
   const CsvTable csv = CsvTable::load(path);
   const bool crab = csv.has_column("crab_angle_rad");
   const std::size_t c_param = csv.column(crab ? "crab_angle_rad" : "radius_m"), c_gait = csv.column("gait"),
-                    c_dir = csv.column("direction"), c_speed = csv.column("speed_mps"), c_n = csv.column("starts"),
-                    c_ok = csv.column("successes");
+                    c_dir = csv.column("direction"), c_speed = csv.column("speed_mps"), c_n = csv.column("samples"),
+                    c_ok = csv.column("successes"), c_rate = csv.column("success_rate");
   auto whole = [&](std::size_t r, std::size_t c, int lo, int hi) {
     const double v = csv.number(r, c);
     if (!(v >= lo && v <= hi) || v != std::floor(v)) csv.fail(r, c, "expected a whole number " + limits::range_text(lo, hi));
@@ -219,15 +225,20 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
     if (std::abs(r.param) > limits::kMaxRadius) csv.fail(i, c_param, "out of range");
     r.speed = csv.number(i, c_speed);
     if (!(r.speed >= 0.0 && r.speed <= limits::kMaxSpeed)) csv.fail(i, c_speed, "must be " + limits::range_text(0.0, limits::kMaxSpeed));
-    r.starts = whole(i, c_n, 1, limits::kMaxStarts);
+    r.starts = whole(i, c_n, 1, static_cast<int>(limits::kMaxGridRuns));
     r.successes = whole(i, c_ok, 0, r.starts);
+    if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > 1e-9)
+      csv.fail(i, c_rate, "must be successes / samples");
+    if (r.gait != "wave" && r.gait != "random" && r.gait != "periodic")
+      csv.fail(i, c_gait, "expected wave, random or periodic, found \"" + r.gait + "\"");
     rows.push_back(r);
   }
   return rows;
 }
 
-std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double crab_angle, const std::string& title) {
-  const double W = 640, H = 440, x0 = 70, y0 = 330, pw = 520, ph = 260;
+std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double crab_angle, const std::string& title,
+                                const std::string& duration) {
+  const double W = 640, H = 470, x0 = 70, y0 = 330, pw = 520, ph = 260;
   double vtop = 0.5;
   for (const auto& r : rows) vtop = std::max(vtop, r.speed);
   vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
@@ -236,9 +247,9 @@ std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double 
   auto Y = [&](double p) { return area.Y(p); };
   SvgWriter svg(W, H, title);
   svg.text(W / 2, 28, title, 15, "middle", "#222", true);
-  draw_axes(svg, area, axis_step(vtop, 0.1), 0.25, "commanded CoM speed [m/s]", "starts that walk 25 s",
+  draw_axes(svg, area, axis_step(vtop, 0.1), 0.25, "commanded CoM speed [m/s]", "starts that walk " + duration,
             [](double p) { return format_double(100 * p, "%.0f") + " %"; });
-  double ly = 60;
+  double lx = x0;
   for (const std::string gait : {"periodic", "wave", "random"}) {
     std::vector<std::pair<double, double>> pts;
     int starts = 0;
@@ -253,16 +264,16 @@ std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double 
     svg.begin_group("gait-" + gait);
     svg.polyline(pts, colour, 2.0);
     for (const auto& [x, y] : pts) svg.circle(x, y, 2.5, colour, colour);
-    svg.line(x0 + pw - 170, ly, x0 + pw - 146, ly, colour, 2.5);
-    svg.text(x0 + pw - 140, ly + 4, gait + " (" + std::to_string(starts) + (starts == 1 ? " start)" : " starts)"), 11);
+    svg.line(lx, H - 22, lx + 24, H - 22, colour, 2.5);
+    svg.text(lx + 30, H - 18, gait + " (" + std::to_string(starts) + (starts == 1 ? " sample)" : " samples)"), 11);
     svg.end_group();
-    ly += 18;
+    lx += 170;
   }
   return svg.str();
 }
 
 std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax, const VmaxCurve& curve) {
-  const double W = 640, H = 600, cx = 300, cy = 310, R = 240;
+  const double W = 860, H = 600, cx = 300, cy = 310, R = 240;
   const double vscale = std::max(1.1, std::ceil(vmax * 4.0 + 0.01) / 4.0);
   SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
   svg.text(W / 2, 28, "Fig. 13a — max. stable speed [m/s] vs crab angle (straight)", 15, "middle", "#222", true);
@@ -330,7 +341,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
     svg.circle(cx + R * v / vscale * std::cos(a), cy - R * v / vscale * std::sin(a), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
   }
   svg.end_group();
-  legend(svg, W - 215, H - 100, true);
+  legend(svg, W - 230, 80, true);
   return svg.str();
 }
 
@@ -406,7 +417,7 @@ std::string robot_section(const std::string& dir, std::map<std::string, std::str
   const SweepSpec spec = SweepSpec::from_json(load_json_file(file), file);
   const RobotModel robot = parse_robot(spec.robot_source, file + "#/robot").model;
   std::vector<std::array<Vec2, kLegCount>> stances;
-  for (const StartStance& s : start_stances(robot, spec.starts))
+  for (const StartStance& s : sweep_stances(spec, robot))
     if (s.start > 0) stances.push_back(s.feet_B);
   pending[dir + "/robot.svg"] = (robot_top_view(robot, "The robot swept: " + robot.name + " (top view, frame B)", stances));
   std::string md = "[![Top view of the robot: body, pivots, reachable areas, initial stance and CoM](robot.svg)](robot.svg)\n\n";
@@ -470,7 +481,8 @@ std::string provenance_section(const std::string& dir) {
 
 /// The starts table of issue "robust answers": at four crab angles, per free gait, the median
 /// and quartiles of the highest successful speed and the fraction of starts that walk 0.75 m/s.
-std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::vector<SuccessRateRow>& success) {
+std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::vector<SuccessRateRow>& success,
+                           const std::string& duration) {
   if (!spread_of(crab)) return "";
   std::string out;
   for (const auto& [deg, name] : {std::pair<double, const char*>{0.0, "forward (0)"}, {45.0, "π/4"}, {90.0, "π/2"}, {180.0, "π"}}) {
@@ -492,7 +504,7 @@ std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::v
     out += " |\n";
   }
   return "## Starts: capability or luck?\n\nThe paper calls its 0.75 m/s at π/4 a \"lucky coincidence\" of the initial "
-         "condition. Over the starts of each cell: the median (quartiles) of the highest speed that walked 25 s, the "
+         "condition. Over the starts of each cell: the median (quartiles) of the highest speed that walked " + duration + ", the "
          "fraction of starts that walk at 0.75 m/s, and start 0 (the config's stance).\n\n"
          "| crab angle | wave: median (quartiles) | wave: starts walking 0.75 m/s | wave: start 0 | random: median "
          "(quartiles) | random: starts walking 0.75 m/s | random: start 0 |\n|---|---|---|---|---|---|---|\n" + out +
@@ -517,7 +529,7 @@ std::string write_report(const std::string& dir) {
   namespace fs = std::filesystem;
   std::map<std::string, std::vector<MaxVelocityRow>> panels;
   for (const std::string m : {"crab", "turn", "crab-turn"})
-    if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv");
+    if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv", m);
   if (panels.empty()) throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn}/max_velocity.csv)");
   double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14), periodic_top = 0.0;
   std::string robot_line;
@@ -584,11 +596,14 @@ std::string write_report(const std::string& dir) {
   if (!robot_line.empty() && robot_line.back() != '.') robot_line += ".";
   md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line) + "\n\n";
   std::map<std::string, std::string> pending;
+  std::string duration = "the sweep's duration";
+  if (const std::string f = first_spec_file(dir); !f.empty())
+    duration = format_double(SweepSpec::from_json(load_json_file(f), f).duration, "%g") + " s";
   md += robot_section(dir, pending);
   md += provenance_section(dir);
   md += "## Results\n\n";
   md += "Maximum speed = the highest grid "
-        "speed whose 25-s run succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
+        "speed whose run (" + duration + ") succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
         "speed below which every grid speed succeeded).\n\n";
   md += "| quantity | paper | crawlsim |\n|---|---|---|\n";
   md += "| theoretical V_max, eq. (5) (l_step 0.51, t_step 0.14, a 0.08) | 1 m/s | " + f2(vmax_paper) + " m/s |\n";
@@ -639,9 +654,9 @@ std::string write_report(const std::string& dir) {
     if (figs.find(f) != std::string::npos) md += "[![" + f + "](" + f + ")](" + f + ")\n\n";
   if (panels.count("crab") && fs::exists(dir + "/crab/success_rate.csv")) {
     const auto success = read_success_rate(dir + "/crab/success_rate.csv");
-    const std::string section = starts_section(panels["crab"], success);
+    const std::string section = starts_section(panels["crab"], success, duration);
     if (!section.empty()) {
-      pending[dir + "/success_forward.svg"] = success_rate_figure(success, 0.0, "Starts that walk 25 s against speed, forward");
+      pending[dir + "/success_forward.svg"] = success_rate_figure(success, 0.0, "Starts that walk " + duration + " against speed, forward", duration);
       md += section;
     }
   }

@@ -123,7 +123,8 @@ void Simulator::sample(double t, RunResult& out) const {
 
 RunResult Simulator::run() {
   RunResult out;
-  GaitGenerator gen(robot_, *motion_, gait_, options_.kernel);
+  GaitGenerator gen(robot_, *motion_, gait_, options_.kernel, options_.terrain.get());
+  const auto on_forbidden = [&](const Vec2& p_W) { return options_.terrain && options_.terrain->forbidden(p_W); };
   if (options_.record) {
     out.timeline_csv = "t,state,transfer_leg,com_x,com_y,yaw";
     for (LegId leg : kAllLegs) {
@@ -172,6 +173,11 @@ RunResult Simulator::run() {
       return out;
     }
     feet_W_ = plan->initial_feet();
+    for (LegId leg : kAllLegs)
+      if (on_forbidden(feet_W_[static_cast<std::size_t>(index(leg))])) {
+        finish_failure(0.0, Violation{"periodic gait: scheduled foothold in a forbidden zone", leg});
+        return out;
+      }
   }
   out.min_longitudinal_margin = std::numeric_limits<double>::infinity();
   if (auto v = violation(0.0)) {
@@ -270,6 +276,13 @@ RunResult Simulator::run() {
       feet_W_[i] = tr.to_W;
       if (!robot_.leg(tr.leg).area.contains_B(pose.to_body(tr.to_W))) {
         finish_failure(t, Violation{"foot landed outside its reachable area", tr.leg});
+        out.distance = motion_->path_length(t);
+        return out;
+      }
+      if (on_forbidden(tr.to_W)) {
+        finish_failure(t, Violation{plan ? "periodic gait: scheduled foothold in a forbidden zone"
+                                         : "foot landed in a forbidden zone",
+                                    tr.leg});
         out.distance = motion_->path_length(t);
         return out;
       }

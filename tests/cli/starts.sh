@@ -19,7 +19,7 @@ same "$tmp/j1" "$tmp/j2"
 # rows: (wave 5 + random 5 + periodic 1 starts) × 3 angles × 3 speeds
 [ "$(tail -n +2 "$tmp/j1/runs.csv" | wc -l)" -eq $(((5 + 5 + 1) * 3 * 3)) ] || fail "runs.csv row count"
 [ "$(tail -n +2 "$tmp/j1/starts.csv" | wc -l)" -eq 5 ] || fail "starts.csv lists 5 starts"
-head -1 "$tmp/j1/max_velocity.csv" | grep -q ",starts,max_success_speed_min_mps,max_success_speed_q1_mps,max_success_speed_median_mps," ||
+head -1 "$tmp/j1/max_velocity.csv" | grep -q ",samples,max_success_speed_min_mps,max_success_speed_q1_mps,max_success_speed_median_mps," ||
   fail "max_velocity.csv lacks the distribution columns"
 
 for k in 1 2 3; do "$bin" sweep "${args[@]}" --jobs 1 --shard $k/3 --out "$tmp/s$k" || fail "shard $k/3"; done

@@ -70,7 +70,7 @@ done
 
 # --resume without grid options takes the sweep from the folder; a folder in use is refused.
 "$bin" sweep --motion crab --resume --out "$tmp/j1" --quiet || { echo "FAIL: resume of a finished sweep from its folder"; fails=$((fails + 1)); }
-[ "$("$bin" sweep --motion crab --angles 0:360deg:90deg --speeds 0.1 --duration 1 --gait wave -q --out "$tmp/full" && cut -d, -f4 "$tmp/full/runs.csv" | tail -n +2 | tr '\n' ' ')" = "0 1.570796327 3.141592654 4.71238898 " ] \
+[ "$("$bin" sweep --motion crab --angles 0:360deg:90deg --speeds 0.1 --duration 1 --gait wave -q --out "$tmp/full" && cut -d, -f4 "$tmp/full/runs.csv" | tail -n +2 | tr '\n' ' ')" = "0 1.5707963267948966 3.141592653589793 4.71238898038469 " ] \
   || { echo "FAIL: 0:360deg:90deg must run each direction once"; fails=$((fails + 1)); }
 echo "sweeps: $fails problems (killed after $lines finished runs, resumed $resumed)"
 [ "$fails" -eq 0 ]

@@ -8,5 +8,8 @@ namespace crawlsim {
 /// printf-style formatting of one double, e.g. format_double(v, "%.17g") (round-trip exact) or
 /// "%.2f" for figures. Deterministic: the C locale's decimal point.
 std::string format_double(double v, const char* printf_format);
+/// The shortest "%.Ng" (N = 1…17) that reads back as exactly v: 0.3 prints as 0.3, π as
+/// 3.141592653589793 (a value copied from a CSV into a command line is the same double).
+std::string format_shortest(double v);
 
 }  // namespace crawlsim

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/robot/robot_model.hpp"
+#include "crawlsim/terrain/terrain.hpp"
 
 namespace crawlsim {
 
@@ -54,10 +55,12 @@ struct StartStance {
 /// until the CoM is inside the support pattern of the four feet eroded by the safety margin
 /// (exact). Up to kMaxStanceDraws foot draws in all, then UsageError. The leg-lift rule of the gait
 /// is not required: a stance from which the gait cannot start is an answer, not an error.
-StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start);
+/// With a `terrain`, a foot drawn on forbidden ground is redrawn too (start 0 is returned as
+/// it is: the caller checks it).
+StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start, const Terrain* terrain = nullptr);
 inline constexpr int kMaxStanceDraws = 100000;
 /// The stances of starts 0 … spec.count − 1.
-std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec);
+std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain = nullptr);
 
 /// The robot with its initial feet replaced by the stance's.
 RobotModel with_stance(RobotModel robot, const StartStance& stance);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/statics/actuator_peaks.hpp"
+#include "crawlsim/terrain/terrain.hpp"
 
 namespace crawlsim {
 
@@ -32,6 +34,25 @@ std::optional<std::pair<int, int>> parse_shard(const std::string& text);
 /// The "shard" member of a sweep-spec.json document ({1, 1} when absent); ConfigError naming `file`.
 std::pair<int, int> read_shard(const nlohmann::json& doc, const std::string& file);
 
+/// @brief The terrains of a sweep: none, one terrain file, or random cells at several densities
+/// with several seeds each (docs/model.md, "Terrain"). Generated terrains keep the robot's start
+/// area free (start_clear_box), so every start stands on allowed ground.
+struct TerrainSweep {
+  nlohmann::json file_source;      ///< the terrain document (`--terrain T.json`); null: none
+  std::string file;                ///< its path, for messages
+  std::vector<double> densities;   ///< `--terrain-density D1:D2:STEP` (empty: none)
+  int seeds = 1;                   ///< `--terrain-seeds K`: seeds seed … seed + K − 1 per density
+  std::uint64_t seed = 0;          ///< `--terrain-seed S`
+  double cell = 0.1;               ///< `--terrain-cell c` [m]
+  double clearance = 1e-3;         ///< [m]
+
+  bool generated() const { return !densities.empty(); }
+  bool any() const { return generated() || !file_source.is_null(); }
+  /// Terrains run per cell: densities × seeds, 1 (a file) or 1 (none).
+  int count() const { return generated() ? static_cast<int>(densities.size()) * seeds : 1; }
+  nlohmann::json to_json() const;
+};
+
 /// @brief One sweep (paper Fig. 13 a/b/c): a motion type, gait modes, the motion parameter grid
 /// (crab angles or radii, with turn directions) and the speed grid. Stored as sweep-spec.json so
 /// that --resume and merge can check they continue the same sweep.
@@ -44,6 +65,7 @@ struct SweepSpec {
   double duration = 25.0;          ///< [s]
   GaitParams gait;                 ///< settings shared by all modes (mode overridden)
   StartSpec starts;                ///< initial stances per cell (written only when count > 1)
+  TerrainSweep terrain;            ///< forbidden ground (written only when any)
   nlohmann::json robot_source;
 
   nlohmann::json to_json() const;
@@ -68,6 +90,7 @@ struct RunSpec {
   GaitMode gait = GaitMode::Wave;
   double param = 0.0;
   int direction = 1;
+  int terrain = 0;  ///< index into sweep_terrains(): density index × seeds + seed index
   int start = 0;
   double speed = 0.0;
 };
@@ -86,16 +109,29 @@ struct RunRecord {
   std::string kernel;         ///< the number kernel that computed it ("" in old checkpoints)
   long kernel_decisions = 0;  ///< its decisions and exact fallbacks (checkpoint only, not results)
   long kernel_fallbacks = 0;
+  std::string spec;  ///< spec_fingerprint() of the sweep that ran it (checkpoint only)
 
   nlohmann::json to_json() const;
   static std::optional<RunRecord> from_line(const std::string& line);
 };
 
 std::vector<RunSpec> enumerate_runs(const SweepSpec& spec);
-/// Runs one simulation (no timeline) from stances[run.start] (start_stances of the spec) and
-/// returns its record.
+/// 64-bit FNV-1a of the spec's JSON, as 16 hex digits: every checkpoint line carries it, and
+/// --resume and merge take only lines of the same sweep (a hand-edited sweep-spec.json starts over).
+std::string spec_fingerprint(const SweepSpec& spec);
+/// The terrains of a sweep in RunSpec::terrain order (one null pointer when the sweep has none).
+/// ConfigError/UsageError when a terrain file is invalid or a start stands on forbidden ground.
+std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec, const RobotModel& robot);
+
+/// The stances of the sweep's starts (on a terrain file, feet on forbidden ground are redrawn;
+/// generated terrains keep the start area free).
+std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot);
+
+/// Runs one simulation (no timeline) from stances[run.start] (start_stances of the spec) on
+/// terrains[run.terrain] and returns its record.
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
-                      const std::vector<StartStance>& stances, KernelKind kernel = KernelKind::Filtered);
+                      const std::vector<StartStance>& stances, const std::vector<std::shared_ptr<const Terrain>>& terrains,
+                      KernelKind kernel = KernelKind::Filtered);
 /// starts.csv: one row per start (index, kind, draws, the four feet in B).
 std::string starts_csv(const RobotModel& robot, const SweepSpec& spec);
 

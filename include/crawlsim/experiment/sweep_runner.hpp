@@ -49,8 +49,9 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
 /// @brief Joins shard folders into `out_dir` with the files an unsharded sweep writes.
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir, const std::string& command_line);
 
-/// Reads the valid records of a checkpoint (a torn or foreign line is skipped).
-std::vector<RunRecord> read_checkpoint(const std::string& path);
+/// Reads the valid records of a checkpoint that belong to the sweep with this fingerprint (a
+/// torn or foreign line, or one of another sweep, is skipped).
+std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint);
 
 /// The eq. (4) bound used for ratios: V = (l_step + d)/(7 t_step) from the robot geometry.
 double sweep_vmax(const RobotModel& robot);

@@ -20,6 +20,7 @@ struct BasicStepContext;
 template <class FT>
 struct BasicDecisionTrace;
 struct DecisionTrace;
+class Terrain;
 
 
 /// One NLT candidate tried in S1 and what became of it.
@@ -57,8 +58,10 @@ struct KernelStats {
 /// NLT loop, maximum-KM selection), T12/T10. S2 (transfer) is carried out by the simulator.
 class GaitGenerator {
  public:
+  /// With a `terrain`, S1 removes its forbidden zones from the combined area before selecting
+  /// (terrain/forbidden_cut.hpp); the terrain must outlive the generator.
   GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
-                KernelKind kernel = KernelKind::Filtered);
+                KernelKind kernel = KernelKind::Filtered, const Terrain* terrain = nullptr);
 
   /// One control tick in S0 with all feet on the ground at time t [s]: tries legs in order of
   /// preference; returns the S1 attempts made (the last one found a foothold when T12 fires).
@@ -111,6 +114,7 @@ class GaitGenerator {
   const MotionProfile& motion_;
   GaitParams params_;
   KernelKind kernel_;
+  const Terrain* terrain_;
   std::shared_ptr<const KernelAreas> areas_;
   std::optional<LegId> priority_;
   mutable KernelStats stats_;

@@ -46,6 +46,13 @@ inline constexpr double kMaxPieceArea = 1.0;         ///< min_piece_area [m²]
 inline constexpr long kMaxGridValues = 100000;       ///< values on one grid axis
 inline constexpr long kMaxGridRuns = 1000000;        ///< runs of one sweep
 inline constexpr int kMaxJobs = 256;                 ///< sweep worker processes
+inline constexpr double kMinTerrainCell = 0.01;      ///< terrain cells [m]
+inline constexpr double kMaxTerrainCell = 10.0;
+inline constexpr double kMaxTerrainDensity = 0.9;    ///< fraction of forbidden cells
+inline constexpr double kMaxTerrainClearance = 0.1;  ///< [m]
+inline constexpr int kMaxTerrainZones = 10000;
+inline constexpr int kMaxZoneHoles = 16;
+inline constexpr int kMaxTerrainSeeds = 1000;        ///< --terrain-seeds
 inline constexpr int kMaxStarts = 10000;             ///< --starts: starts per sweep cell
 inline constexpr double kMaxSeed = 9007199254740991.0;  ///< --seed: 0 … 2^53 − 1 (exact in JSON)
 

@@ -38,12 +38,15 @@ struct SuccessRateRow {
 std::vector<SuccessRateRow> read_success_rate(const std::string& path);
 
 /// Success rate over starts against speed at one crab angle [rad], one line per gait.
-std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double crab_angle, const std::string& title);
+/// `duration` labels the runs' length ("25 s").
+std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double crab_angle, const std::string& title,
+                                const std::string& duration);
 
 /// V_max(α) [m/s] sampled over crab angles [rad] (nullopt where the theory does not apply).
 using VmaxCurve = std::vector<std::pair<double, std::optional<double>>>;
 
-std::vector<MaxVelocityRow> read_max_velocity(const std::string& path);
+/// With `motion` (crab, turn, crab-turn), every row must be of that motion (ConfigError otherwise).
+std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std::string& motion = "");
 
 /// Fig. 13a: maximum speed against crab angle, polar, both gaits, V_max circle, paper values.
 /// With a non-empty `curve` the theory is drawn as V_max(α), else as eq. (4)'s circle.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/terrain/terrain.hpp"
 #include "crawlsim/statics/actuator_peaks.hpp"
 
 namespace crawlsim {
@@ -23,6 +24,9 @@ struct SimOptions {
   bool actuators = true;
   /// The gait generator's number kernel; both give byte-identical results (docs/performance.md).
   KernelKind kernel = KernelKind::Filtered;
+  /// Forbidden ground (nullptr or empty: all ground allowed). The free gaits choose footholds
+  /// off it; a foot landing on it (the periodic gait's schedule) ends the run.
+  std::shared_ptr<const Terrain> terrain;
 };
 
 /// @brief How a run ended and what happened in it.

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "crawlsim/robot/robot_model.hpp"
+#include "crawlsim/terrain/terrain.hpp"
+
+namespace crawlsim {
+
+/// @brief A validated terrain config (docs/configs.md "Terrain", configs/schema/terrain.schema.json)
+/// and the document it came from.
+struct TerrainConfig {
+  Terrain terrain;
+  nlohmann::json source;
+  std::string file;
+};
+
+/// Parses and validates a terrain document; every problem is a ConfigError naming `file` and
+/// the JSON pointer of the bad value.
+TerrainConfig parse_terrain(const nlohmann::json& doc, const std::string& file);
+TerrainConfig load_terrain_file(const std::string& path);
+/// The document of a terrain made of random cells (what `crawlsim terrain` writes).
+nlohmann::json cell_terrain_json(const CellField& cells, double clearance, const std::string& name);
+/// The box the random cells keep free for a robot starting at the origin of W: the bounding box
+/// of its reachable areas (frame B = W at t = 0), grown by one cell.
+std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell);
+/// ConfigError naming `file` when a foot of the robot's initial stance is on forbidden ground,
+/// or when the terrain's cells are too small for the robot's reach (over 1000 cells across).
+void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file);
+
+}  // namespace crawlsim

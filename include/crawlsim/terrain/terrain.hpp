@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crawlsim/core/leg_id.hpp"
+
+namespace crawlsim {
+
+/// @brief A forbidden zone given as a polygon in the world frame W [m]: a simple outer boundary
+/// (convex or not) and simple holes inside it (allowed ground within the zone). Closed: its
+/// boundary is forbidden too.
+struct ZonePolygon {
+  std::vector<Vec2> outer_W;
+  std::vector<std::vector<Vec2>> holes_W;
+};
+
+/// @brief Random forbidden cells (docs/model.md, "Terrain"): the square cell
+/// [i·size, (i+1)·size] × [j·size, (j+1)·size] is forbidden when the counter-based random number
+/// of (seed, i, j) is below `density`, unless it meets the `clear` box (the start area).
+/// Defined on the whole plane, so a terrain never ends; `crawlsim terrain` writes a window of it.
+struct CellField {
+  double size = 0.1;      ///< cell edge [m]
+  double density = 0.0;   ///< probability that a cell is forbidden (0 ... 0.9)
+  std::uint64_t seed = 0;
+  std::array<Vec2, 2> clear_W{Vec2(0, 0), Vec2(0, 0)};  ///< min and max corner of the kept-free box
+
+  bool forbidden_cell(long i, long j) const;
+};
+
+/// @brief The ground the robot walks on: everything is allowed except the forbidden zones
+/// (polygons and/or random cells). The gait generator removes them from its foothold areas,
+/// keeping `clearance` [m] from every zone (docs/model.md, "Terrain").
+class Terrain {
+ public:
+  std::string name;
+  std::vector<ZonePolygon> zones;
+  std::optional<CellField> cells;
+  double clearance = 1e-3;  ///< footholds stay at least this far from forbidden ground [m]
+
+  bool empty() const { return zones.empty() && !cells; }
+  /// Exact test "p lies in a closed forbidden zone" (polygons by CGAL's exact bounded_side on
+  /// the outer boundary and the holes; cells by comparisons of doubles).
+  bool forbidden(const Vec2& p_W) const;
+  /// Closed convex parts (counter-clockwise vertices, W) whose union is the forbidden set
+  /// within the box [lo, hi]: every forbidden point of the box is in one of them.
+  void parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<std::vector<Vec2>>& out) const;
+  /// The number of forbidden cells and of all cells whose centre is in the box (reports).
+  std::pair<long, long> cell_count(const Vec2& lo_W, const Vec2& hi_W) const;
+
+  /// Why a zone cannot be used (empty when it can): a ring with fewer than 3 vertices, not
+  /// simple or of zero area; a hole not strictly inside the outer boundary or meeting another.
+  static std::string zone_problem(const ZonePolygon& zone);
+  /// Prepares the convex decomposition of the polygon zones (CGAL constrained triangulation
+  /// for non-convex zones and zones with holes). Called by the readers.
+  void decompose();
+
+ private:
+  struct Part {
+    std::vector<Vec2> vertices_W;
+    Vec2 lo_W, hi_W;  ///< bounding box
+  };
+  std::vector<Part> parts_;
+};
+
+}  // namespace crawlsim

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/io/terrain_config.hpp"
+
+#include <cmath>
+
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+std::vector<Vec2> read_ring(const JsonNode& n) {
+  const std::size_t size = n.array_size();
+  if (size < 3 || size > static_cast<std::size_t>(limits::kMaxAreaVertices))
+    n.fail("expected 3 to " + std::to_string(limits::kMaxAreaVertices) + " vertices");
+  std::vector<Vec2> ring;
+  for (std::size_t i = 0; i < size; ++i) {
+    const JsonNode v = n.at(i);
+    const Vec2 p = v.as_vec2();
+    for (std::size_t k = 0; k < 2; ++k)
+      if (std::abs(p[static_cast<Eigen::Index>(k)]) > limits::kMaxWorldCoordinate)
+        v.at(k).fail("coordinate must be " + limits::range_text(-limits::kMaxWorldCoordinate, limits::kMaxWorldCoordinate) + " m");
+    ring.push_back(p);
+  }
+  return ring;
+}
+
+CellField read_cells(const JsonNode& n) {
+  n.require_object();
+  n.allow_only({"size", "density", "seed", "clear"});
+  CellField c;
+  c.size = n.number_in("size", limits::kMinTerrainCell, limits::kMaxTerrainCell);
+  c.density = n.number_in("density", 0.0, limits::kMaxTerrainDensity);
+  const JsonNode seed = n.at("seed");
+  const double s = seed.as_number_in(0.0, limits::kMaxSeed);
+  if (s != std::floor(s)) seed.fail("expected a whole number");
+  c.seed = static_cast<std::uint64_t>(s);
+  if (n.has("clear")) {
+    const JsonNode box = n.at("clear");
+    if (box.array_size() != 2) box.fail("expected [[xmin, ymin], [xmax, ymax]]");
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Vec2 p = box.at(k).as_vec2();
+      if (p.cwiseAbs().maxCoeff() > limits::kMaxWorldCoordinate) box.at(k).fail("coordinate out of range");
+      c.clear_W[k] = p;
+    }
+    if (!(c.clear_W[0].x() <= c.clear_W[1].x() && c.clear_W[0].y() <= c.clear_W[1].y()))
+      box.fail("the first corner must be the lower left one");
+  }
+  return c;
+}
+
+}  // namespace
+
+TerrainConfig parse_terrain(const nlohmann::json& doc, const std::string& file) {
+  const JsonNode root(doc, file, "");
+  root.require_object();
+  root.allow_only({"$schema", "name", "description", "clearance", "zones", "cells"});
+  TerrainConfig cfg;
+  cfg.source = doc;
+  cfg.file = file;
+  Terrain& t = cfg.terrain;
+  t.name = root.string_or("name", "terrain");
+  root.string_or("description", "");
+  t.clearance = root.number_in_or("clearance", 1e-3, 0.0, limits::kMaxTerrainClearance);
+  if (root.has("zones")) {
+    const JsonNode zones = root.at("zones");
+    const std::size_t n = zones.array_size();
+    if (n > static_cast<std::size_t>(limits::kMaxTerrainZones)) zones.fail("at most " + std::to_string(limits::kMaxTerrainZones) + " zones");
+    for (std::size_t i = 0; i < n; ++i) {
+      const JsonNode z = zones.at(i);
+      z.require_object();
+      z.allow_only({"outer", "holes"});
+      ZonePolygon zone;
+      zone.outer_W = read_ring(z.at("outer"));
+      if (z.has("holes")) {
+        const JsonNode holes = z.at("holes");
+        if (holes.array_size() > static_cast<std::size_t>(limits::kMaxZoneHoles))
+          holes.fail("at most " + std::to_string(limits::kMaxZoneHoles) + " holes");
+        for (std::size_t h = 0; h < holes.array_size(); ++h) zone.holes_W.push_back(read_ring(holes.at(h)));
+      }
+      if (const std::string problem = Terrain::zone_problem(zone); !problem.empty()) z.fail(problem);
+      t.zones.push_back(std::move(zone));
+    }
+  }
+  if (root.has("cells")) t.cells = read_cells(root.at("cells"));
+  t.decompose();
+  return cfg;
+}
+
+TerrainConfig load_terrain_file(const std::string& path) { return parse_terrain(load_json_file(path), path); }
+
+nlohmann::json cell_terrain_json(const CellField& c, double clearance, const std::string& name) {
+  return {{"name", name},
+          {"description", "random forbidden cells: each " + std::to_string(c.size) + "-m cell forbidden with probability " +
+                              std::to_string(c.density) + " (seed " + std::to_string(c.seed) + "), the start area kept free"},
+          {"clearance", clearance},
+          {"cells",
+           {{"size", c.size},
+            {"density", c.density},
+            {"seed", c.seed},
+            {"clear", {{c.clear_W[0].x(), c.clear_W[0].y()}, {c.clear_W[1].x(), c.clear_W[1].y()}}}}}};
+}
+
+std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell) {
+  Vec2 lo = robot.legs[0].area.vertices_B().front(), hi = lo;
+  for (const LegModel& leg : robot.legs)
+    for (const Vec2& v : leg.area.vertices_B()) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  return {lo - Vec2(cell, cell), hi + Vec2(cell, cell)};
+}
+
+void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file) {
+  if (terrain.cells) {
+    const auto box = start_clear_box(robot, 0.0);
+    const double span = (box[1] - box[0]).maxCoeff();
+    if (span / terrain.cells->size > 1000.0)
+      throw ConfigError(file, "/cells/size", "cells of " + std::to_string(terrain.cells->size) + " m are too small for this robot's reach (" +
+                                                 std::to_string(span) + " m: at most 1000 cells across)");
+  }
+  for (const LegModel& leg : robot.legs)
+    if (terrain.forbidden(leg.initial_foot_B))
+      throw ConfigError(file, "", "the initial foot of " + std::string(leg_name(leg.id)) +
+                                      " is on forbidden ground (the stance must start on allowed ground)");
+}
+
+}  // namespace crawlsim
