@@ -89,6 +89,7 @@ add_library(crawlsim_core STATIC
   src/report/report.cpp
   src/report/markdown_html.cpp
   src/report/robot_drawing.cpp
+  src/report/terrain_drawing.cpp
   src/report/explain.cpp
   src/report/run_drawing.cpp
   src/report/actuator_table.cpp
@@ -107,6 +108,7 @@ add_executable(crawlsim
   src/cli/main.cpp
   src/cli/cli_common.cpp
   src/cli/cmd_vmax.cpp
+  src/cli/cmd_terrain.cpp
   src/cli/cmd_simulate.cpp
   src/cli/cmd_sweep.cpp
   src/cli/cmd_explain.cpp

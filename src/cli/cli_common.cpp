@@ -70,6 +70,14 @@ void add_start_options(po::options_description& desc, bool sweep) {
       ("start-margin", po::value<double>()->default_value(0.0), "random stances: keep feet this far inside their areas [m]");
 }
 
+std::uint64_t parse_seed(const std::string& seed, const char* option) {
+  const bool digits = !seed.empty() && seed.size() <= 16 &&
+                      std::all_of(seed.begin(), seed.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits || std::stod(seed) > limits::kMaxSeed)
+    throw UsageError(std::string("--") + option + ": expected a whole number from 0 to 9007199254740991, got '" + seed + "'");
+  return std::stoull(seed);
+}
+
 StartSpec start_options(const po::variables_map& vm) {
   StartSpec s;
   if (vm.count("starts")) {
@@ -77,12 +85,7 @@ StartSpec start_options(const po::variables_map& vm) {
     if (s.count < 1 || s.count > limits::kMaxStarts)
       throw UsageError("--starts must be from 1 to " + std::to_string(limits::kMaxStarts));
   }
-  const std::string seed = vm["seed"].as<std::string>();
-  const bool digits = !seed.empty() && seed.size() <= 16 &&
-                      std::all_of(seed.begin(), seed.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (!digits || std::stod(seed) > limits::kMaxSeed)
-    throw UsageError("--seed: expected a whole number from 0 to 9007199254740991, got '" + seed + "'");
-  s.seed = std::stoull(seed);
+  s.seed = parse_seed(vm["seed"].as<std::string>());
   double perturb = 0.0;
   bounded_option(vm, "perturb", 0.0, limits::kMaxLength, perturb);
   if (vm.count("perturb") && !(perturb > 0.0)) throw UsageError("--perturb must be positive [m]");

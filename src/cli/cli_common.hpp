@@ -55,10 +55,13 @@ inline constexpr const char* kKernelHelp =
 
 /// --seed S, --perturb E, --start-margin M (and --starts N for sweeps): how starts are drawn.
 void add_start_options(po::options_description& desc, bool sweep);
+/// A seed option's value: decimal digits, 0 … 2^53 − 1 (UsageError naming --option otherwise).
+std::uint64_t parse_seed(const std::string& text, const char* option = "seed");
 /// The StartSpec of those options (count 1 unless --starts); UsageError when out of bounds.
 StartSpec start_options(const po::variables_map& vm);
 
 int cmd_vmax(const std::vector<std::string>& args);
+int cmd_terrain(const std::vector<std::string>& args);
 int cmd_simulate(const std::vector<std::string>& args);
 int cmd_sweep(const std::vector<std::string>& args);
 int cmd_merge(const std::vector<std::string>& args);

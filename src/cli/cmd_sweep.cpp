@@ -16,6 +16,7 @@
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/terrain_config.hpp"
 #include "crawlsim/report/report.hpp"
 #include "crawlsim/theory/directional_vmax.hpp"
 #include "crawlsim/theory/vmax.hpp"
@@ -43,6 +44,39 @@ void add_grid_options(po::options_description& desc) {
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("quiet,q", "no progress bar");
   add_start_options(desc, true);
+  desc.add_options()("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones (crawlsim terrain)")
+      ("terrain-density", po::value<std::string>(), "random-cell terrains at densities FROM:TO:STEP (0 ... 0.9)")
+      ("terrain-seeds", po::value<int>()->default_value(1), "with --terrain-density: terrains per density (seeds S ... S+K-1)")
+      ("terrain-seed", po::value<std::string>()->default_value("0"), "with --terrain-density: the first seed S")
+      ("terrain-cell", po::value<double>()->default_value(0.1), "with --terrain-density: cell edge [m]")
+      ("terrain-clearance", po::value<double>()->default_value(1e-3), "with --terrain-density: foothold clearance [m]");
+}
+
+TerrainSweep terrain_options(const po::variables_map& vm) {
+  TerrainSweep t;
+  exclusive(vm, "terrain", "terrain-density");
+  for (const char* o : {"terrain-seeds", "terrain-seed", "terrain-cell", "terrain-clearance"})
+    if (given(vm, o) && !vm.count("terrain-density"))
+      throw UsageError(std::string("--") + o + " applies to generated terrains: give --terrain-density");
+  if (vm.count("terrain")) {
+    const TerrainConfig cfg = load_terrain_file(vm["terrain"].as<std::string>());
+    t.file_source = cfg.source;
+    t.file = cfg.file;
+    return t;
+  }
+  if (!vm.count("terrain-density")) return t;
+  t.densities = Grid::parse(vm["terrain-density"].as<std::string>(), false, "terrain-density").values();
+  for (double d : t.densities)
+    if (!(d >= 0.0 && d <= limits::kMaxTerrainDensity))
+      throw UsageError("--terrain-density: densities must be " + limits::range_text(0.0, limits::kMaxTerrainDensity));
+  t.seeds = vm["terrain-seeds"].as<int>();
+  if (t.seeds < 1 || t.seeds > limits::kMaxTerrainSeeds)
+    throw UsageError("--terrain-seeds must be from 1 to " + std::to_string(limits::kMaxTerrainSeeds));
+  t.seed = parse_seed(vm["terrain-seed"].as<std::string>(), "terrain-seed");
+  if (static_cast<double>(t.seed) + t.seeds > limits::kMaxSeed) throw UsageError("--terrain-seed: seed + seeds must stay below 2^53");
+  bounded_option(vm, "terrain-cell", limits::kMinTerrainCell, limits::kMaxTerrainCell, t.cell);
+  bounded_option(vm, "terrain-clearance", 0.0, limits::kMaxTerrainClearance, t.clearance);
+  return t;
 }
 
 SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotConfig& robot, const std::string& params,
@@ -72,6 +106,7 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   if (!(spec.duration > 0.0 && spec.duration <= limits::kMaxDuration))
     throw UsageError("--duration must be " + limits::range_text(0, limits::kMaxDuration) + " s (and positive)");
   spec.starts = start_options(vm);
+  spec.terrain = terrain_options(vm);
   if (spec.starts.count == 1 && (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")))
     throw UsageError("--seed, --perturb and --start-margin choose the stances of starts 1..N-1: give --starts N (N > 1)");
   if (spec.starts.count > 1 && spec.gaits == std::vector<GaitMode>{GaitMode::Periodic})
@@ -103,7 +138,9 @@ MotionType motion_option(const std::string& m) {
 }
 
 constexpr const char* kGridOptions[] = {"robot", "gait",   "speeds",  "duration",     "angles",
-                                        "radii", "direction", "starts", "seed", "perturb", "start-margin"};
+                                        "radii", "direction", "starts", "seed", "perturb", "start-margin",
+                                        "terrain", "terrain-density", "terrain-seeds", "terrain-seed", "terrain-cell",
+                                        "terrain-clearance"};
 
 bool any_grid_option(const po::variables_map& vm) {
   for (const char* o : kGridOptions)

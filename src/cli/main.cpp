@@ -24,7 +24,8 @@ void print_usage() {
                "  explain    draw one foothold decision: areas O, D, A, B, C and the chosen foothold\n"
                "  draw       draw a simulate folder: run.svg (top view) and gait.svg (gait diagram)\n"
                "  report     render report.html / report.md with SVG figures from sweep results\n"
-               "  actuators  one run's actuator requirements: leg forces, joint torques, speeds, power\n\n"
+               "  actuators  one run's actuator requirements: leg forces, joint torques, speeds, power\n"
+               "  terrain    write a terrain of random forbidden cells (for --terrain)\n\n"
                "options: --help, --version\n"
             << crawlsim::cli::kExitCodesHelp;
 }
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "explain") return cli::cmd_explain(args);
     if (command == "draw") return cli::cmd_draw(args);
     if (command == "actuators") return cli::cmd_actuators(args);
+    if (command == "terrain") return cli::cmd_terrain(args);
     std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
     return cli::kExitBadInput;
   } catch (const SweepInterrupted& e) {

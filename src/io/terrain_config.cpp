@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
@@ -93,8 +94,8 @@ TerrainConfig load_terrain_file(const std::string& path) { return parse_terrain(
 
 nlohmann::json cell_terrain_json(const CellField& c, double clearance, const std::string& name) {
   return {{"name", name},
-          {"description", "random forbidden cells: each " + std::to_string(c.size) + "-m cell forbidden with probability " +
-                              std::to_string(c.density) + " (seed " + std::to_string(c.seed) + "), the start area kept free"},
+          {"description", "random forbidden cells: each " + format_double(c.size, "%g") + "-m cell forbidden with probability " +
+                              format_double(c.density, "%g") + " (seed " + std::to_string(c.seed) + "), the start area kept free"},
           {"clearance", clearance},
           {"cells",
            {{"size", c.size},
@@ -118,8 +119,8 @@ void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, co
     const auto box = start_clear_box(robot, 0.0);
     const double span = (box[1] - box[0]).maxCoeff();
     if (span / terrain.cells->size > 1000.0)
-      throw ConfigError(file, "/cells/size", "cells of " + std::to_string(terrain.cells->size) + " m are too small for this robot's reach (" +
-                                                 std::to_string(span) + " m: at most 1000 cells across)");
+      throw ConfigError(file, "/cells/size", "cells of " + format_double(terrain.cells->size, "%g") + " m are too small for this robot's reach (" +
+                                                 format_double(span, "%g") + " m: at most 1000 cells across)");
   }
   for (const LegModel& leg : robot.legs)
     if (terrain.forbidden(leg.initial_foot_B))

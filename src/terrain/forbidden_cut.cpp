@@ -2,6 +2,7 @@
 #include "crawlsim/terrain/forbidden_cut.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "crawlsim/geometry/exact.hpp"
 
@@ -32,49 +33,86 @@ bool overlap(const std::pair<Vec2, Vec2>& a, const Vec2& lo, const Vec2& hi) {
   return a.second.x() >= lo.x() && a.first.x() <= hi.x() && a.second.y() >= lo.y() && a.first.y() <= hi.y();
 }
 
+/// The half-planes outside part `p` dilated by ε (positive side = outside), one per edge.
+template <class FT>
+std::vector<BasicLine<FT>> outside_lines(const ForbiddenPart& p, double clearance) {
+  std::vector<BasicLine<FT>> out;
+  const std::size_t n = p.vertices_W.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& a = p.vertices_W[k];
+    const Vec2& b = p.vertices_W[(k + 1) % n];
+    BasicLine<FT> inside;
+    if (p.axis_aligned && a.y() == b.y()) inside = BasicLine<FT>(FT(0), FT(a.x() < b.x() ? 1 : -1), FT(a.x() < b.x() ? -a.y() : a.y()));
+    else if (p.axis_aligned) inside = BasicLine<FT>(FT(a.y() < b.y() ? -1 : 1), FT(0), FT(a.y() < b.y() ? a.x() : -a.x()));
+    else inside = BasicLine<FT>(point_of<FT>(a), point_of<FT>(b));
+    out.push_back(shifted_inward(opposite(inside), clearance));
+  }
+  return out;
+}
+
+/// A piece with the part edges it was cut by: key and whether it lies outside (true) or inside.
+template <class FT>
+struct Cutting {
+  BasicConvexRegion<FT> region;
+  std::vector<std::pair<std::int64_t, bool>> sides;
+
+  const std::pair<std::int64_t, bool>* side_of(std::int64_t key) const {
+    for (const auto& s : sides)
+      if (s.first == key) return &s;
+    return nullptr;
+  }
+};
+
 }  // namespace
 
 template <class FT>
 std::vector<BasicConvexRegion<FT>> cut_forbidden(const std::vector<BasicConvexRegion<FT>>& pieces, const Terrain& terrain,
                                                  double min_piece_area) {
-  using Region = BasicConvexRegion<FT>;
   const double reach = terrain.clearance + 1e-6;
   const Vec2 pad(reach, reach);
-  std::vector<Region> out;
-  std::vector<std::vector<Vec2>> parts;
-  for (const Region& piece : pieces) {
+  std::vector<BasicConvexRegion<FT>> out;
+  std::vector<ForbiddenPart> parts;
+  for (const auto& piece : pieces) {
     const auto box = box_of(piece);
     parts.clear();
     terrain.parts_in_box(box.first - pad, box.second + pad, parts);
-    std::vector<Region> work{piece}, next;
-    for (const auto& part : parts) {
-      Vec2 lo = part.front(), hi = lo;
-      for (const Vec2& v : part) {
+    std::vector<Cutting<FT>> work{{piece, {}}}, next;
+    for (const ForbiddenPart& part : parts) {
+      Vec2 lo = part.vertices_W.front(), hi = lo;
+      for (const Vec2& v : part.vertices_W) {
         lo = lo.cwiseMin(v);
         hi = hi.cwiseMax(v);
       }
-      std::vector<BasicLine<FT>> outside;
-      for (std::size_t k = 0; k < part.size(); ++k)
-        outside.push_back(shifted_inward(opposite(BasicLine<FT>(point_of<FT>(part[k]), point_of<FT>(part[(k + 1) % part.size()]))),
-                                         terrain.clearance));
+      const auto outside = outside_lines<FT>(part, terrain.clearance);
       next.clear();
-      for (const Region& r : work) {
-        if (!overlap(box_of(r), lo - pad, hi + pad)) {
-          next.push_back(r);
+      for (Cutting<FT>& w : work) {
+        if (!overlap(box_of(w.region), lo - pad, hi + pad)) {
+          next.push_back(std::move(w));
           continue;
         }
-        Region rest = r;
-        for (const BasicLine<FT>& l : outside) {
-          Region o = rest.clipped(l);
-          if (!o.empty() && !(o.measure() < FT(min_piece_area))) next.push_back(std::move(o));
-          rest = rest.clipped(opposite(l));
-          if (rest.empty()) break;
+        Cutting<FT> rest = std::move(w);
+        for (std::size_t k = 0; k < outside.size() && !rest.region.empty(); ++k) {
+          const std::int64_t key = part.edge_keys[k];
+          if (const auto* known = rest.side_of(key)) {
+            if (known->second) {
+              next.push_back(std::move(rest));
+              rest.region = {};
+            }
+            continue;
+          }
+          Cutting<FT> o{rest.region.clipped(outside[k]), rest.sides};
+          if (!o.region.empty() && !(o.region.measure() < FT(min_piece_area))) {
+            o.sides.emplace_back(key, true);
+            next.push_back(std::move(o));
+          }
+          rest.region = rest.region.clipped(opposite(outside[k]));
+          rest.sides.emplace_back(key, false);
         }
       }
       std::swap(work, next);
       if (work.empty()) break;
     }
-    for (Region& r : work) out.push_back(std::move(r));
+    for (Cutting<FT>& w : work) out.push_back(std::move(w.region));
   }
   return out;
 }

@@ -170,10 +170,15 @@ bool Terrain::forbidden(const Vec2& p_W) const {
   return false;
 }
 
-void Terrain::parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<std::vector<Vec2>>& out) const {
-  for (const Part& p : parts_)
-    if (p.hi_W.x() >= lo_W.x() && p.lo_W.x() <= hi_W.x() && p.hi_W.y() >= lo_W.y() && p.lo_W.y() <= hi_W.y())
-      out.push_back(p.vertices_W);
+void Terrain::parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<ForbiddenPart>& out) const {
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const Part& p = parts_[k];
+    if (!(p.hi_W.x() >= lo_W.x() && p.lo_W.x() <= hi_W.x() && p.hi_W.y() >= lo_W.y() && p.lo_W.y() <= hi_W.y())) continue;
+    ForbiddenPart f{p.vertices_W, {}, false};
+    for (std::size_t e = 0; e < p.vertices_W.size(); ++e)
+      f.edge_keys.push_back(-1 - static_cast<std::int64_t>(k * 64 + e));  // polygon edges: negative keys, one per edge
+    out.push_back(std::move(f));
+  }
   if (!cells) return;
   const double s = cells->size;
   const long i0 = floor_index(lo_W.x(), s) - 1, i1 = floor_index(hi_W.x(), s) + 1;
@@ -184,7 +189,13 @@ void Terrain::parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<std::
       if (cells->forbidden_cell(i, j)) {
         const double x0 = static_cast<double>(i) * s, x1 = static_cast<double>(i + 1) * s;
         const double y0 = static_cast<double>(j) * s, y1 = static_cast<double>(j + 1) * s;
-        out.push_back({Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)});
+        // key = (boundary index, axis, outward direction), non-negative: cells in one column share x-lines.
+        const auto key = [](long boundary, int axis, int outward) {
+          return (static_cast<std::int64_t>(boundary) + (std::int64_t{1} << 40)) * 4 + axis * 2 + outward;
+        };
+        out.push_back({{Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)},
+                       {key(j, 1, 0), key(i + 1, 0, 1), key(j + 1, 1, 1), key(i, 0, 0)},
+                       true});
       }
 }
 

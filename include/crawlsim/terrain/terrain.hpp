@@ -32,6 +32,16 @@ struct CellField {
   bool forbidden_cell(long i, long j) const;
 };
 
+/// @brief One closed convex part of the forbidden ground, counter-clockwise in W. A cell's edges
+/// are axis-parallel lines given exactly (`axis_aligned`), and every edge has a key naming its
+/// supporting line: two parts whose edges share a key share that line exactly (cells in one
+/// column), which lets the cut skip a test that could only tie.
+struct ForbiddenPart {
+  std::vector<Vec2> vertices_W;
+  std::vector<std::int64_t> edge_keys;
+  bool axis_aligned = false;
+};
+
 /// @brief The ground the robot walks on: everything is allowed except the forbidden zones
 /// (polygons and/or random cells). The gait generator removes them from its foothold areas,
 /// keeping `clearance` [m] from every zone (docs/model.md, "Terrain").
@@ -48,7 +58,7 @@ class Terrain {
   bool forbidden(const Vec2& p_W) const;
   /// Closed convex parts (counter-clockwise vertices, W) whose union is the forbidden set
   /// within the box [lo, hi]: every forbidden point of the box is in one of them.
-  void parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<std::vector<Vec2>>& out) const;
+  void parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<ForbiddenPart>& out) const;
   /// The number of forbidden cells and of all cells whose centre is in the box (reports).
   std::pair<long, long> cell_count(const Vec2& lo_W, const Vec2& hi_W) const;
 
