@@ -12,6 +12,7 @@ add_executable(crawlsim_tests
   test_hardening.cpp
   test_certified.cpp
   test_starts.cpp
+  test_terrain.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
@@ -33,5 +34,6 @@ add_test(NAME cli.actuators COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/actuato
 add_test(NAME cli.explain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/explain.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.kernels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernels.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.starts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/starts.sh $<TARGET_FILE:crawlsim>)
+add_test(NAME cli.terrain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/terrain.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/explain.hpp"
+#include "crawlsim/report/terrain_drawing.hpp"
+#include "crawlsim/io/terrain_config.hpp"
 
 #include <stdexcept>
 
@@ -73,7 +75,7 @@ constexpr AreaStyle kCombined{"combined", "combined A∩B∩C∩O∩D", "#1f3a93
 
 ExplainOutput explain_decision(const ExplainInput& in) {
   const auto motion = make_motion(in.motion, in.robot.model.com_B);
-  const GaitGenerator gen(in.robot.model, *motion, in.gait, in.kernel);
+  const GaitGenerator gen(in.robot.model, *motion, in.gait, in.kernel, in.terrain.get());
   ExplainOutput out;
   out.trace = std::make_shared<DecisionTrace>();
   out.decision = gen.calculate(in.t, in.lt, in.feet_W, out.trace.get());
@@ -114,6 +116,10 @@ std::string explain_svg(const ExplainInput& in, const ExplainOutput& out) {
   }
   svg.end_group();
   const DecisionTrace& tr = *out.trace;
+  if (in.terrain) {
+    const double h = view.half / view.scale;
+    draw_terrain(svg, *in.terrain, view.centre - Vec2(h, h), view.centre + Vec2(h, h), view);
+  }
   svg.begin_group(kD.id);
   draw_region(svg, view, tr.D, kD.colour, kD.colour, 0.10);
   svg.end_group();
@@ -135,6 +141,9 @@ std::string explain_svg(const ExplainInput& in, const ExplainOutput& out) {
   svg.begin_group(kC.id);
   if (shown) draw_region(svg, view, shown->area_c, kC.colour, "none", 1.0, "2,2");
   if (shown && !shown->next_lift.empty()) draw_region(svg, view, shown->next_lift, kC.colour, "none", 1.0, "8,2,2,2");
+  svg.end_group();
+  svg.begin_group("cut-away");
+  for (const ConvexRegion& r : tr.uncut) draw_region(svg, view, r, "#b71c1c", "none", 1.0, "3,2");
   svg.end_group();
   svg.begin_group(kCombined.id);
   for (const ConvexRegion& r : tr.combined) draw_region(svg, view, r, kCombined.colour, kCombined.colour, 0.35);
@@ -213,6 +222,11 @@ std::string explain_svg(const ExplainInput& in, const ExplainOutput& out) {
   svg.text(px, ly + 4, "● stance foot   ○ LT   ✕ chosen foothold", 11);
   svg.text(px, ly + 20, "grey: reach areas; grey triangle: SP(S)", 11);
   svg.text(px, ly + 36, "lines from feet: KM against the motion", 11);
+  if (in.terrain) {
+    svg.text(px, ly + 52, "brown: forbidden ground; red dashed: the", 11, "start", "#b71c1c");
+    svg.text(px, ly + 66, "combined area before it was cut away", 11, "start", "#b71c1c");
+    ly += 30;
+  }
   svg.end_group();
   svg.begin_group("decision");
   ly += 70;
@@ -320,6 +334,10 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   ExplainInput in{parse_robot(config.at("robot").raw(), dir + "/summary.json#/config/robot"),
                   parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion"),
                   parse_gait(config.at("gait").raw(), dir + "/summary.json#/config/gait")};
+  if (config.has("terrain")) {
+    TerrainConfig t = parse_terrain(config.at("terrain").raw(), dir + "/summary.json#/config/terrain");
+    in.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
+  }
   if (config.has("start")) {
     const JsonNode feet = config.at("start").at("feet_B");
     for (LegId l : kAllLegs) in.robot.model.legs[static_cast<std::size_t>(index(l))].initial_foot_B = feet.vec2(std::string(leg_name(l)));

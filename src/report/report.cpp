@@ -157,6 +157,8 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
                                                 "max_success_speed_median_mps", "max_success_speed_q3_mps",
                                                 "max_success_speed_max_mps"};
   const bool spread = csv.has_column("samples");
+  const std::optional<std::size_t> c_density =
+      csv.has_column("terrain_density") ? std::optional<std::size_t>(csv.column("terrain_density")) : std::nullopt;
   std::array<std::size_t, 5> c_spread{};
   std::size_t c_starts = 0;
   if (spread) {
@@ -189,6 +191,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
       }
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
       r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
+    if (c_density) r.density = bounded(i, *c_density, 0.0, limits::kMaxTerrainDensity);
     if (spread) {
       const double n = bounded(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
       if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of samples");
@@ -227,6 +230,11 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
     if (!(r.speed >= 0.0 && r.speed <= limits::kMaxSpeed)) csv.fail(i, c_speed, "must be " + limits::range_text(0.0, limits::kMaxSpeed));
     r.starts = whole(i, c_n, 1, static_cast<int>(limits::kMaxGridRuns));
     r.successes = whole(i, c_ok, 0, r.starts);
+    if (csv.has_column("terrain_density")) {
+      const double d = csv.number(i, csv.column("terrain_density"));
+      if (!(d >= 0.0 && d <= limits::kMaxTerrainDensity)) csv.fail(i, csv.column("terrain_density"), "must be " + limits::range_text(0.0, limits::kMaxTerrainDensity));
+      r.density = d;
+    }
     if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > 1e-9)
       csv.fail(i, c_rate, "must be successes / samples");
     if (r.gait != "wave" && r.gait != "random" && r.gait != "periodic")
@@ -269,6 +277,57 @@ std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double 
     svg.end_group();
     lx += 170;
   }
+  return svg.str();
+}
+
+std::string terrain_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::vector<SuccessRateRow>& success,
+                                 const std::string& duration) {
+  const double W = 1000, H = 470, pw = 380, ph = 280, y0 = 350;
+  double dtop = 0.1, vtop = 0.25, vmin = 1e9;
+  for (const auto& r : rows) {
+    dtop = std::max(dtop, r.density.value_or(0.0));
+    vtop = std::max(vtop, r.spread ? (*r.spread)[4] : r.max_success);
+  }
+  for (const auto& s : success) vmin = std::min(vmin, s.speed);
+  dtop = std::ceil(dtop * 10.0 - 1e-9) / 10.0;
+  vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
+  const PlotArea left{70, y0, pw, ph, dtop, vtop}, right{590, y0, pw, ph, dtop, 1.0};
+  SvgWriter svg(W, H, "max stable speed and success rate against forbidden-ground density");
+  svg.text(W / 2, 28, "Terrain: max. stable speed and success rate against the density of forbidden cells", 15, "middle", "#222", true);
+  draw_axes(svg, left, axis_step(dtop, 0.1), axis_step(vtop, 0.25), "forbidden cells (density)", "max. stable speed [m/s]",
+            [](double v) { return f2(v); });
+  draw_axes(svg, right, axis_step(dtop, 0.1), 0.25, "forbidden cells (density)",
+            "walk " + duration + " at " + f2(vmin < 1e9 ? vmin : 0.0) + " m/s", [](double p) { return format_double(100 * p, "%.0f") + " %"; });
+  double lx = 70;
+  for (const std::string gait : {"periodic", "wave", "random"}) {
+    std::vector<const MaxVelocityRow*> g;
+    for (const auto& r : rows)
+      if (r.gait == gait && r.density && std::abs(r.param) < 1e-9) g.push_back(&r);
+    if (g.empty()) continue;
+    std::sort(g.begin(), g.end(), [](const auto* a, const auto* b) { return *a->density < *b->density; });
+    const char* colour = gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
+    svg.begin_group("gait-" + gait);
+    std::vector<std::pair<double, double>> median, band, rate;
+    for (const auto* r : g) median.emplace_back(left.X(*r->density), left.Y(r->curve_speed()));
+    if (g.front()->spread) {
+      for (const auto* r : g) band.emplace_back(left.X(*r->density), left.Y((*r->spread)[3]));
+      for (auto it = g.rbegin(); it != g.rend(); ++it) band.emplace_back(left.X(*(*it)->density), left.Y((*(*it)->spread)[1]));
+      svg.band({band}, colour, 0.18);
+    }
+    svg.polyline(median, colour, 2.5);
+    for (const auto& [x, y] : median) svg.circle(x, y, 3, colour, colour);
+    for (const auto& s : success)
+      if (s.gait == gait && s.density && std::abs(s.param) < 1e-9 && s.speed == vmin)
+        rate.emplace_back(right.X(*s.density), right.Y(static_cast<double>(s.successes) / s.starts));
+    std::sort(rate.begin(), rate.end());
+    svg.polyline(rate, colour, 2.5);
+    for (const auto& [x, y] : rate) svg.circle(x, y, 3, colour, colour);
+    svg.line(lx, H - 22, lx + 24, H - 22, colour, 2.5);
+    svg.text(lx + 30, H - 18, gait + (gait == "periodic" ? " (baseline)" : ""), 11);
+    svg.end_group();
+    lx += 170;
+  }
+  svg.text(W - 20, H - 18, "line: median over terrain seeds x starts; band: quartiles", 10, "end", SvgWriter::kTheory);
   return svg.str();
 }
 
@@ -401,7 +460,7 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
 
 namespace {
 
-constexpr const char* kMotions[] = {"crab", "turn", "crab-turn"};
+constexpr const char* kMotions[] = {"crab", "turn", "crab-turn", "terrain"};
 
 /// The first sweep of DIR (crab, turn, crab-turn): its spec file, or "" when none has one.
 std::string first_spec_file(const std::string& dir) {
@@ -511,10 +570,44 @@ std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::v
          "\n[![Success rate against speed, forward](success_forward.svg)](success_forward.svg)\n\n";
 }
 
+/// The terrain table: per density, each gait's median highest speed and success rate at the lowest
+/// grid speed, and where the free gaits beat the periodic one.
+std::string terrain_section(const std::vector<MaxVelocityRow>& rows, const std::vector<SuccessRateRow>& success) {
+  std::map<double, std::map<std::string, std::pair<double, std::string>>> table;
+  double vmin = 1e9;
+  for (const auto& s : success) vmin = std::min(vmin, s.speed);
+  for (const auto& r : rows)
+    if (r.density && std::abs(r.param) < 1e-9) table[*r.density][r.gait].first = r.curve_speed();
+  for (const auto& s : success)
+    if (s.density && std::abs(s.param) < 1e-9 && s.speed == vmin && table.count(*s.density))
+      table[*s.density][s.gait].second = std::to_string(s.successes) + "/" + std::to_string(s.starts);
+  std::string out, wins;
+  for (const auto& [d, gaits] : table) {
+    out += "| " + format_double(100 * d, "%.0f") + " %";
+    for (const std::string g : {"wave", "random", "periodic"}) {
+      const auto it = gaits.find(g);
+      out += it == gaits.end() ? " | — | —" : " | " + f2(it->second.first) + " m/s | " + it->second.second;
+    }
+    out += " |\n";
+    const auto p = gaits.find("periodic");
+    double best_free = -1.0;
+    for (const std::string g : {"wave", "random"})
+      if (gaits.count(g)) best_free = std::max(best_free, gaits.at(g).first);
+    if (p != gaits.end() && best_free > p->second.first + 1e-9) wins += (wins.empty() ? "" : ", ") + format_double(100 * d, "%.0f") + " %";
+  }
+  return "## Terrain: forbidden cells\n\nForward (crab angle 0) over random forbidden cells (`terrain/`; docs/model.md, "
+         "\"Terrain\"): per density, the median over terrain seeds × starts of the highest speed that walked, and the "
+         "samples that walk at the lowest grid speed (" + f2(vmin < 1e9 ? vmin : 0.0) + " m/s). A free gait beats the periodic "
+         "baseline at " + (wins.empty() ? std::string("no density") : "densities " + wins) + ".\n\n"
+         "| density | wave: median speed | wave: walk | random: median speed | random: walk | periodic: speed | periodic: walk |\n"
+         "|---|---|---|---|---|---|---|\n" + out + "\n[![Terrain: speed and success rate against density](terrain.svg)](terrain.svg)\n\n";
+}
+
 /// Links to every figure and result file in DIR.
 std::string files_section(const std::string& dir, const std::map<std::string, std::string>& pending) {
   std::string out = "## Files\n\n";
-  for (const std::string f : {"robot.svg", "fig13a.svg", "fig13b.svg", "fig13c.svg", "success_forward.svg", "vmax.json", "provenance.json"})
+  for (const std::string f : {"robot.svg", "fig13a.svg", "fig13b.svg", "fig13c.svg", "success_forward.svg", "terrain.svg", "vmax.json",
+                              "provenance.json"})
     if (pending.count(dir + "/" + f) || (f.find(".svg") == std::string::npos && std::filesystem::exists(dir + "/" + f)))
       out += "- [" + f + "](" + f + ")\n";
   for (const char* m : kMotions)
@@ -530,7 +623,14 @@ std::string write_report(const std::string& dir) {
   std::map<std::string, std::vector<MaxVelocityRow>> panels;
   for (const std::string m : {"crab", "turn", "crab-turn"})
     if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv", m);
-  if (panels.empty()) throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn}/max_velocity.csv)");
+  std::vector<MaxVelocityRow> terrain_rows;
+  std::vector<SuccessRateRow> terrain_success;
+  if (fs::exists(dir + "/terrain/max_velocity.csv")) {
+    terrain_rows = read_max_velocity(dir + "/terrain/max_velocity.csv", "crab");
+    if (fs::exists(dir + "/terrain/success_rate.csv")) terrain_success = read_success_rate(dir + "/terrain/success_rate.csv");
+  }
+  if (panels.empty() && terrain_rows.empty())
+    throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn,terrain}/max_velocity.csv)");
   double vmax_geom = 0.0, vmax_paper = (0.51 - 0.08) / (3 * 0.14), periodic_top = 0.0;
   std::string robot_line;
   VmaxCurve curve;
@@ -659,6 +759,10 @@ std::string write_report(const std::string& dir) {
       pending[dir + "/success_forward.svg"] = success_rate_figure(success, 0.0, "Starts that walk " + duration + " against speed, forward", duration);
       md += section;
     }
+  }
+  if (!terrain_rows.empty()) {
+    pending[dir + "/terrain.svg"] = terrain_speed_figure(terrain_rows, terrain_success, duration);
+    md += terrain_section(terrain_rows, terrain_success);
   }
   for (const std::string m : {"crab", "turn", "crab-turn"})
     if (panels.count(m)) md += actuator_section(m, panels[m]);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -13,10 +14,12 @@
 #include "crawlsim/core/leg_id.hpp"
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/terrain_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/svg_writer.hpp"
+#include "crawlsim/report/terrain_drawing.hpp"
 #include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
@@ -121,6 +124,7 @@ struct RunSummary {
   std::optional<double> failure_time;
   std::string failure_reason, failure_leg, motion_type, gait_mode;
   double speed = 0.0;
+  std::shared_ptr<const Terrain> terrain;  ///< config.terrain, when the run had one
 };
 
 RunSummary read_summary(const std::string& path, double last_sample_t) {
@@ -139,6 +143,8 @@ RunSummary read_summary(const std::string& path, double last_sample_t) {
   s.motion_type = config.at("motion").string_or("type", "");
   s.speed = config.at("motion").number_or("speed", 0.0);
   s.gait_mode = config.at("gait").string_or("mode", "");
+  if (config.has("terrain"))
+    s.terrain = std::make_shared<const Terrain>(parse_terrain(config.at("terrain").raw(), path + "#/config/terrain").terrain);
   return s;
 }
 
@@ -187,6 +193,9 @@ void draw_run(const std::string& dir) {
   const std::string title = std::string(success ? "Run succeeded" : "Run failed") + " — " + summary.motion_type + " at " +
                             f2(summary.speed) + " m/s, " + summary.gait_mode + " gait, " + f2(t_end) + " s";
   run.text((size + 260) / 2, 28, title, 15, "middle", "#222", true);
+  if (summary.terrain)
+    draw_terrain(run, *summary.terrain, Vec2(xmin - pad, ymin - pad), Vec2(xmax + pad, ymax + pad),
+                 [&](const Vec2& p) { return std::make_pair(X(p.x()), Y(p.y())); });
   run.begin_group("support-patterns");
   for (const auto& tri : supports)
     run.polyline({{X(tri[0].x()), Y(tri[0].y())}, {X(tri[1].x()), Y(tri[1].y())}, {X(tri[2].x()), Y(tri[2].y())}}, "#999",

@@ -30,6 +30,9 @@ done
 for f in "$dir"/gait/*.json; do
   check "$f" "${f%.json}.expect" "$tmp/run" "$bin" simulate --gait "$f" --out "$tmp/out" --quiet
 done
+for f in "$dir"/terrain/*.json; do
+  check "$f" "${f%.json}.expect" "$tmp/run" "$bin" simulate --terrain "$f" --out "$tmp/out" --quiet
+done
 for f in "$dir"/events/*.jsonl; do
   rm -rf "$tmp/case"; cp -r "$tmp/run" "$tmp/case"; cp "$f" "$tmp/case/events.jsonl"
   check "$f" "${f%.jsonl}.expect" "$tmp/case" "$bin" explain --run "$tmp/case" --time 3600 --out "$tmp/out"

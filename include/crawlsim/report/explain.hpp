@@ -27,6 +27,8 @@ struct ExplainInput {
   /// The areas are always traced with the exact kernel; with `filtered` the decision is also
   /// taken untraced by the filtered kernel and must agree (an internal error otherwise).
   KernelKind kernel = KernelKind::Filtered;
+  /// Forbidden ground (from the run's summary.json, or --terrain with --state); may be null.
+  std::shared_ptr<const Terrain> terrain;
 };
 
 /// @brief The decision and every area behind it, computed by GaitGenerator::calculate itself.

@@ -25,6 +25,7 @@ struct MaxVelocityRow {
   /// quartile, median, third quartile and max [m/s]. max_success etc. are then start 0's.
   int starts = 1;
   std::optional<std::array<double, 5>> spread;
+  std::optional<double> density;  ///< terrain sweeps: the forbidden-cell density of the row
   /// The curve drawn in the figures: the median over starts, or the one start's maximum.
   double curve_speed() const { return spread ? (*spread)[2] : max_success; }
 };
@@ -34,6 +35,7 @@ struct SuccessRateRow {
   std::string gait, direction;
   double param = 0.0, speed = 0.0;
   int starts = 0, successes = 0;
+  std::optional<double> density;  ///< terrain sweeps
 };
 std::vector<SuccessRateRow> read_success_rate(const std::string& path);
 
@@ -53,6 +55,12 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
 std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double vmax, const VmaxCurve& curve = {});
 /// Fig. 13b/c: maximum speed against turn radius, both gaits, the paper's finding marked.
 std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::string& title, bool mark_paper_turns);
+
+/// Terrain sweeps (docs/model.md, "Terrain"): against the forbidden-cell density, per gait, the
+/// median (quartile band) of the highest successful speed and the fraction of samples (terrain
+/// seeds × starts) that walk at the lowest grid speed.
+std::string terrain_speed_figure(const std::vector<MaxVelocityRow>& rows, const std::vector<SuccessRateRow>& success,
+                                 const std::string& duration);
 
 /// @brief Renders DIR/report.md and DIR/report.html (HTML by cmark-gfm from the Markdown) with
 /// DIR/robot.svg (top view of the robot the sweeps ran), DIR/fig13{a,b,c}.svg and, with starts,

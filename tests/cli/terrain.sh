@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Terrains: `crawlsim terrain` is byte-identical for a seed; a density sweep is byte-identical
+# across --jobs 1/2, three shards merged and --kernel exact; run.svg and explain.svg draw the
+# forbidden ground; the periodic gait fails with the terrain named; a stance on forbidden ground
+# is refused; the report has the terrain figure.
+set -u
+bin=$1; fails=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+"$bin" terrain --density 0.25 --seed 9 --out "$tmp/a.json" --svg >/dev/null || fail "crawlsim terrain"
+"$bin" terrain --density 0.25 --seed 9 --out "$tmp/b.json" --svg >/dev/null || fail "crawlsim terrain (again)"
+cmp -s "$tmp/a.json" "$tmp/b.json" && cmp -s "$tmp/a.svg" "$tmp/b.svg" || fail "the same seed gives different terrain files"
+"$bin" terrain --density 0.25 --seed 10 --out "$tmp/c.json" --svg >/dev/null
+cmp -s "$tmp/a.svg" "$tmp/c.svg" && fail "seeds 9 and 10 draw the same terrain"
+xmllint --noout "$tmp/a.svg" || fail "terrain svg is not XML"
+
+args=(--motion crab --angles 0:90deg:90deg --speeds 0.1:0.5:0.2 --duration 4 --gait all --terrain-density 0:0.4:0.2
+      --terrain-seeds 2 --terrain-seed 5 --quiet)
+same() {
+  for f in runs.csv max_velocity.csv success_rate.csv starts.csv sweep.json sweep-spec.json; do
+    cmp -s "$1/$f" "$2/$f" || fail "$2/$f differs from $1/$f"
+  done
+}
+"$bin" sweep "${args[@]}" --jobs 1 --out "$tmp/j1" || { echo "FAIL: density sweep"; exit 1; }
+"$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/j2" || fail "density sweep --jobs 2"
+same "$tmp/j1" "$tmp/j2"
+for k in 1 2 3; do "$bin" sweep "${args[@]}" --jobs 1 --shard $k/3 --out "$tmp/s$k" || fail "shard $k/3"; done
+"$bin" merge "$tmp/s1" "$tmp/s2" "$tmp/s3" --out "$tmp/m" || fail "merge"
+same "$tmp/j1" "$tmp/m"
+"$bin" sweep "${args[@]}" --jobs 2 --kernel exact --out "$tmp/ex" || fail "density sweep --kernel exact"
+same "$tmp/j1" "$tmp/ex"
+# rows: (wave + random + periodic) × 2 angles × 3 densities × 2 seeds × 3 speeds
+[ "$(tail -n +2 "$tmp/j1/runs.csv" | wc -l)" -eq $((3 * 2 * 3 * 2 * 3)) ] || fail "runs.csv row count"
+head -1 "$tmp/j1/runs.csv" | grep -q ",direction,terrain_density,terrain_seed,start," || fail "runs.csv lacks terrain columns"
+head -1 "$tmp/j1/max_velocity.csv" | grep -q ",direction,terrain_density,.*,samples," || fail "max_velocity.csv lacks density and samples"
+grep -q "periodic gait: scheduled foothold in a forbidden zone" "$tmp/j1/runs.csv" || fail "no periodic run failed on forbidden ground"
+grep -q "foot landed in a forbidden zone" "$tmp/j1/runs.csv" && fail "a free gait landed on forbidden ground"
+
+"$bin" simulate --terrain "$tmp/a.json" --speed 0.2 --duration 6 --svg --out "$tmp/run" -q || fail "simulate on terrain"
+grep -q 'id="terrain"' "$tmp/run/run.svg" || fail "run.svg does not draw the terrain"
+"$bin" explain --run "$tmp/run" --decision 8 --out "$tmp/ex8" >/dev/null || fail "explain on terrain"
+grep -q 'id="terrain"' "$tmp/ex8/explain.svg" && grep -q 'id="cut-away"' "$tmp/ex8/explain.svg" || fail "explain.svg lacks terrain layers"
+
+printf '{"zones": [{"outer": [[0.5, 0.5], [0.7, 0.5], [0.7, 0.6], [0.5, 0.6]]}]}\n' > "$tmp/under.json"
+"$bin" sweep --motion crab --angles 0 --speeds 0.2 --terrain "$tmp/under.json" --quiet --out "$tmp/bad" 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "on forbidden ground" "$tmp/err" && [ ! -e "$tmp/bad" ] || fail "sweep on a stance over forbidden ground: exit $rc"
+"$bin" sweep --motion crab --angles 0 --speeds 0.2 --terrain-seeds 3 --quiet --out "$tmp/bad" 2>/dev/null
+[ $? -eq 2 ] && [ ! -e "$tmp/bad" ] || fail "--terrain-seeds without --terrain-density must exit 2"
+"$bin" sweep --motion crab --angles 0 --speeds 0.2 --terrain-density 0:2:0.5 --quiet --out "$tmp/bad" 2>/dev/null
+[ $? -eq 2 ] && [ ! -e "$tmp/bad" ] || fail "--terrain-density above 0.9 must exit 2"
+
+mkdir -p "$tmp/rep" && cp -r "$tmp/j1" "$tmp/rep/terrain"
+"$bin" report "$tmp/rep" >/dev/null || fail "report of a terrain sweep"
+[ -f "$tmp/rep/terrain.svg" ] && grep -q "## Terrain" "$tmp/rep/report.md" || fail "report lacks the terrain figure"
+[ $fails -eq 0 ] && echo "terrain: all checks passed"
+exit $((fails > 0))
