@@ -275,15 +275,24 @@ int cmd_reproduce(const std::vector<std::string>& args) {
                "  crawlsim reproduce --out r --speeds 0.05:1.1:0.1 --angles 0:345deg:45deg   # a quick look\n"
                "  crawlsim reproduce --out r-exact --kernel exact   # the exact reference: the same files, slower\n"
                "  crawlsim reproduce --starts 16 --out r16         # 16 stances per cell: medians, quartile bands\n"
-               "writes OUT/{crab,turn,crab-turn}/ sweeps, OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg\n");
+               "  crawlsim reproduce --terrain-density 0:0.4:0.05 --terrain-seeds 10 --out rt   # + forward on terrains\n"
+               "writes OUT/{crab,turn,crab-turn}/ sweeps (with --terrain-density also OUT/terrain/: forward, crab angle 0, on\n"
+               "random terrains), OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg, OUT/robot.svg\n");
     return kExitOk;
   }
   const std::string out = vm["out"].as<std::string>();
   const RobotConfig robot = load_robot_option(vm);
-  std::vector<std::pair<MotionType, SweepSpec>> sweeps;
+  if (vm.count("terrain"))
+    throw UsageError("crawlsim reproduce takes --terrain-density (random terrains); run one terrain file with crawlsim sweep --terrain");
+  std::vector<std::pair<std::string, SweepSpec>> sweeps;
   for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
-    sweeps.emplace_back(m, make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left"));
-    const std::string dir = out + "/" + motion_type_name(m);
+    SweepSpec spec = make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left");
+    spec.terrain = TerrainSweep{};
+    sweeps.emplace_back(motion_type_name(m), std::move(spec));
+  }
+  if (vm.count("terrain-density")) sweeps.emplace_back("terrain", make_spec(MotionType::Crab, vm, robot, "0", "left"));
+  for (const auto& [name, spec] : sweeps) {
+    const std::string dir = out + "/" + name;
     if (!vm.count("resume") && std::filesystem::exists(dir + "/sweep-spec.json"))
       throw UsageError(dir + " already holds a sweep: continue the reproduction with --resume, or choose another --out");
   }
@@ -310,10 +319,10 @@ int cmd_reproduce(const std::vector<std::string>& args) {
                                    {"periodic_top_speed", periodic_top}}
                             .dump(2) + "\n");
   const auto t_start = std::chrono::steady_clock::now();
-  for (const auto& [m, spec] : sweeps) {
+  for (const auto& [name, spec] : sweeps) {
     SweepOptions opt = base;
-    opt.out_dir = out + "/" + motion_type_name(m);
-    opt.label = "fig13 " + motion_type_name(m);
+    opt.out_dir = out + "/" + name;
+    opt.label = (name == "terrain" ? "terrain " : "fig13 ") + name;
     opt.resume = vm.count("resume") > 0;
     run_sweep(robot, spec, opt);
   }

@@ -102,7 +102,7 @@ void draw_axes(SvgWriter& svg, const PlotArea& a, double x_step, double y_step, 
   svg.line(a.x0, a.y0, a.x0 + a.pw, a.y0, "#222", 1.5);
   svg.line(a.x0, a.y0, a.x0, a.y0 - a.ph, "#222", 1.5);
   svg.text(a.x0 + a.pw / 2, a.y0 + 40, x_label, 12, "middle");
-  svg.vertical_text(24, a.y0 - a.ph / 2, y_label, 12);
+  svg.vertical_text(a.x0 - 46, a.y0 - a.ph / 2, y_label, 12);
   svg.end_group();
 }
 
