@@ -7,6 +7,7 @@
 #include "crawlsim/experiment/sweep.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/terrain/terrain.hpp"
 
 using namespace crawlsim;
 
@@ -145,4 +146,21 @@ TEST_CASE("the periodic gait runs start 0 only; the free gaits every start", "[s
   CHECK(runs.size() == (5 + 5 + 1) * 2 * 3);
   for (const RunSpec& r : runs)
     if (r.gait == GaitMode::Periodic) CHECK(r.start == 0);
+}
+
+TEST_CASE("on a terrain, random feet that fall on forbidden ground are redrawn", "[starts][terrain]") {
+  // A zone over the rear half of LF's area (x ∈ [0.245, 0.5]); the config's LF foot (0.6, 0.55) is outside it.
+  const RobotModel robot = default_robot().model;
+  Terrain terrain;
+  terrain.zones.push_back({{Vec2(0.2, 0.3), Vec2(0.5, 0.3), Vec2(0.5, 0.8), Vec2(0.2, 0.8)}, {}});
+  terrain.decompose();
+  int redrawn = 0;
+  for (int k = 1; k < 200; ++k) {
+    const StartStance free_ground = start_stance(robot, random_starts(6, 200), k);
+    const StartStance s = start_stance(robot, random_starts(6, 200), k, &terrain);
+    for (const Vec2& f : s.feet_B) CHECK_FALSE(terrain.forbidden(f));
+    redrawn += s.feet_B != free_ground.feet_B;
+  }
+  // LF lands in the zone with probability (0.5 − 0.245) / 0.51 = 1/2 per draw.
+  CHECK(redrawn > 60);
 }

@@ -63,7 +63,7 @@ std::string actuator_section(const std::string& motion, const std::vector<MaxVel
   }
   if (out.empty()) return out;
   return "\n## Actuator requirements — " + motion +
-         "\n\nLargest value over the fastest successful run of every curve (crab angle or radius) of the sweep; the "
+         "\n\nLargest value over the fastest successful run of every curve (crab angle or radius; with starts, of start 0) of the sweep; the "
          "robot's body.mass is an example value unless the robot file says otherwise. Torques need three-dof legs.\n\n"
          "| gait | curves with a success | fastest run | peak normal force [N] | friction coefficient needed | peak hip-yaw torque [N·m] | "
          "peak hip-pitch torque [N·m] | peak knee torque [N·m] | peak joint speed [rad/s] | peak joint power [W] |\n"
@@ -480,12 +480,24 @@ std::string robot_section(const std::string& dir, std::map<std::string, std::str
     if (s.start > 0) stances.push_back(s.feet_B);
   pending[dir + "/robot.svg"] = (robot_top_view(robot, "The robot swept: " + robot.name + " (top view, frame B)", stances));
   std::string md = "[![Top view of the robot: body, pivots, reachable areas, initial stance and CoM](robot.svg)](robot.svg)\n\n";
-  if (spec.starts.count > 1)
-    md += "Each cell of the sweeps ran " + std::to_string(spec.starts.count) + " starts (seed " + std::to_string(spec.starts.seed) +
-          "): start 0 is the stance drawn in blue, starts 1–" + std::to_string(spec.starts.count - 1) +
-          (spec.starts.perturb > 0.0 ? " move each of its feet by at most " + format_double(spec.starts.perturb, "%g") + " m"
-                                     : " are random stances (red dots)") +
-          "; their feet are listed in `starts.csv` of each sweep. The periodic gait places its feet by its schedule and runs "
+  std::string per_sweep;
+  for (const char* m : kMotions) {
+    const std::string f = dir + "/" + m + "/sweep-spec.json";
+    if (!std::filesystem::exists(f)) continue;
+    const StartSpec st = SweepSpec::from_json(load_json_file(f), f).starts;
+    if (st.count > 1)
+      per_sweep += std::string(per_sweep.empty() ? "" : "; ") + m + ": " + std::to_string(st.count) + " starts, seed " +
+                   std::to_string(st.seed) +
+                   (st.perturb > 0.0 ? ", each foot of start 0 moved by at most " + format_double(st.perturb, "%g") + " m"
+                    : st.margin > 0.0 ? ", feet at least " + format_double(st.margin, "%g") + " m inside their areas"
+                                      : ", random stances");
+  }
+  if (!per_sweep.empty())
+    md += "Starts per cell (" + per_sweep + "). Start 0 is the stance drawn in blue" +
+          (spec.starts.count > 1 ? "; the red dots are the " + std::string(first_spec_file(dir).find("/crab/") != std::string::npos ? "crab" : "first") +
+                                       " sweep's other starts"
+                                 : std::string()) +
+          "; every sweep lists its starts' feet in `starts.csv`. The periodic gait places its feet by its schedule and runs "
           "start 0 only.\n\n";
   return md;
 }
