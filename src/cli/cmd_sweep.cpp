@@ -75,7 +75,7 @@ TerrainSweep terrain_options(const po::variables_map& vm) {
   t.seed = parse_seed(vm["terrain-seed"].as<std::string>(), "terrain-seed");
   if (static_cast<double>(t.seed) + t.seeds > limits::kMaxSeed) throw UsageError("--terrain-seed: seed + seeds must stay below 2^53");
   bounded_option(vm, "terrain-cell", limits::kMinTerrainCell, limits::kMaxTerrainCell, t.cell);
-  bounded_option(vm, "terrain-clearance", 0.0, limits::kMaxTerrainClearance, t.clearance);
+  bounded_option(vm, "terrain-clearance", limits::kMinTerrainClearance, limits::kMaxTerrainClearance, t.clearance);
   return t;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -54,7 +55,8 @@ int cmd_terrain(const std::vector<std::string>& args) {
                "  crawlsim sweep --motion crab --angles 0 --terrain terrains/d20.json --out sweeps/d20\n"
                "Random cells: each cell [i c, (i+1) c] x [j c, (j+1) c] is forbidden with probability D, decided by a\n"
                "counter-based random number of (seed, i, j), so the terrain covers the whole plane and a seed always\n"
-               "gives the same cells; cells meeting the robot's reachable areas at the start are kept free. The file\n"
+               "gives the same cells; cells meeting the box of the robot's reachable areas at the start, grown by one\n"
+               "cell, are kept free. The file\n"
                "holds the definition (a few lines); --extent only chooses what --svg draws and what is counted.\n");
     return kExitOk;
   }
@@ -64,24 +66,34 @@ int cmd_terrain(const std::vector<std::string>& args) {
   bounded_option(vm, "density", 0.0, limits::kMaxTerrainDensity, cells.density);
   bounded_option(vm, "cell", limits::kMinTerrainCell, limits::kMaxTerrainCell, cells.size);
   double clearance = 1e-3;
-  bounded_option(vm, "clearance", 0.0, limits::kMaxTerrainClearance, clearance);
+  bounded_option(vm, "clearance", limits::kMinTerrainClearance, limits::kMaxTerrainClearance, clearance);
   cells.seed = parse_seed(vm["seed"].as<std::string>());
   const RobotConfig robot = load_robot_option(vm);
   cells.clear_W = start_clear_box(robot.model, cells.size);
   const auto [lo, hi] = extent_option(vm["extent"].as<std::string>());
-  if ((hi - lo).x() / cells.size * (hi - lo).y() / cells.size > 4e6)
-    throw UsageError("--extent: more than 4e6 cells of " + format_double(cells.size, "%g") + " m to draw; choose a smaller window");
+  if (((hi - lo).x() / cells.size + 3) * ((hi - lo).y() / cells.size + 3) > 1e6)
+    throw UsageError("--extent: the window holds more than 1e6 cells of " + format_double(cells.size, "%g") +
+                     " m (to count and draw); choose a smaller window");
   const std::string out = vm["out"].as<std::string>();
   const std::string name = "cells-d" + format_double(cells.density, "%g") + "-s" + std::to_string(cells.seed);
   const nlohmann::json doc = cell_terrain_json(cells, clearance, name);
   const TerrainConfig cfg = parse_terrain(doc, out);
+  check_terrain_for_robot(cfg.terrain, robot.model, out);
   const auto [forbidden, all] = cfg.terrain.cell_count(lo, hi);
-  std::string svg_path;
+  std::string svg_path, svg;
   if (vm.count("svg")) {
     svg_path = out.size() > 5 && out.substr(out.size() - 5) == ".json" ? out.substr(0, out.size() - 5) + ".svg" : out + ".svg";
-    write_file_atomic(svg_path, terrain_figure(cfg.terrain, lo, hi, "Terrain " + name + " (W, window of --extent)"));
+    svg = terrain_figure(cfg.terrain, lo, hi, "Terrain " + name + " (W, window of --extent)");
   }
   write_file_atomic(out, doc.dump(2) + "\n");
+  if (!svg_path.empty()) {
+    try {
+      write_file_atomic(svg_path, svg);
+    } catch (...) {
+      std::filesystem::remove(out);
+      throw;
+    }
+  }
   std::cout << "terrain: " << out << (svg_path.empty() ? "" : " and " + svg_path) << "; " << forbidden << " of " << all
             << " cells in the window forbidden (" << format_double(all > 0 ? 100.0 * forbidden / all : 0.0, "%.1f") << " %)\n";
   return kExitOk;

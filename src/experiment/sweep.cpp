@@ -267,7 +267,7 @@ TerrainSweep read_terrain_sweep(const JsonNode& n, const std::string& file) {
   if (v != std::floor(v)) seed.fail("expected a whole number");
   t.seed = static_cast<std::uint64_t>(v);
   t.cell = n.number_in("cell", limits::kMinTerrainCell, limits::kMaxTerrainCell);
-  t.clearance = n.number_in("clearance", 0.0, limits::kMaxTerrainClearance);
+  t.clearance = n.number_in("clearance", limits::kMinTerrainClearance, limits::kMaxTerrainClearance);
   return t;
 }
 }  // namespace

@@ -314,7 +314,10 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
     std::vector<Region> uncut;
     bool cut_away = false;
     if (terrain_ && !pieces.empty()) {
-      if (trace) uncut = pieces;
+      if (trace) {
+        uncut = pieces;
+        trace->uncut.insert(trace->uncut.end(), uncut.begin(), uncut.end());
+      }
       pieces = cut_forbidden(pieces, *terrain_, params_.min_piece_area);
       cut_away = pieces.empty();
       forbidden_only += cut_away;

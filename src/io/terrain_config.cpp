@@ -64,11 +64,12 @@ TerrainConfig parse_terrain(const nlohmann::json& doc, const std::string& file) 
   Terrain& t = cfg.terrain;
   t.name = root.string_or("name", "terrain");
   root.string_or("description", "");
-  t.clearance = root.number_in_or("clearance", 1e-3, 0.0, limits::kMaxTerrainClearance);
+  t.clearance = root.number_in_or("clearance", 1e-3, limits::kMinTerrainClearance, limits::kMaxTerrainClearance);
   if (root.has("zones")) {
     const JsonNode zones = root.at("zones");
     const std::size_t n = zones.array_size();
     if (n > static_cast<std::size_t>(limits::kMaxTerrainZones)) zones.fail("at most " + std::to_string(limits::kMaxTerrainZones) + " zones");
+    long total_vertices = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const JsonNode z = zones.at(i);
       z.require_object();
@@ -81,6 +82,10 @@ TerrainConfig parse_terrain(const nlohmann::json& doc, const std::string& file) 
           holes.fail("at most " + std::to_string(limits::kMaxZoneHoles) + " holes");
         for (std::size_t h = 0; h < holes.array_size(); ++h) zone.holes_W.push_back(read_ring(holes.at(h)));
       }
+      total_vertices += static_cast<long>(zone.outer_W.size());
+      for (const auto& h : zone.holes_W) total_vertices += static_cast<long>(h.size());
+      if (total_vertices > limits::kMaxTerrainVertices)
+        z.fail("the zones have more than " + std::to_string(limits::kMaxTerrainVertices) + " vertices in all");
       if (const std::string problem = Terrain::zone_problem(zone); !problem.empty()) z.fail(problem);
       t.zones.push_back(std::move(zone));
     }
@@ -118,9 +123,9 @@ void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, co
   if (terrain.cells) {
     const auto box = start_clear_box(robot, 0.0);
     const double span = (box[1] - box[0]).maxCoeff();
-    if (span / terrain.cells->size > 1000.0)
+    if (span / terrain.cells->size > limits::kMaxTerrainCellsAcross)
       throw ConfigError(file, "/cells/size", "cells of " + format_double(terrain.cells->size, "%g") + " m are too small for this robot's reach (" +
-                                                 format_double(span, "%g") + " m: at most 1000 cells across)");
+                                                 format_double(span, "%g") + " m: at most " + format_double(limits::kMaxTerrainCellsAcross, "%g") + " cells across)");
   }
   for (const LegModel& leg : robot.legs)
     if (terrain.forbidden(leg.initial_foot_B))

@@ -609,9 +609,10 @@ std::string terrain_section(const std::vector<MaxVelocityRow>& rows, const std::
   }
   return "## Terrain: forbidden cells\n\nForward (crab angle 0) over random forbidden cells (`terrain/`; docs/model.md, "
          "\"Terrain\"): per density, the median over terrain seeds × starts of the highest speed that walked, and the "
-         "samples that walk at the lowest grid speed (" + f2(vmin < 1e9 ? vmin : 0.0) + " m/s). A free gait beats the periodic "
+         "samples that walk at the lowest grid speed (" + f2(vmin < 1e9 ? vmin : 0.0) + " m/s; the periodic gait runs start 0 "
+         "only, so its samples are the terrain seeds). A free gait beats the periodic "
          "baseline at " + (wins.empty() ? std::string("no density") : "densities " + wins) + ".\n\n"
-         "| density | wave: median speed | wave: walk | random: median speed | random: walk | periodic: speed | periodic: walk |\n"
+         "| density | wave: median speed | wave: walk | random: median speed | random: walk | periodic: median speed | periodic: walk |\n"
          "|---|---|---|---|---|---|---|\n" + out + "\n[![Terrain: speed and success rate against density](terrain.svg)](terrain.svg)\n\n";
 }
 
@@ -638,8 +639,15 @@ std::string write_report(const std::string& dir) {
   std::vector<MaxVelocityRow> terrain_rows;
   std::vector<SuccessRateRow> terrain_success;
   if (fs::exists(dir + "/terrain/max_velocity.csv")) {
-    terrain_rows = read_max_velocity(dir + "/terrain/max_velocity.csv", "crab");
-    if (fs::exists(dir + "/terrain/success_rate.csv")) terrain_success = read_success_rate(dir + "/terrain/success_rate.csv");
+    const std::string path = dir + "/terrain/max_velocity.csv";
+    terrain_rows = read_max_velocity(path, "crab");
+    const bool forward = std::any_of(terrain_rows.begin(), terrain_rows.end(), [](const auto& r) { return std::abs(r.param) < 1e-9; });
+    if (!terrain_rows.front().density)
+      throw ConfigError(path, "", "a terrain/ folder holds a density sweep (sweep --terrain-density); this one has no terrain_density column");
+    if (!forward) throw ConfigError(path, "", "a terrain/ folder holds a forward sweep (crab angle 0); this one has none");
+    const std::string success = dir + "/terrain/success_rate.csv";
+    if (!fs::exists(success)) throw ConfigError(success, "", "missing: the terrain figure needs it");
+    terrain_success = read_success_rate(success);
   }
   if (panels.empty() && terrain_rows.empty())
     throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn,terrain}/max_velocity.csv)");
@@ -672,6 +680,7 @@ std::string write_report(const std::string& dir) {
   } else {
     for (const auto& [m, rows] : panels)
       if (!rows.empty()) vmax_geom = rows.front().vmax;
+    if (panels.empty() && !terrain_rows.empty()) vmax_geom = terrain_rows.front().vmax;
   }
   std::string figs;
   auto best = [](const std::vector<MaxVelocityRow>& rows, const std::string& gait, double* at) {

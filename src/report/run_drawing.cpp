@@ -232,6 +232,10 @@ void draw_run(const std::string& dir) {
   }
   run.line(size + 28, 158, size + 44, 158, "#222", 2.0);
   run.text(size + 48, 162, "CoM path", 11);
+  if (summary.terrain) {
+    run.rect(size + 28, 188, 14, 12, "none", "#5d4037");
+    run.text(size + 48, 198, "forbidden ground (terrain)", 11);
+  }
   run.text(size + 30, 180, "grey triangles: support at each lift-off", 11);
   run.line(20, top + plot_h + 30, 20 + scale * 0.5, top + plot_h + 30, "#111", 3.0);
   run.text(20 + scale * 0.25, top + plot_h + 24, "0.5 m", 11, "middle");

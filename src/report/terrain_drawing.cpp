@@ -44,7 +44,7 @@ std::string terrain_figure(const Terrain& terrain, const Vec2& lo_W, const Vec2&
   draw_terrain(svg, terrain, lo_W, hi_W, map);
   const auto [forbidden, all] = terrain.cell_count(lo_W, hi_W);
   svg.text(margin, H - 14,
-           "grid 1 m; dark: forbidden" +
+           "grid 1 m; brown: forbidden" +
                (all > 0 ? "; " + std::to_string(forbidden) + " of " + std::to_string(all) + " cells (" +
                               format_double(100.0 * forbidden / all, "%.1f") + " %)"
                         : std::string()),

@@ -152,15 +152,16 @@ RunResult Simulator::run() {
       ++sample_index;
     }
   };
+  bool terrain_blocked = false;  // the last S1 attempts failed only because of forbidden ground
   auto finish_failure = [&](double tf, const Violation& v) {
     record_until(tf);
     out.kernel = gen.stats();
     out.success = false;
     out.end_time = tf;
-    out.failure_reason = v.reason;
+    out.failure_reason = v.reason + (terrain_blocked ? " (S1 found no foothold on allowed ground)" : "");
     out.failure_leg = v.leg;
     if (options_.record)
-      out.events.push_back({{"t", tf}, {"event", "failure"}, {"reason", v.reason},
+      out.events.push_back({{"t", tf}, {"event", "failure"}, {"reason", out.failure_reason},
                             {"leg", v.leg ? nlohmann::json(std::string(leg_name(*v.leg))) : nlohmann::json(nullptr)}});
   };
   std::optional<PeriodicGait> plan;
@@ -227,6 +228,7 @@ RunResult Simulator::run() {
           out.events.push_back(e);
         }
         if (d.found) lift(d.lt, d.foothold_W);
+        terrain_blocked = !d.found && d.reason.rfind("no foothold on allowed ground", 0) == 0;
       }
     }
     out.min_longitudinal_margin = std::min(out.min_longitudinal_margin, longitudinal_margin(t));

@@ -50,6 +50,16 @@ printf '{"zones": [{"outer": [[0.5, 0.5], [0.7, 0.5], [0.7, 0.6], [0.5, 0.6]]}]}
 "$bin" sweep --motion crab --angles 0 --speeds 0.2 --terrain-density 0:2:0.5 --quiet --out "$tmp/bad" 2>/dev/null
 [ $? -eq 2 ] && [ ! -e "$tmp/bad" ] || fail "--terrain-density above 0.9 must exit 2"
 
+"$bin" terrain --density 0.5 --extent 0:200:0:200 --svg --out "$tmp/big.json" >/dev/null 2>&1
+[ $? -eq 2 ] && [ ! -e "$tmp/big.json" ] && [ ! -e "$tmp/big.svg" ] || fail "terrain --svg of a 4e6-cell window must exit 2 and write nothing"
+"$bin" terrain --density 0.2 --clearance 0 --out "$tmp/c0.json" >/dev/null 2>&1
+[ $? -eq 2 ] && [ ! -e "$tmp/c0.json" ] || fail "terrain --clearance 0 must exit 2 (zones are closed)"
+"$bin" sweep --motion crab --angles 45deg --speeds 0.2 --duration 2 --gait wave --terrain-density 0:0.2:0.2 --quiet --out "$tmp/d45" ||
+  fail "density sweep at 45 deg"
+mkdir -p "$tmp/rep45" && cp -r "$tmp/d45" "$tmp/rep45/terrain"
+"$bin" report "$tmp/rep45" >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "forward sweep" "$tmp/err" && [ ! -e "$tmp/rep45/report.md" ] || fail "report of a terrain/ folder without crab angle 0: exit $rc"
+
 mkdir -p "$tmp/rep" && cp -r "$tmp/j1" "$tmp/rep/terrain"
 "$bin" report "$tmp/rep" >/dev/null || fail "report of a terrain sweep"
 [ -f "$tmp/rep/terrain.svg" ] && grep -q "## Terrain" "$tmp/rep/report.md" || fail "report lacks the terrain figure"

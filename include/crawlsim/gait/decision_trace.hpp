@@ -33,7 +33,9 @@ struct BasicDecisionTrace {
   std::vector<Region> O_rings; ///< O for each ring bound, largest ring first
   std::vector<Region> OD;      ///< O ∩ D pieces
   std::vector<BasicPieceTrace<FT>> pieces;    ///< every piece tried, every NLT
-  std::vector<Region> uncut;     ///< on terrain: the accepted NLT's pieces before the forbidden zones were cut away
+  /// On terrain: the accepted NLT's pieces before the forbidden zones were cut away (a decision
+  /// that failed: every NLT's).
+  std::vector<Region> uncut;
   std::vector<Region> combined;  ///< the accepted NLT's non-empty pieces (on allowed ground)
   std::optional<BasicPoint<FT>> chosen;
 };

@@ -28,7 +28,8 @@ nlohmann::json cell_terrain_json(const CellField& cells, double clearance, const
 /// of its reachable areas (frame B = W at t = 0), grown by one cell.
 std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell);
 /// ConfigError naming `file` when a foot of the robot's initial stance is on forbidden ground,
-/// or when the terrain's cells are too small for the robot's reach (over 1000 cells across).
+/// or when the terrain's cells are too small for the robot's reach (over limits::kMaxTerrainCellsAcross
+/// cells across).
 void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file);
 
 }  // namespace crawlsim
