@@ -10,6 +10,7 @@
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/sim/simulator.hpp"
 #include "crawlsim/theory/vmax.hpp"
+#include "sim_fixture.hpp"
 
 using namespace crawlsim;
 using exact::FT;
@@ -106,15 +107,7 @@ void check_transfers(const RunResult& r, const RobotModel& robot) {
 
 RunResult run(const RobotModel& robot, MotionType type, double speed, GaitMode mode, double crab = 0.0,
               double radius = 2.0, double duration = 25.0) {
-  MotionSpec m;
-  m.type = type;
-  m.speed = speed;
-  m.crab_angle = crab;
-  m.radius = radius;
-  m.duration = duration;
-  GaitParams g;
-  g.mode = mode;
-  return Simulator(robot, m, g).run();
+  return test::run_motion(robot, type, speed, mode, crab, radius, duration);
 }
 
 /// Shared fixture: the default robot at the Fig. 14 stance (feet at area centres, CoM 0.1 m

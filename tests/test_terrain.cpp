@@ -8,6 +8,7 @@
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/io/terrain_config.hpp"
 #include "crawlsim/sim/simulator.hpp"
+#include "sim_fixture.hpp"
 
 using namespace crawlsim;
 
@@ -38,20 +39,13 @@ double distance_to_forbidden(const Vec2& p, const CellField& c) {
   return best;
 }
 
+/// A 12-s run on `terrain` (events recorded, one timeline sample a minute).
 RunResult run_on(const RobotModel& robot, std::shared_ptr<const Terrain> terrain, MotionType type, double speed, GaitMode mode,
-                 double crab_angle = 0.0, double radius = 2.0, double duration = 12.0) {
-  MotionSpec m;
-  m.type = type;
-  m.speed = speed;
-  m.crab_angle = crab_angle;
-  m.radius = radius;
-  m.duration = duration;
-  GaitParams g;
-  g.mode = mode;
+                 double crab_angle = 0.0, double radius = 2.0) {
   SimOptions o;
   o.sample_period = 60.0;
   o.terrain = std::move(terrain);
-  return Simulator(robot, m, g, o).run();
+  return test::run_motion(robot, type, speed, mode, crab_angle, radius, 12.0, o);
 }
 
 }  // namespace

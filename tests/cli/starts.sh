@@ -6,13 +6,8 @@
 set -u
 bin=$1; fails=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/common.sh"
 args=(--motion crab --angles 0:90deg:45deg --speeds 0.2:0.8:0.3 --duration 5 --gait all --starts 5 --seed 42 --quiet)
-same() {
-  for f in runs.csv max_velocity.csv success_rate.csv starts.csv sweep.json sweep-spec.json; do
-    cmp -s "$1/$f" "$2/$f" || fail "$1/$f differs from $2/$f"
-  done
-}
 "$bin" sweep "${args[@]}" --jobs 1 --out "$tmp/j1" || { echo "FAIL: sweep --starts"; exit 1; }
 "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/j2" || fail "sweep --jobs 2"
 same "$tmp/j1" "$tmp/j2"

@@ -7,7 +7,7 @@
 set -u
 bin=$1; fails=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/common.sh"
 "$bin" terrain --density 0.25 --seed 9 --out "$tmp/a.json" --svg >/dev/null || fail "crawlsim terrain"
 "$bin" terrain --density 0.25 --seed 9 --out "$tmp/b.json" --svg >/dev/null || fail "crawlsim terrain (again)"
 cmp -s "$tmp/a.json" "$tmp/b.json" && cmp -s "$tmp/a.svg" "$tmp/b.svg" || fail "the same seed gives different terrain files"
@@ -17,11 +17,6 @@ xmllint --noout "$tmp/a.svg" || fail "terrain svg is not XML"
 
 args=(--motion crab --angles 0:90deg:90deg --speeds 0.1:0.5:0.2 --duration 4 --gait all --terrain-density 0:0.4:0.2
       --terrain-seeds 2 --terrain-seed 5 --quiet)
-same() {
-  for f in runs.csv max_velocity.csv success_rate.csv starts.csv sweep.json sweep-spec.json; do
-    cmp -s "$1/$f" "$2/$f" || fail "$2/$f differs from $1/$f"
-  done
-}
 "$bin" sweep "${args[@]}" --jobs 1 --out "$tmp/j1" || { echo "FAIL: density sweep"; exit 1; }
 "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/j2" || fail "density sweep --jobs 2"
 same "$tmp/j1" "$tmp/j2"

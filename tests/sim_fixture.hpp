@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "crawlsim/sim/simulator.hpp"
+
+namespace crawlsim::test {
+
+/// One run of the robot along a motion of `type` at `speed` [m/s] with gait `mode`: crab angle
+/// [rad], turn radius [m] and duration [s] as given, everything else at its defaults.
+inline RunResult run_motion(const RobotModel& robot, MotionType type, double speed, GaitMode mode, double crab_angle = 0.0,
+                            double radius = 2.0, double duration = 25.0, SimOptions options = {}) {
+  MotionSpec m;
+  m.type = type;
+  m.speed = speed;
+  m.crab_angle = crab_angle;
+  m.radius = radius;
+  m.duration = duration;
+  GaitParams g;
+  g.mode = mode;
+  return Simulator(robot, m, g, std::move(options)).run();
+}
+
+}  // namespace crawlsim::test
