@@ -113,8 +113,7 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
     throw UsageError("--starts does not apply to the periodic gait alone: its schedule places the feet");
   spec.robot_source = robot.source;
   check_sweep_size(spec, "crawlsim sweep");
-  sweep_terrains(spec, robot.model);
-  sweep_stances(spec, robot.model);
+  sweep_stances(spec, robot.model, sweep_terrains(spec, robot.model));
   return spec;
 }
 

@@ -368,10 +368,9 @@ std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec
   return out;
 }
 
-std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot) {
-  if (spec.terrain.generated() || !spec.terrain.any()) return start_stances(robot, spec.starts);
-  const auto terrain = sweep_terrains(spec, robot).front();
-  return start_stances(robot, spec.starts, terrain.get());
+std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot,
+                                       const std::vector<std::shared_ptr<const Terrain>>& terrains) {
+  return start_stances(robot, spec.starts, spec.terrain.generated() ? nullptr : terrains.front().get());
 }
 
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,
@@ -559,11 +558,11 @@ std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
   return out;
 }
 
-std::string starts_csv(const RobotModel& robot, const SweepSpec& spec) {
+std::string starts_csv(const std::vector<StartStance>& stances) {
   std::string out = "start,kind,draws";
   for (LegId leg : kAllLegs) out += "," + std::string(leg_name(leg)) + "_x_B_m," + std::string(leg_name(leg)) + "_y_B_m";
   out += "\n";
-  for (const StartStance& s : sweep_stances(spec, robot)) {
+  for (const StartStance& s : stances) {
     out += std::to_string(s.start) + "," + s.kind + "," + std::to_string(s.draws);
     for (const Vec2& f : s.feet_B) out += "," + fmt17(f.x()) + "," + fmt17(f.y());
     out += "\n";

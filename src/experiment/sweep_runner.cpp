@@ -75,7 +75,7 @@ nlohmann::json spec_document(const SweepSpec& spec, int k, int n) {
 }
 
 void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vector<RunRecord>& records,
-                   const RobotModel& robot, const nlohmann::json& provenance) {
+                   const RobotModel& robot, const std::vector<StartStance>& stances, const nlohmann::json& provenance) {
   const auto runs = enumerate_runs(spec);
   const double vmax = sweep_vmax(robot);
   write_file_atomic(dir + "/runs.csv", runs_csv(spec, runs, records));
@@ -84,16 +84,16 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
     for (double alpha : spec.params) vmax_alpha.push_back(directional_vmax(robot, alpha).vmax);
   write_file_atomic(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax, vmax_alpha));
   write_file_atomic(dir + "/success_rate.csv", success_rate_csv(spec, runs, records));
-  write_file_atomic(dir + "/starts.csv", starts_csv(robot, spec));
+  write_file_atomic(dir + "/starts.csv", starts_csv(stances));
   nlohmann::json sweep{{"crawlsim_version", std::string(version())},
                        {"inputs", spec.to_json()},
                        {"vmax_eq4", vmax},
                        {"runs", records.size()},
                        {"successes", std::count_if(records.begin(), records.end(), [](const RunRecord& r) { return r.success; })}};
   if (spec.starts.count > 1) {
-    nlohmann::json stances = nlohmann::json::array();
-    for (const StartStance& s : sweep_stances(spec, robot)) stances.push_back(s.to_json());
-    sweep["starts"] = stances;
+    nlohmann::json feet = nlohmann::json::array();
+    for (const StartStance& s : stances) feet.push_back(s.to_json());
+    sweep["starts"] = feet;
   }
   write_file_atomic(dir + "/sweep.json", sweep.dump(2) + "\n");
   write_file_atomic(dir + "/provenance.json", provenance.dump(2) + "\n");
@@ -219,7 +219,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   const auto t_start = std::chrono::steady_clock::now();
   check_sweep_size(spec, "sweep");
   const auto terrains = sweep_terrains(spec, robot.model);
-  const std::vector<StartStance> stances = sweep_stances(spec, robot.model);
+  const std::vector<StartStance> stances = sweep_stances(spec, robot.model, terrains);
   const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
   StopSignals signals;
   const int lock = claim_folder(opt, spec_document(spec, opt.shard_k, opt.shard_n));
@@ -305,7 +305,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
                                   {"kernels", kernel_summary(records)},
                                   {"wall_time_s", wall}, {"runs_executed", total},
                                   {"runs_resumed", static_cast<long>(mine.size()) - total}};
-  if (opt.shard_n == 1) write_outputs(opt.out_dir, spec, records, robot.model, provenance);
+  if (opt.shard_n == 1) write_outputs(opt.out_dir, spec, records, robot.model, stances, provenance);
   else write_file_atomic(opt.out_dir + "/provenance.json", provenance.dump(2) + "\n");
   ::close(lock);
   return records;
@@ -366,6 +366,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   const SweepSpec spec = SweepSpec::from_json(base->doc, spec_file);
   const RobotConfig robot = parse_robot(spec.robot_source, spec_file + "#/robot");
   const auto runs = enumerate_runs(spec);
+  const auto stances = sweep_stances(spec, robot.model, sweep_terrains(spec, robot.model));
   std::vector<RunRecord> records;
   for (const RunSpec& r : runs) {
     auto it = all.find(r.id);
@@ -377,7 +378,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   std::string ckpt;
   for (const RunRecord& r : records) ckpt += r.to_json().dump() + "\n";
   write_file_atomic(out_dir + "/checkpoint.jsonl", ckpt);
-  write_outputs(out_dir, spec, records, robot.model,
+  write_outputs(out_dir, spec, records, robot.model, stances,
                 {{"command_line", command_line}, {"merged_from", dirs}, {"kernels", kernel_summary(records)}});
 }
 

@@ -71,6 +71,13 @@ std::string actuator_section(const std::string& motion, const std::vector<MaxVel
          out;
 }
 
+/// The gait name in a CSV cell (ConfigError naming file:line and column unless wave, random or periodic).
+std::string gait_cell(const CsvTable& csv, std::size_t row, std::size_t col) {
+  const std::string& g = csv.text(row, col);
+  if (!parse_gait_mode(g)) csv.fail(row, col, "expected wave, random or periodic, found \"" + g + "\"");
+  return g;
+}
+
 std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
   std::vector<MaxVelocityRow> out;
   for (const auto& r : rows)
@@ -172,9 +179,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
     r.motion = csv.text(i, c_motion);
     if (!motion.empty() && r.motion != motion)
       csv.fail(i, c_motion, "expected motion " + motion + " (the folder's name), found \"" + r.motion + "\"");
-    r.gait = csv.text(i, c_gait);
-    if (r.gait != "wave" && r.gait != "random" && r.gait != "periodic")
-      csv.fail(i, c_gait, "expected wave, random or periodic, found \"" + r.gait + "\"");
+    r.gait = gait_cell(csv, i, c_gait);
     r.direction = csv.text(i, c_dir);
     if (!motion.empty() && (motion == "crab") != crab)
       csv.fail(i, c_param, std::string("a ") + motion + " sweep has column " + (motion == "crab" ? "crab_angle_rad" : "radius_m"));
@@ -222,7 +227,7 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
   std::vector<SuccessRateRow> rows;
   for (std::size_t i = 0; i < csv.rows(); ++i) {
     SuccessRateRow r;
-    r.gait = csv.text(i, c_gait);
+    r.gait = gait_cell(csv, i, c_gait);
     r.direction = csv.text(i, c_dir);
     r.param = csv.number(i, c_param);
     if (std::abs(r.param) > limits::kMaxRadius) csv.fail(i, c_param, "out of range");
@@ -237,8 +242,6 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
     }
     if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > 1e-9)
       csv.fail(i, c_rate, "must be successes / samples");
-    if (r.gait != "wave" && r.gait != "random" && r.gait != "periodic")
-      csv.fail(i, c_gait, "expected wave, random or periodic, found \"" + r.gait + "\"");
     rows.push_back(r);
   }
   return rows;
@@ -476,7 +479,7 @@ std::string robot_section(const std::string& dir, std::map<std::string, std::str
   const SweepSpec spec = SweepSpec::from_json(load_json_file(file), file);
   const RobotModel robot = parse_robot(spec.robot_source, file + "#/robot").model;
   std::vector<std::array<Vec2, kLegCount>> stances;
-  for (const StartStance& s : sweep_stances(spec, robot))
+  for (const StartStance& s : sweep_stances(spec, robot, sweep_terrains(spec, robot)))
     if (s.start > 0) stances.push_back(s.feet_B);
   pending[dir + "/robot.svg"] = (robot_top_view(robot, "The robot swept: " + robot.name + " (top view, frame B)", stances));
   std::string md = "[![Top view of the robot: body, pivots, reachable areas, initial stance and CoM](robot.svg)](robot.svg)\n\n";

@@ -15,6 +15,8 @@
 namespace crawlsim {
 
 namespace {
+constexpr const char* kPeriodicOnForbidden = "periodic gait: scheduled foothold in a forbidden zone";
+
 std::string num(double v) { return format_double(v, "%.17g"); }
 
 nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
@@ -176,7 +178,7 @@ RunResult Simulator::run() {
     feet_W_ = plan->initial_feet();
     for (LegId leg : kAllLegs)
       if (on_forbidden(feet_W_[static_cast<std::size_t>(index(leg))])) {
-        finish_failure(0.0, Violation{"periodic gait: scheduled foothold in a forbidden zone", leg});
+        finish_failure(0.0, Violation{kPeriodicOnForbidden, leg});
         return out;
       }
   }
@@ -282,7 +284,7 @@ RunResult Simulator::run() {
         return out;
       }
       if (on_forbidden(tr.to_W)) {
-        finish_failure(t, Violation{plan ? "periodic gait: scheduled foothold in a forbidden zone"
+        finish_failure(t, Violation{plan ? kPeriodicOnForbidden
                                          : "foot landed in a forbidden zone",
                                     tr.leg});
         out.distance = motion_->path_length(t);

@@ -50,11 +50,13 @@ std::vector<BasicLine<FT>> outside_lines(const ForbiddenPart& p, double clearanc
   return out;
 }
 
-/// A piece with the part edges it was cut by: key and whether it lies outside (true) or inside.
+/// A piece, its bounding box (approximate) and the part edges it was cut by: key and whether it
+/// lies outside (true) or inside.
 template <class FT>
 struct Cutting {
   BasicConvexRegion<FT> region;
   std::vector<std::pair<std::int64_t, bool>> sides;
+  std::pair<Vec2, Vec2> box;
 
   const std::pair<std::int64_t, bool>* side_of(std::int64_t key) const {
     for (const auto& s : sides)
@@ -76,7 +78,7 @@ std::vector<BasicConvexRegion<FT>> cut_forbidden(const std::vector<BasicConvexRe
     const auto box = box_of(piece);
     parts.clear();
     terrain.parts_in_box(box.first - pad, box.second + pad, parts);
-    std::vector<Cutting<FT>> work{{piece, {}}}, next;
+    std::vector<Cutting<FT>> work{{piece, {}, box}}, next;
     for (const ForbiddenPart& part : parts) {
       Vec2 lo = part.vertices_W.front(), hi = lo;
       for (const Vec2& v : part.vertices_W) {
@@ -86,7 +88,7 @@ std::vector<BasicConvexRegion<FT>> cut_forbidden(const std::vector<BasicConvexRe
       const auto outside = outside_lines<FT>(part, terrain.clearance);
       next.clear();
       for (Cutting<FT>& w : work) {
-        if (!overlap(box_of(w.region), lo - pad, hi + pad)) {
+        if (!overlap(w.box, lo - pad, hi + pad)) {
           next.push_back(std::move(w));
           continue;
         }
@@ -95,14 +97,16 @@ std::vector<BasicConvexRegion<FT>> cut_forbidden(const std::vector<BasicConvexRe
           const std::int64_t key = part.edge_keys[k];
           if (const auto* known = rest.side_of(key)) {
             if (known->second) {
+              rest.box = box_of(rest.region);
               next.push_back(std::move(rest));
-              rest.region = {};
+              break;
             }
             continue;
           }
-          Cutting<FT> o{rest.region.clipped(outside[k]), rest.sides};
+          Cutting<FT> o{rest.region.clipped(outside[k]), rest.sides, {}};
           if (!o.region.empty() && !(o.region.measure() < FT(min_piece_area))) {
             o.sides.emplace_back(key, true);
+            o.box = box_of(o.region);
             next.push_back(std::move(o));
           }
           rest.region = rest.region.clipped(opposite(outside[k]));

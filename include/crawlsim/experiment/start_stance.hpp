@@ -23,7 +23,6 @@ struct StartSpec {
   double perturb = 0.0;    ///< E [m]; 0: random stances
   double margin = 0.0;     ///< random stances: distance kept from the area boundary [m]
 
-  bool random() const { return count > 1 && perturb == 0.0; }
   nlohmann::json to_json() const;
 };
 

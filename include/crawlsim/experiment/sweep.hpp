@@ -123,9 +123,10 @@ std::string spec_fingerprint(const SweepSpec& spec);
 /// ConfigError/UsageError when a terrain file is invalid or a start stands on forbidden ground.
 std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec, const RobotModel& robot);
 
-/// The stances of the sweep's starts (on a terrain file, feet on forbidden ground are redrawn;
-/// generated terrains keep the start area free).
-std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot);
+/// The stances of the sweep's starts on its `terrains` (sweep_terrains): on a terrain file, feet
+/// on forbidden ground are redrawn; generated terrains keep the start area free.
+std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot,
+                                       const std::vector<std::shared_ptr<const Terrain>>& terrains);
 
 /// Runs one simulation (no timeline) from stances[run.start] (start_stances of the spec) on
 /// terrains[run.terrain] and returns its record.
@@ -133,7 +134,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
                       const std::vector<StartStance>& stances, const std::vector<std::shared_ptr<const Terrain>>& terrains,
                       KernelKind kernel = KernelKind::Filtered);
 /// starts.csv: one row per start (index, kind, draws, the four feet in B).
-std::string starts_csv(const RobotModel& robot, const SweepSpec& spec);
+std::string starts_csv(const std::vector<StartStance>& stances);
 
 /// Per kernel over the records: {"filtered": {"runs", "decisions", "fallbacks"}, ...} (provenance).
 nlohmann::json kernel_summary(const std::vector<RunRecord>& records);
