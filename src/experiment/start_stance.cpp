@@ -113,6 +113,7 @@ std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec&
 }
 
 RobotModel with_stance(RobotModel robot, const StartStance& stance) {
+  if (stance.kind == "random") robot.start_com_offset_motion.reset();
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     robot.legs[i].initial_foot_B = stance.feet_B[i];

@@ -147,7 +147,8 @@ BasicConvexRegion<FT> abc_piece(const BasicStepContext<FT>& c, LegId nlt, const 
 
 template <class FT>
 std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2,
-                                                           const FT& s_lift, double fraction) {
+                                                           const FT& s_lift, double fraction,
+                                                           const Vec2& nlt_line_B) {
   using Region = BasicConvexRegion<FT>;
   using Point = BasicPoint<FT>;
   LegId other = LegId::LF;
@@ -161,7 +162,7 @@ std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContex
   const Region reach = c.frame->area_at(nlt, s_lift);
   const BasicVector<FT> u = c.frame->com_at(s_lift + 1) - c.frame->com_at(s_lift);
   const Point nominal = point_of<FT>(c.frame->motion().body_pose(c.frame->s0() + settle(s_lift))
-                                         .to_world(c.frame->robot().leg(nlt).area.centroid_B()));
+                                         .to_world(nlt_line_B));
   std::optional<FT> t_exit;
   for (const BasicLine<FT>& l : reach.edge_lines()) {
     if (l.side(nominal) < 0) continue;
@@ -195,8 +196,8 @@ BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>& piece, const std::opt
 
 template <class FT>
 BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2, const FT& s_lift,
-                                     const BasicConvexRegion<FT>& piece, double fraction) {
-  return clip_by(piece, next_lift_wedges(c, nlt, nlt2, s_lift, fraction));
+                                     const BasicConvexRegion<FT>& piece, double fraction, const Vec2& nlt_line_B) {
+  return clip_by(piece, next_lift_wedges(c, nlt, nlt2, s_lift, fraction, nlt_line_B));
 }
 
 #define CRAWLSIM_INSTANTIATE(FT)                                                                                 \
@@ -209,9 +210,9 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
                                            const BasicConvexRegion<FT>*, int, double, BasicPieceTrace<FT>*,      \
                                            const BasicConvexRegion<FT>*, const std::pair<FT, FT>*);              \
   template BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>&, LegId, LegId, const FT&,            \
-                                                const BasicConvexRegion<FT>&, double);                           \
+                                                const BasicConvexRegion<FT>&, double, const Vec2&);                       \
   template std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContext<FT>&, LegId, LegId,  \
-                                                                      const FT&, double);                        \
+                                                                      const FT&, double, const Vec2&);                   \
   template BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>&, const std::optional<std::vector<BasicLine<FT>>>&);
 CRAWLSIM_INSTANTIATE(exact::FT)
 CRAWLSIM_INSTANTIATE(filtered::FT)

@@ -51,6 +51,22 @@ std::vector<int> rank_with_tolerance(std::vector<Ranked<FT>> items, double toler
   }
   return out;
 }
+/// The pieces' parts at least `clearance` [m] from the CoM path's line on the given side (left:
+/// +1), or the pieces themselves when no part is left (docs/model.md, "Side clearance").
+template <class FT>
+std::vector<BasicConvexRegion<FT>> keep_side(const BasicStepContext<FT>& c, const std::vector<BasicConvexRegion<FT>>& pieces,
+                                             int side, double clearance, double min_area) {
+  const BasicPoint<FT> o = c.frame->com_at(FT(0));
+  const BasicLine<FT> path(o, c.frame->com_at(FT(1)) - o);
+  const FT sd(side);
+  const BasicLine<FT> keep(path.a() * sd, path.b() * sd, path.c() * sd - FT(clearance));
+  std::vector<BasicConvexRegion<FT>> out;
+  for (const auto& p : pieces) {
+    auto q = p.clipped(keep);
+    if (!q.empty() && !(q.measure() < FT(min_area))) out.push_back(std::move(q));
+  }
+  return out.empty() ? pieces : out;
+}
 }  // namespace
 
 double sequence_angle(const RobotModel& robot, double angle) {
@@ -160,9 +176,30 @@ std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec
   return out;
 }
 
-Vec2 GaitGenerator::nominal_B(LegId leg, double s) const {
+int GaitGenerator::crawl_side(LegId leg, double s) const {
+  const auto seq = wave_sequence(s);
+  const auto pos = std::find(seq.begin(), seq.end(), leg) - seq.begin();
+  return pos == 0 || pos == 3 ? 1 : -1;
+}
+
+Vec2 GaitGenerator::line_origin_B(LegId leg, double s) const {
   const auto& area = robot_.leg(leg).area;
   const Vec2 c = area.centroid_B();
+  const double e = params_.side_clearance;
+  if (!(e > 0.0)) return c;
+  const Pose2 pose = motion_.body_pose(s);
+  const Vec2 u = pose.to_body(pose.origin_W + motion_.tangent_W(s)).normalized();
+  const Vec2 n(-u.y(), u.x());
+  const int side = crawl_side(leg, s);
+  const double lateral = side * n.dot(c - robot_.com_B);
+  if (!(lateral < e)) return c;
+  const Vec2 moved = c + side * (e - lateral) * n;
+  return convex_inner_distance(area.vertices_B(), moved) > 0.0 ? moved : c;
+}
+
+Vec2 GaitGenerator::nominal_B(LegId leg, double s) const {
+  const auto& area = robot_.leg(leg).area;
+  const Vec2 c = line_origin_B(leg, s);
   if (!params_.nominal_stroke_front) return c;
   const Pose2 pose = motion_.body_pose(s);
   const Vec2 u_B = pose.to_body(pose.origin_W + motion_.tangent_W(s));
@@ -274,6 +311,7 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
     std::vector<Region> pieces;
     const LegId nlt2 = next_after(seq, c, lt, nlt);
     const bool next_lift = params_.next_lift_check && nlt2 != lt;
+    const Vec2 nlt_line = line_origin_B(nlt, s);
     const auto& f_lt = c.feet[static_cast<std::size_t>(index(lt))];
     for (const LiftInstant<FT>& lift : instants) {
       const FT& sl = lift.s;
@@ -284,12 +322,12 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
         Region base = abc_piece(c, nlt, lift, lookahead, static_cast<const Region*>(nullptr), params_.disk_vertices,
                                 params_.arc_sample_step, trace ? &pt : nullptr, trace ? &trace->window : nullptr, o_span);
         if (next_lift && !base.empty()) {
-          if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, sl, params_.next_lift_fraction);
+          if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, sl, params_.next_lift_fraction, nlt_line);
           base = clip_by(base, *wedges);
         }
         return base;
       };
-      if (trace && next_lift) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction);
+      if (trace && next_lift) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction, nlt_line);
       const Region base = frame.straight() ? Region() : abc(nullptr);
       for (const Ring& ring : od_pieces) {
         Region p;
@@ -311,6 +349,8 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
         if (!(ring.r < r_lift)) break;
       }
     }
+    if (frame.straight() && params_.side_clearance > 0.0 && !pieces.empty())
+      pieces = keep_side(c, pieces, crawl_side(lt, s), params_.side_clearance, params_.min_piece_area);
     std::vector<Region> uncut;
     bool cut_away = false;
     if (terrain_ && !pieces.empty()) {

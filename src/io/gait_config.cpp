@@ -10,7 +10,7 @@ namespace crawlsim {
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step", "km_tolerance", "nominal"});
+                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step", "km_tolerance", "nominal", "side_clearance"});
   if (root.has("$schema")) root.string("$schema");
   GaitParams g;
   g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
@@ -49,6 +49,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   g.arc_sample_step = root.number_in_or("arc_sample_step", g.arc_sample_step, limits::kMinArcStep, limits::kMaxArcStep);
   g.nominal_stroke_front = root.one_of("nominal", {"centre", "stroke-front"}, std::string(g.nominal_stroke_front ? "stroke-front" : "centre")) == "stroke-front";
   g.km_tolerance = root.number_in_or("km_tolerance", g.km_tolerance, 0.0, 0.1);
+  g.side_clearance = root.number_in_or("side_clearance", g.side_clearance, 0.0, 0.5);
   return g;
 }
 
@@ -60,6 +61,7 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"tie_break", tie_break_name(g.tie_break)},
           {"km_tolerance", g.km_tolerance},
           {"nominal", g.nominal_stroke_front ? "stroke-front" : "centre"},
+          {"side_clearance", g.side_clearance},
           {"disk_vertices", g.disk_vertices},
           {"lift_samples", g.lift_samples},
           {"wave_lookahead", g.wave_lookahead},

@@ -143,10 +143,13 @@ LegModel read_leg(const JsonNode& leg) {
 void read_initial_stance(const JsonNode& root, RobotModel& r) {
   std::optional<JsonNode> feet_node;
   std::optional<Vec2> com_offset;
+  bool motion_frame = false;
   if (root.has("initial_stance")) {
     const JsonNode s = root.at("initial_stance");
-    s.allow_only({"feet", "com_offset"});
+    s.allow_only({"feet", "com_offset", "frame"});
     if (s.has("com_offset")) com_offset = bounded_point(s.at("com_offset"));
+    motion_frame = s.one_of("frame", {"body", "motion"}, std::string("body")) == "motion";
+    if (motion_frame && !com_offset) s.at("frame").fail("\"motion\" turns com_offset with the direction of motion; give com_offset");
     if (s.has("feet")) {
       feet_node = s.at("feet");
       if (feet_node->raw().is_string()) {
@@ -161,6 +164,7 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
   Vec2 centres(0.0, 0.0);
   for (const LegModel& m : r.legs) centres += m.area.centroid_B() / 4.0;
   const Vec2 shift = com_offset ? Vec2(r.com_B - *com_offset - centres) : Vec2(0.0, 0.0);
+  if (motion_frame) r.start_com_offset_motion = com_offset;
   for (LegModel& m : r.legs) {
     if (feet_node) {
       const JsonNode f = feet_node->at(std::string(leg_name(m.id)));
@@ -171,6 +175,9 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
       if (!m.area.contains_B(m.initial_foot_B))
         root.at("initial_stance").at("com_offset").fail("shifting the feet by this offset puts " + std::string(leg_name(m.id)) +
                                                         "'s initial foot outside its reachable area");
+      if (motion_frame && !(m.area.inner_distance_B(m.area.centroid_B() + shift + *com_offset) >= com_offset->norm()))
+        root.at("initial_stance").at("com_offset").fail("turned with the direction of motion, this offset puts " +
+                                                        std::string(leg_name(m.id)) + "'s initial foot outside its reachable area for some direction");
     }
   }
 }

@@ -2,6 +2,7 @@
 #include "crawlsim/robot/robot_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace crawlsim {
@@ -14,6 +15,17 @@ double RobotModel::stroke_x() const {
 
 bool RobotModel::has_three_dof_legs() const {
   return std::any_of(legs.begin(), legs.end(), [](const LegModel& l) { return l.three_dof.has_value(); });
+}
+
+std::array<Vec2, kLegCount> RobotModel::initial_feet_B(double direction_B) const {
+  std::array<Vec2, kLegCount> feet{};
+  for (const LegModel& l : legs) feet[static_cast<std::size_t>(index(l.id))] = l.initial_foot_B;
+  if (!start_com_offset_motion) return feet;
+  const Vec2& o = *start_com_offset_motion;
+  const double c = std::cos(direction_B), s = std::sin(direction_B);
+  const Vec2 turned(c * o.x() - s * o.y(), s * o.x() + c * o.y());
+  for (Vec2& f : feet) f += o - turned;
+  return feet;
 }
 
 double RobotModel::gap_d() const {

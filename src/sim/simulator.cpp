@@ -25,9 +25,10 @@ nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), 
 Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
     : robot_(robot), spec_(motion), gait_(gait), options_(options), motion_(make_motion(motion, robot.com_B)),
       areas_(std::make_shared<KernelAreas>(robot)) {
+  const auto feet_B = robot.initial_feet_B(motion_->crab_angle_B(0.0));
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
-    feet_W_[i] = robot.leg(leg).initial_foot_B;
+    feet_W_[i] = feet_B[i];
     contact_[i] = true;
   }
   const bool forces = robot.body.mass_kg.has_value();

@@ -66,11 +66,12 @@ BasicConvexRegion<FT> abc_piece(const BasicStepContext<FT>& c, LegId nlt, const 
 /// Area C, second part (docs/model.md): the leg after NLT, `nlt2`, can be lifted at
 /// s_L2 = s_L + TD_min + fraction·(latest − s_L − TD_min), latest = min(KM_nlt2, KM_other) − TD_min:
 /// c(s_L2) ∈ triangle(P, f_other, NLT's estimated foothold), NLT's foothold estimated at the
-/// front of its reach at s_L: where the ray from its area's centre along the motion leaves the area.
+/// front of its reach at s_L: where the ray from `nlt_line_B` (a point of NLT's area in B: its
+/// centre, or the centre moved by the side clearance) along the motion leaves the area.
 /// Clips `piece`; empty when impossible.
 template <class FT>
 BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2, const FT& s_lift,
-                                     const BasicConvexRegion<FT>& piece, double fraction = 0.5);
+                                     const BasicConvexRegion<FT>& piece, double fraction, const Vec2& nlt_line_B);
 
 using StepContext = BasicStepContext<exact::FT>;
 
@@ -79,7 +80,7 @@ using StepContext = BasicStepContext<exact::FT>;
 /// when the next lift is impossible.
 template <class FT>
 std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContext<FT>& c, LegId nlt, LegId nlt2,
-                                                           const FT& s_lift, double fraction = 0.5);
+                                                           const FT& s_lift, double fraction, const Vec2& nlt_line_B);
 /// `piece` clipped by each line in turn (positive sides); empty when `lines` is nothing.
 template <class FT>
 BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>& piece, const std::optional<std::vector<BasicLine<FT>>>& lines);

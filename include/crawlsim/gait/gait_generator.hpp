@@ -102,8 +102,14 @@ class GaitGenerator {
   /// filtered one cannot decide (counted in stats_).
   template <class Fn>
   auto with_kernel(bool exact_only, Fn fn) const;
-  /// The nominal foothold of `leg` in B at path length s (GaitParams::nominal_stroke_front).
+  /// The nominal foothold of `leg` in B at path length s (GaitParams::nominal_stroke_front):
+  /// on the line along the motion through line_origin_B.
   Vec2 nominal_B(LegId leg, double s) const;
+  /// +1 when `leg` is a left leg of the crawl sequence at s (front-left, rear-left), else −1.
+  int crawl_side(LegId leg, double s) const;
+  /// The area centroid of `leg` in B, moved perpendicular to the motion until it is
+  /// side_clearance from the CoM path on the leg's crawl side, when nearer (and still inside).
+  Vec2 line_origin_B(LegId leg, double s) const;
   /// The leg expected to follow NLT: next in the wave sequence (wave), else the lower-KM one of
   /// the two legs left (random mode's preference by rising KM; within km_tolerance, the earlier
   /// in the wave sequence).

@@ -52,7 +52,17 @@ struct RobotModel {
   double safety_margin = 0.0;  ///< erodes every support polygon [m]
   BodyMass body;
 
+  /// Fig. 14's initial condition read in the motion frame (`initial_stance.frame: "motion"`,
+  /// docs/model.md "Initial stance"): when set, a run starts from the area centres shifted so
+  /// that the CoM starts at this offset [m] from the feet's centroid, x along the direction of
+  /// motion at the start and y to its left; the legs' initial_foot_B are that stance for
+  /// forward motion (plus any perturbation of a start, kept as it is).
+  std::optional<Vec2> start_com_offset_motion;
+
   bool has_three_dof_legs() const;
+  /// The feet a run moving along `direction_B` [rad] at the start begins with, in B [m]:
+  /// initial_foot_B, turned to that direction for a motion-frame initial condition.
+  std::array<Vec2, kLegCount> initial_feet_B(double direction_B) const;
 
   const LegModel& leg(LegId id) const { return legs[static_cast<std::size_t>(index(id))]; }
   /// Stroke: the reachable area's extent along body x [m] (l_step of eq. 2–5; same for all legs
