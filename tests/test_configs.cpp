@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
@@ -41,6 +43,35 @@ TEST_CASE("the default robot reads Fig. 14 as the initial condition: CoM at the 
   Vec2 centroid(0.0, 0.0);
   for (const LegModel& m : r.legs) centroid += m.initial_foot_B / 4.0;
   CHECK(r.com_B.x() - centroid.x() == Approx(-0.1));
+}
+
+TEST_CASE("the default robot's initial condition turns with the motion: the CoM starts 0.1 m behind the feet along it",
+          "[config][stance]") {
+  const RobotModel r = default_robot().model;
+  REQUIRE(r.start_com_offset_motion.has_value());
+  for (double deg : {0.0, 45.0, 90.0, 180.0, 233.0, 360.0}) {
+    INFO("direction " << deg << " deg");
+    const double a = deg * kPi / 180.0;
+    const auto feet = r.initial_feet_B(a);
+    Vec2 centroid(0.0, 0.0);
+    for (const Vec2& f : feet) centroid += f / 4.0;
+    CHECK(r.com_B.x() - centroid.x() == Approx(-0.1 * std::cos(a)).margin(1e-12));
+    CHECK(r.com_B.y() - centroid.y() == Approx(-0.1 * std::sin(a)).margin(1e-12));
+    for (const LegModel& m : r.legs) {
+      const Vec2& f = feet[static_cast<std::size_t>(index(m.id))];
+      CHECK(m.area.contains_B(f));
+      CHECK((f - m.area.centroid_B()).norm() == Approx(0.1));
+    }
+  }
+  const auto forward = r.initial_feet_B(0.0);
+  for (const LegModel& m : r.legs) CHECK(forward[static_cast<std::size_t>(index(m.id))] == m.initial_foot_B);
+}
+
+TEST_CASE("a body-frame initial condition does not turn with the motion", "[config][stance]") {
+  const RobotModel r = load_robot_file(kSource + "/configs/robots/three-dof-leg.json").model;
+  CHECK_FALSE(r.start_com_offset_motion.has_value());
+  const auto feet = r.initial_feet_B(kPi / 2);
+  for (const LegModel& m : r.legs) CHECK(feet[static_cast<std::size_t>(index(m.id))] == m.initial_foot_B);
 }
 
 TEST_CASE("the rear-CoM robot keeps the earlier reading: CoM 0.1 m behind, feet at the area centres", "[config]") {

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Omni-directional crab motion (docs/model.md, "Known findings"), default robot, wave gait, 25 s,
+# speeds 0.05:1.1:0.05: every crab angle of a 15-degree grid walks at least 0.3 m/s; on a 1-degree
+# grid from 30 to 60 degrees no angle's maximum is more than 0.1 m/s below the mean of its two
+# neighbours; the 4-fold symmetric robot walks exactly along its diagonal (45 degrees), within
+# 0.05 m/s of 46 degrees.
+set -u
+bin=$1; root=$2; fails=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/common.sh"
+maxima() { awk -F, 'NR > 1 { print $4, $6 }' "$1/max_velocity.csv"; }
+"$bin" sweep --motion crab --angles 0:345deg:15deg --gait wave --jobs 2 -q --out "$tmp/c15" || fail "15-degree sweep"
+while read -r deg v; do
+  awk -v v="$v" 'BEGIN { exit !(v >= 0.3) }' || fail "crab angle $deg deg walks only $v m/s (< 0.3)"
+done < <(maxima "$tmp/c15")
+[ "$(maxima "$tmp/c15" | wc -l)" -eq 24 ] || fail "the 15-degree grid has not 24 angles"
+"$bin" sweep --motion crab --angles 30deg:60deg:1deg --gait wave --jobs 2 -q --out "$tmp/c1" || fail "1-degree sweep"
+dips=$(maxima "$tmp/c1" | awk '{ a[NR] = $1; v[NR] = $2 } END {
+  for (i = 2; i < NR; ++i) if (v[i] < (v[i - 1] + v[i + 1]) / 2 - 0.1 - 1e-9) printf "%s:%s ", a[i], v[i] }')
+[ -z "$dips" ] || fail "1-degree grid: angles more than 0.1 m/s below their neighbours' mean: $dips"
+[ "$(maxima "$tmp/c1" | wc -l)" -eq 31 ] || fail "the 1-degree grid has not 31 angles"
+"$bin" sweep --motion crab --robot "$root/configs/robots/square-diagonal.json" --angles 45deg:46deg:1deg --gait wave \
+  --jobs 2 -q --out "$tmp/sq" || fail "square-robot sweep"
+read -r _ v45 < <(maxima "$tmp/sq" | sed -n 1p)
+read -r _ v46 < <(maxima "$tmp/sq" | sed -n 2p)
+awk -v a="$v45" -v b="$v46" 'BEGIN { d = a - b; exit !(a > 0 && d <= 0.05 + 1e-9 && d >= -0.05 - 1e-9) }' \
+  || fail "square robot: 45 deg walks $v45 m/s, 46 deg $v46 m/s"
+[ $fails -eq 0 ] && echo "omni: all checks passed"
+exit $((fails > 0))
