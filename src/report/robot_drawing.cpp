@@ -70,7 +70,8 @@ std::string robot_top_view(const RobotModel& robot, const std::string& title,
   svg.text(12 + scale * bar / 2, H - 18, format_double(bar, "%g") + " m", 10, "middle");
   svg.text(W - 12, H - 24, "grey: reachable areas; dark: body and pivots; yellow: CoM", 10, "end", "#555");
   svg.text(W - 12, H - 10,
-           "blue: initial stance and its support pattern" + std::string(other_stances.empty() ? "" : "; red dots: the starts' feet"),
+           std::string(robot.start_com_offset_motion ? "blue: initial stance for forward motion (it turns with the direction)" : "blue: initial stance") +
+               " and its support pattern" + std::string(other_stances.empty() ? "" : "; red dots: the starts' feet"),
            10, "end", "#555");
   svg.end_group();
   return svg.str();
