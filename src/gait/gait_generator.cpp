@@ -24,16 +24,19 @@ int crab_sector(double angle) {
 }
 
 namespace {
-/// One leg to rank: its KM [m], a tie rank (lower first) and its id.
+/// One leg to rank: its KM [m], a tie rank (lower first), its id, and its foot's distance from
+/// the CoM path [m] (larger first; 0 where it does not count).
 template <class FT>
 struct Ranked {
   FT km;
   int tie_rank;
   int id;
+  double lateral = 0.0;
 };
 
 /// By rising KM; KMs within `tolerance` [m] of the lowest remaining one count as equal and go by
-/// (tie_rank, id). Returns the ids in order.
+/// the lowest tie_rank, then the largest lateral distance (distances within `tolerance` count as
+/// equal), then the lowest id. Returns the ids in order.
 template <class FT>
 std::vector<int> rank_with_tolerance(std::vector<Ranked<FT>> items, double tolerance) {
   std::vector<int> out;
@@ -41,13 +44,21 @@ std::vector<int> rank_with_tolerance(std::vector<Ranked<FT>> items, double toler
   while (!items.empty()) {
     FT lowest = items.front().km;
     for (const Ranked<FT>& it : items) lowest = min_of(lowest, it.km);
-    auto best = items.end();
-    for (auto it = items.begin(); it != items.end(); ++it) {
-      if (it->km > lowest + tol) continue;
-      if (best == items.end() || std::tie(it->tie_rank, it->id) < std::tie(best->tie_rank, best->id)) best = it;
-    }
-    out.push_back(best->id);
-    items.erase(best);
+    std::vector<std::size_t> tied;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (!(items[i].km > lowest + tol)) tied.push_back(i);
+    int rank = items[tied.front()].tie_rank;
+    for (std::size_t i : tied) rank = std::min(rank, items[i].tie_rank);
+    double widest = 0.0;
+    for (std::size_t i : tied)
+      if (items[i].tie_rank == rank) widest = std::max(widest, items[i].lateral);
+    std::size_t best = items.size();
+    for (std::size_t i : tied)
+      if (items[i].tie_rank == rank && items[i].lateral >= widest - tolerance &&
+          (best == items.size() || items[i].id < items[best].id))
+        best = i;
+    out.push_back(items[best].id);
+    items.erase(items.begin() + static_cast<std::ptrdiff_t>(best));
   }
   return out;
 }
@@ -140,7 +151,10 @@ std::vector<LegId> GaitGenerator::leg_preference_in(double s, const std::array<V
     const LegId leg = seq[static_cast<std::size_t>(pos)];
     const LegId next = seq[static_cast<std::size_t>((pos + 1) % kLegCount)];
     const int tie_rank = (ok(leg) ? 0 : 2) + (ok(next) ? 0 : 1);
-    ranked.push_back({frame.km(leg, point_of<FT>(feet_W[static_cast<std::size_t>(index(leg))])), tie_rank, pos});
+    const Vec2& f = feet_W[static_cast<std::size_t>(index(leg))];
+    const Vec2 o = motion_.com_W(s), u = motion_.tangent_W(s);
+    const double lateral = std::abs(u.x() * (f.y() - o.y()) - u.y() * (f.x() - o.x()));
+    ranked.push_back({frame.km(leg, point_of<FT>(f)), tie_rank, pos, lateral});
   }
   std::vector<LegId> order;
   if (priority_) order.push_back(*priority_);

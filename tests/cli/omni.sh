@@ -3,8 +3,8 @@
 # Omni-directional crab motion (docs/model.md, "Known findings"), default robot, wave gait, 25 s,
 # speeds 0.05:1.1:0.05: every crab angle of a 15-degree grid walks at least 0.3 m/s; on a 1-degree
 # grid from 30 to 60 degrees no angle's maximum is more than 0.1 m/s below the mean of its two
-# neighbours; the 4-fold symmetric robot walks exactly along its diagonal (45 degrees), within
-# 0.05 m/s of 46 degrees.
+# neighbours; the 4-fold symmetric robot walks exactly along its diagonal (45 degrees) as fast
+# as at 44 and 46 degrees (within 0.05 m/s).
 set -u
 bin=$1; root=$2; fails=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -20,11 +20,10 @@ dips=$(maxima "$tmp/c1" | awk '{ a[NR] = $1; v[NR] = $2 } END {
   for (i = 2; i < NR; ++i) if (v[i] < (v[i - 1] + v[i + 1]) / 2 - 0.1 - 1e-9) printf "%s:%s ", a[i], v[i] }')
 [ -z "$dips" ] || fail "1-degree grid: angles more than 0.1 m/s below their neighbours' mean: $dips"
 [ "$(maxima "$tmp/c1" | wc -l)" -eq 31 ] || fail "the 1-degree grid has not 31 angles"
-"$bin" sweep --motion crab --robot "$root/configs/robots/square-diagonal.json" --angles 45deg:46deg:1deg --gait wave \
+"$bin" sweep --motion crab --robot "$root/configs/robots/square-diagonal.json" --angles 44deg:46deg:1deg --gait wave \
   --jobs 2 -q --out "$tmp/sq" || fail "square-robot sweep"
-read -r _ v45 < <(maxima "$tmp/sq" | sed -n 1p)
-read -r _ v46 < <(maxima "$tmp/sq" | sed -n 2p)
-awk -v a="$v45" -v b="$v46" 'BEGIN { d = a - b; exit !(a > 0 && d <= 0.05 + 1e-9 && d >= -0.05 - 1e-9) }' \
-  || fail "square robot: 45 deg walks $v45 m/s, 46 deg $v46 m/s"
+read -r v44 v45 v46 < <(maxima "$tmp/sq" | awk '{ printf "%s ", $2 }')
+awk -v a="$v44" -v b="$v45" -v c="$v46" 'BEGIN { e = 0.05 + 1e-9; exit !(b > 0 && b - a <= e && a - b <= e && b - c <= e && c - b <= e) }' \
+  || fail "square robot: 44, 45, 46 deg walk $v44, $v45, $v46 m/s"
 [ $fails -eq 0 ] && echo "omni: all checks passed"
 exit $((fails > 0))

@@ -80,9 +80,10 @@ class GaitGenerator {
   std::optional<LegId> priority() const { return priority_; }
   const KernelStats& stats() const { return stats_; }
   KernelKind kernel() const { return kernel_; }
-  /// S0's order: [priority leg], then legs by rising KM; equal KM (exact) goes to liftable
-  /// legs first, among those legs whose successor in the wave sequence is liftable too, then by
-  /// position in the wave sequence; KMs within km_tolerance count as equal (docs/model.md, "Ties").
+  /// S0's order: [priority leg], then legs by rising KM; KMs within km_tolerance count as equal
+  /// and go to liftable legs first, among those legs whose successor in the wave sequence is
+  /// liftable too, then the foot farthest from the CoM path, then by position in the wave
+  /// sequence (docs/model.md, "Ties").
   std::vector<LegId> preference(double t, const std::array<Vec2, kLegCount>& feet_W) const {
     return leg_preference(motion_.path_length(t), feet_W, liftable(t, feet_W));
   }
