@@ -67,6 +67,21 @@ TEST_CASE("the default robot's initial condition turns with the motion: the CoM 
   for (const LegModel& m : r.legs) CHECK(forward[static_cast<std::size_t>(index(m.id))] == m.initial_foot_B);
 }
 
+TEST_CASE("an initial condition that turns with the motion must keep the CoM supported in every direction",
+          "[config][stance]") {
+  // Areas 0.3 m wide whose centroids are 0.1 m apart across (y = ±0.05): the CoM is 0.05 m
+  // inside the support pattern sideways, so a 0.1-m offset turned to 90 deg leaves it.
+  auto doc = nlohmann::json::parse(embedded_default_robot_json());
+  for (auto& leg : doc["legs"]) {
+    const double side = leg["reachable_area"]["y"][0].get<double>() > 0 ? 1.0 : -1.0;
+    leg["reachable_area"]["y"] = side > 0 ? nlohmann::json{-0.10, 0.20} : nlohmann::json{-0.20, 0.10};
+    leg["pivot"][1] = side * 0.05;
+  }
+  CHECK_THROWS_WITH(parse_robot(doc, "thin.json"), Catch::Contains("/initial_stance/com_offset") && Catch::Contains("support pattern"));
+  doc["initial_stance"]["frame"] = "body";
+  CHECK_NOTHROW(parse_robot(doc, "thin.json"));
+}
+
 TEST_CASE("a body-frame initial condition does not turn with the motion", "[config][stance]") {
   const RobotModel r = load_robot_file(kSource + "/configs/robots/three-dof-leg.json").model;
   CHECK_FALSE(r.start_com_offset_motion.has_value());

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/experiment/sweep.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
@@ -125,6 +126,25 @@ TEST_CASE("perturbed stances move each foot of the config's stance by at most E"
     }
   }
   CHECK(largest > 0.5e-3);
+}
+
+TEST_CASE("perturbed stances of a stance that turns with the motion stay in reach in every direction", "[starts]") {
+  // The default robot with the CoM offset 0.1495 m: its turned feet come within 0.5 mm of the
+  // 0.30-m wide areas' long edges, so nudges of up to 2 mm must be redrawn where they would leave.
+  auto doc = nlohmann::json::parse(embedded_default_robot_json());
+  doc["initial_stance"]["com_offset"] = {-0.1495, 0.0};
+  const RobotModel robot = parse_robot(doc, "near.json").model;
+  StartSpec spec = random_starts(3, 40);
+  spec.perturb = 2e-3;
+  for (int k = 1; k < 40; ++k) {
+    const RobotModel r = with_stance(robot, start_stance(robot, spec, k));
+    REQUIRE(r.start_com_offset_motion.has_value());
+    for (int deg = 0; deg < 360; deg += 5) {
+      const auto feet = r.initial_feet_B(deg * kPi / 180.0);
+      for (LegId leg : kAllLegs) CHECK(r.leg(leg).area.contains_B(feet[static_cast<std::size_t>(index(leg))]));
+      CHECK(supports({feet.begin(), feet.end()}, r.com_B, r.safety_margin));
+    }
+  }
 }
 
 TEST_CASE("quantiles interpolate linearly between order statistics", "[starts]") {

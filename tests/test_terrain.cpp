@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/robot_config.hpp"
@@ -142,4 +143,14 @@ TEST_CASE("terrain configs refuse self-crossing zones, holes outside them and st
   const RobotConfig robot = default_robot();
   const TerrainConfig under_lf = parse_terrain({{"zones", {{{"outer", {{0.5, 0.5}, {0.7, 0.5}, {0.7, 0.6}, {0.5, 0.6}}}}}}}, "t.json");
   CHECK_THROWS_WITH(check_terrain_for_robot(under_lf.terrain, robot.model, "t.json"), Catch::Contains("LF is on forbidden ground"));
+}
+
+TEST_CASE("a stance that turns with the motion is checked for forbidden ground in each direction it starts in", "[terrain][config]") {
+  // LF's area centre is (0.5, 0.55); its foot starts 0.1 m ahead of it along the motion:
+  // (0.6, 0.55) forward, (0.5, 0.65) at 90 deg. The zone covers the second only.
+  const RobotConfig robot = default_robot();
+  const TerrainConfig zone = parse_terrain({{"zones", {{{"outer", {{0.45, 0.6}, {0.55, 0.6}, {0.55, 0.7}, {0.45, 0.7}}}}}}}, "t.json");
+  CHECK_NOTHROW(check_terrain_for_robot(zone.terrain, robot.model, "t.json", {0.0, kPi}));
+  CHECK_THROWS_WITH(check_terrain_for_robot(zone.terrain, robot.model, "t.json", {0.0, kPi / 2}),
+                    Catch::Contains("LF is on forbidden ground when the stance turns to 90 deg"));
 }

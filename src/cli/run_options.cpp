@@ -12,6 +12,11 @@ namespace crawlsim::cli {
 nlohmann::json RunInputs::config() const {
   nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
                    {"gait", gait_to_json(gait)}, {"sample_period", options.sample_period}};
+  const auto feet = robot.model.initial_feet_B(motion.crab_angle);
+  for (LegId leg : kAllLegs) {
+    const Vec2& f = feet[static_cast<std::size_t>(index(leg))];
+    j["initial_feet_B"][std::string(leg_name(leg))] = {f.x(), f.y()};
+  }
   if (!terrain_source.is_null()) {
     j["terrain"] = terrain_source;
     j["terrain_file"] = terrain_file;
@@ -59,7 +64,7 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
   in.start_spec = start_options(vm);
   if (vm.count("terrain")) {
     TerrainConfig t = load_terrain_file(vm["terrain"].as<std::string>());
-    check_terrain_for_robot(t.terrain, in.robot.model, t.file);
+    check_terrain_for_robot(t.terrain, in.robot.model, t.file, {in.motion.crab_angle});
     in.terrain_source = t.source;
     in.terrain_file = t.file;
     in.options.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
@@ -71,6 +76,7 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
       throw UsageError("--start does not apply to the periodic gait: its schedule places the feet");
     in.start = start_stance(in.robot.model, in.start_spec, k, in.options.terrain.get());
     in.robot.model = with_stance(in.robot.model, *in.start);
+    if (in.options.terrain) check_terrain_for_robot(*in.options.terrain, in.robot.model, in.terrain_file, {in.motion.crab_angle});
   } else if (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")) {
     throw UsageError("--seed, --perturb and --start-margin choose the stance of a start: give --start K");
   }

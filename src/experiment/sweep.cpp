@@ -354,7 +354,7 @@ std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec
   std::vector<std::shared_ptr<const Terrain>> out;
   if (!ts.generated()) {
     auto cfg = parse_terrain(ts.file_source, ts.file);
-    check_terrain_for_robot(cfg.terrain, robot, ts.file);
+    check_terrain_for_robot(cfg.terrain, robot, ts.file, spec.motion == MotionType::Crab ? spec.params : std::vector<double>{0.0});
     out.push_back(std::make_shared<const Terrain>(std::move(cfg.terrain)));
     return out;
   }
@@ -370,7 +370,17 @@ std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec
 
 std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& robot,
                                        const std::vector<std::shared_ptr<const Terrain>>& terrains) {
-  return start_stances(robot, spec.starts, spec.terrain.generated() ? nullptr : terrains.front().get());
+  const Terrain* file_terrain = spec.terrain.generated() ? nullptr : terrains.front().get();
+  std::vector<StartStance> stances = start_stances(robot, spec.starts, file_terrain);
+  if (file_terrain && robot.start_com_offset_motion)
+    for (const StartStance& st : stances)
+      try {
+        check_terrain_for_robot(*file_terrain, with_stance(robot, st), spec.terrain.file,
+                                spec.motion == MotionType::Crab ? spec.params : std::vector<double>{0.0});
+      } catch (const ConfigError& e) {
+        throw UsageError("start " + std::to_string(st.start) + ": " + e.what());
+      }
+  return stances;
 }
 
 RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunSpec& run,

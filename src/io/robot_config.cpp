@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/robot_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include <CGAL/Polygon_2.h>
 
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
@@ -149,6 +151,8 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
     s.allow_only({"feet", "com_offset", "frame"});
     if (s.has("com_offset")) com_offset = bounded_point(s.at("com_offset"));
     motion_frame = s.one_of("frame", {"body", "motion"}, std::string("body")) == "motion";
+    if (motion_frame && !com_offset && s.has("feet") && !s.at("feet").raw().is_string())
+      s.at("frame").fail("\"motion\" turns com_offset with the direction of motion; it cannot be combined with explicit feet");
     if (motion_frame && !com_offset) s.at("frame").fail("\"motion\" turns com_offset with the direction of motion; give com_offset");
     if (s.has("feet")) {
       feet_node = s.at("feet");
@@ -176,8 +180,10 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
         root.at("initial_stance").at("com_offset").fail("shifting the feet by this offset puts " + std::string(leg_name(m.id)) +
                                                         "'s initial foot outside its reachable area");
       if (motion_frame && !(m.area.inner_distance_B(m.area.centroid_B() + shift + *com_offset) >= com_offset->norm()))
-        root.at("initial_stance").at("com_offset").fail("turned with the direction of motion, this offset puts " +
-                                                        std::string(leg_name(m.id)) + "'s initial foot outside its reachable area for some direction");
+        root.at("initial_stance").at("com_offset").fail(
+            "turned with the direction of motion, this offset puts " + std::string(leg_name(m.id)) +
+            "'s initial foot outside its reachable area for some direction (at most " +
+            format_double(std::max(0.0, m.area.inner_distance_B(m.area.centroid_B() + shift + *com_offset)), "%.6g") + " m long)");
     }
   }
 }
@@ -223,6 +229,10 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
     throw ConfigError(file, where,
                       "initial CoM is outside the support pattern of the initial feet (eroded by the safety margin)");
   }
+  if (const auto& o = r.start_com_offset_motion; o && !(support_margin(feet, r.com_B - *o) >= o->norm() + r.safety_margin))
+    throw ConfigError(file, "/initial_stance/com_offset",
+                      "turned with the direction of motion, this offset puts the initial CoM outside the support pattern of the "
+                      "initial feet (eroded by the safety margin) for some direction");
   return cfg;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
@@ -119,7 +120,8 @@ std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell) {
   return {lo - Vec2(cell, cell), hi + Vec2(cell, cell)};
 }
 
-void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file) {
+void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file,
+                             const std::vector<double>& start_directions) {
   if (terrain.cells) {
     const auto box = start_clear_box(robot, 0.0);
     const double span = (box[1] - box[0]).maxCoeff();
@@ -131,6 +133,14 @@ void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, co
     if (terrain.forbidden(leg.initial_foot_B))
       throw ConfigError(file, "", "the initial foot of " + std::string(leg_name(leg.id)) +
                                       " is on forbidden ground (the stance must start on allowed ground)");
+  if (!robot.start_com_offset_motion) return;
+  for (double direction : start_directions) {
+    const auto feet = robot.initial_feet_B(direction);
+    for (const LegModel& leg : robot.legs)
+      if (terrain.forbidden(feet[static_cast<std::size_t>(index(leg.id))]))
+        throw ConfigError(file, "", "the initial foot of " + std::string(leg_name(leg.id)) + " is on forbidden ground when the stance turns to " +
+                                        format_double(direction * 180.0 / kPi, "%g") + " deg (the stance must start on allowed ground)");
+  }
 }
 
 }  // namespace crawlsim

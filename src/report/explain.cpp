@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/explain.hpp"
+
+#include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/report/terrain_drawing.hpp"
 #include "crawlsim/io/terrain_config.hpp"
 
@@ -339,10 +341,14 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
     in.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
   }
   if (config.has("start")) {
-    const JsonNode feet = config.at("start").at("feet_B");
-    for (LegId l : kAllLegs) in.robot.model.legs[static_cast<std::size_t>(index(l))].initial_foot_B = feet.vec2(std::string(leg_name(l)));
+    const JsonNode start = config.at("start");
+    StartStance stance;
+    stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
+    const JsonNode feet = start.at("feet_B");
+    for (LegId l : kAllLegs) stance.feet_B[static_cast<std::size_t>(index(l))] = feet.vec2(std::string(leg_name(l)));
+    in.robot.model = with_stance(in.robot.model, stance);
   }
-  for (LegId l : kAllLegs) in.feet_W[static_cast<std::size_t>(index(l))] = in.robot.model.leg(l).initial_foot_B;
+  in.feet_W = in.robot.model.initial_feet_B(in.motion.crab_angle);
   const std::string events_path = dir + "/events.jsonl";
   int count = 0;
   bool found = false;

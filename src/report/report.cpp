@@ -497,6 +497,7 @@ std::string robot_section(const std::string& dir, std::map<std::string, std::str
   }
   if (!per_sweep.empty())
     md += "Starts per cell (" + per_sweep + "). Start 0 is the stance drawn in blue" +
+          std::string(robot.start_com_offset_motion ? " (for forward motion: it turns with the crab angle)" : "") +
           (spec.starts.count > 1 ? "; the red dots are the " + std::string(first_spec_file(dir).find("/crab/") != std::string::npos ? "crab" : "first") +
                                        " sweep's other starts"
                                  : std::string()) +

@@ -27,6 +27,15 @@ p_explain=$(tr -d ' \n' < "$tmp/ex1/explain.json" | grep -o '"P":\[[^]]*\]')
 v_event=$(echo "$first" | grep -o '"rejected":"","vertices":[0-9]*' | grep -o '[0-9]*$')
 v_explain=$(tr -d ' \n' < "$tmp/ex1/explain.json" | sed 's/.*"combined":\[//; s/\],"pieces".*//' | grep -o '"exact"' | wc -l)
 [ "$v_event" = "$v_explain" ] || fail "combined area has $v_explain vertices in explain.json, $v_event in events.jsonl"
+# A run whose initial stance turns with the motion (the default robot at 90 deg): the first
+# decisions, made before every foot has stepped, are the simulator's.
+"$bin" simulate --crab-angle 90deg --speed 0.3 --duration 2 --out "$tmp/c90" -q || fail "simulate at 90 deg"
+for n in 1 2 3; do
+  "$bin" explain --run "$tmp/c90" --decision $n --out "$tmp/x90-$n" >/dev/null || fail "explain decision $n at 90 deg"
+  p_event=$(grep '"event":"decision"' "$tmp/c90/events.jsonl" | sed -n ${n}p | grep -o '"P":\[[^]]*\]' | tr -d ' ')
+  p_explain=$(tr -d ' \n' < "$tmp/x90-$n/explain.json" | grep -o '"P":\[[^]]*\]')
+  [ -n "$p_event" ] && [ "$p_event" = "$p_explain" ] || fail "90 deg, decision $n: explain P $p_explain, simulator $p_event"
+done
 "$bin" simulate --speed 1.0 --duration 8 --out "$tmp/c45" -q
 n=$(grep '"event":"decision"' "$tmp/c45/events.jsonl" | grep -n '"found":false' | head -1 | cut -d: -f1)
 if [ -n "$n" ]; then

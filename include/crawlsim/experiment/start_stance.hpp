@@ -55,13 +55,18 @@ struct StartStance {
 /// (exact). Up to kMaxStanceDraws foot draws in all, then UsageError. The leg-lift rule of the gait
 /// is not required: a stance from which the gait cannot start is an answer, not an error.
 /// With a `terrain`, a foot drawn on forbidden ground is redrawn too (start 0 is returned as
-/// it is: the caller checks it).
+/// it is: the caller checks it). A perturbed stance of a robot whose initial condition turns
+/// with the motion is redrawn until, turned to any direction, its feet are in reach and the CoM
+/// is supported (disk tests in double); forbidden ground is checked for forward motion here
+/// and for the runs' directions by the caller (check_terrain_for_robot).
 StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start, const Terrain* terrain = nullptr);
 inline constexpr int kMaxStanceDraws = 100000;
 /// The stances of starts 0 … spec.count − 1.
 std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain = nullptr);
 
-/// The robot with its initial feet replaced by the stance's.
+/// The robot with its initial feet replaced by the stance's. A random stance is explicit feet:
+/// it does not turn with the motion (RobotModel::start_com_offset_motion is cleared); the config's
+/// stance and a perturbed one do.
 RobotModel with_stance(RobotModel robot, const StartStance& stance);
 
 }  // namespace crawlsim

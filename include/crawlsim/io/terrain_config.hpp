@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,9 +28,11 @@ nlohmann::json cell_terrain_json(const CellField& cells, double clearance, const
 /// The box the random cells keep free for a robot starting at the origin of W: the bounding box
 /// of its reachable areas (frame B = W at t = 0), grown by one cell.
 std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell);
-/// ConfigError naming `file` when a foot of the robot's initial stance is on forbidden ground,
+/// ConfigError naming `file` when a foot of the robot's initial stance is on forbidden ground (for
+/// a motion-frame initial condition also the stance turned to each of `start_directions` [rad]),
 /// or when the terrain's cells are too small for the robot's reach (over limits::kMaxTerrainCellsAcross
 /// cells across).
-void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file);
+void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file,
+                             const std::vector<double>& start_directions = {});
 
 }  // namespace crawlsim
