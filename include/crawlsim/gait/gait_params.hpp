@@ -44,7 +44,7 @@ struct GaitParams {
   /// this distance from the CoM path's line on the side of LT's crawl label (left or right of the
   /// motion) where the combined area allows it, and the lines along the motion through which the
   /// nominal foothold and NLT's foothold estimate are taken keep it too; 0 switches it off.
-  double side_clearance = 0.01;
+  double side_clearance = 0.05;
   int disk_vertices = 16;          ///< vertices of inscribed disks (D, landed-by pieces)
   int lift_samples = 7;            ///< sampled NLT lift instants s_L for A ∩ B ∩ C
   int wave_lookahead = 3;          ///< k of area C: LT stays in reach k·TD_min after s_L (wave)
