@@ -24,7 +24,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
                "                         [--start K [--seed S] [--perturb E]] --out DIR",
                desc,
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
-               "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --speed 0.5 --out runs/crab45   # fails (exit 1)\n"
+               "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --speed 0.6 --out runs/crab45   # fails (exit 1)\n"
                "  crawlsim simulate --motion turn --radius 2 --speed 0.1 --direction right --out runs/turn2\n"
                "  crawlsim simulate --robot configs/robots/three-dof-leg.json --speed 0.3 --out runs/3dof --svg\n"
                "  crawlsim simulate --speed 0.3 --kernel exact --out runs/forward-exact   # same files as runs/forward\n"
