@@ -50,6 +50,12 @@ BasicPoint<FT> nearest_on_segment(const BasicPoint<FT>& a, const BasicPoint<FT>&
   return a + d * t;
 }
 
+/// An edge along which a switch line's value changes by at most this is not crossed with it: it
+/// runs along the line (the switch lines and the side-clearance cut are parallel to the motion),
+/// so KM along it is linear to within this; its ends are candidates anyway. A decision both
+/// kernels make the same way (the filtered one certainly, or it falls back), unlike an exact zero.
+constexpr double kFlatEdge = 1e-12;
+
 /// Squared distances [m²] closer than this count as equal: the first such candidate wins (far
 /// above the filtered kernel's error radii, ~1e-12 m², so that it decides).
 constexpr double kNearTie2 = 1e-9;
@@ -137,7 +143,7 @@ std::optional<BasicSelectedFoothold<FT>> select_foothold(const BasicStepContext<
         const Point& a = piece.vertices()[i];
         const Point& b = piece.vertices()[(i + 1) % n];
         const FT d0 = cut.value(a), den = d0 - cut.value(b);
-        if (sign_of(den) == 0) continue;
+        if (!(den > FT(kFlatEdge) || den < FT(-kFlatEdge))) continue;
         pts.push_back(a + (b - a) * max_of(FT(0), min_of(FT(1), d0 / den)));
       }
     for (const Point& p : pts) cands.push_back({p, FT(0), k});

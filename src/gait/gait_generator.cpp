@@ -62,6 +62,10 @@ std::vector<int> rank_with_tolerance(std::vector<Ranked<FT>> items, double toler
   }
   return out;
 }
+/// The nominal and estimate lines lie this much [m] beyond the side-clearance cut, so that a
+/// nominal foothold is never on the cut's edge (where containment cannot be decided in doubles).
+constexpr double kLineInside = 1e-4;
+
 /// The pieces' parts at least `clearance` [m] from the CoM path's line on the given side (left:
 /// +1), or the pieces themselves when no part is left (docs/model.md, "Side clearance").
 template <class FT>
@@ -206,8 +210,9 @@ Vec2 GaitGenerator::line_origin_B(LegId leg, double s) const {
   const Vec2 n(-u.y(), u.x());
   const int side = crawl_side(leg, s);
   const double lateral = side * n.dot(c - robot_.com_B);
-  if (!(lateral < e)) return c;
-  const Vec2 moved = c + side * (e - lateral) * n;
+  const double target = e + kLineInside;
+  if (!(lateral < target)) return c;
+  const Vec2 moved = c + side * (target - lateral) * n;
   return convex_inner_distance(area.vertices_B(), moved) > 0.0 ? moved : c;
 }
 
