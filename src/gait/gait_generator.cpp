@@ -151,12 +151,12 @@ std::vector<LegId> GaitGenerator::leg_preference_in(double s, const std::array<V
   const auto seq = wave_sequence(s);
   std::vector<Ranked<FT>> ranked;
   const auto ok = [&](LegId leg) { return lift_ok[static_cast<std::size_t>(index(leg))]; };
+  const Vec2 o = motion_.com_W(s), u = motion_.tangent_W(s);
   for (int pos = 0; pos < kLegCount; ++pos) {
     const LegId leg = seq[static_cast<std::size_t>(pos)];
     const LegId next = seq[static_cast<std::size_t>((pos + 1) % kLegCount)];
     const int tie_rank = (ok(leg) ? 0 : 2) + (ok(next) ? 0 : 1);
     const Vec2& f = feet_W[static_cast<std::size_t>(index(leg))];
-    const Vec2 o = motion_.com_W(s), u = motion_.tangent_W(s);
     const double lateral = std::abs(u.x() * (f.y() - o.y()) - u.y() * (f.x() - o.x()));
     ranked.push_back({frame.km(leg, point_of<FT>(f)), tie_rank, pos, lateral});
   }
