@@ -703,12 +703,14 @@ std::string write_report(const std::string& dir) {
   };
   auto turn_threshold = [](const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
     const auto g = of_gait(rows, gait);
+    const auto holds = [](const MaxVelocityRow& r) { return !(r.max_success + 1e-9 < 0.1); };
     double from = -1.0;
-    for (auto it = g.rbegin(); it != g.rend(); ++it) {
-      if (it->max_success + 1e-9 < 0.1) break;
-      from = it->param;
-    }
-    return from < 0 ? std::string("never (no radius holds 0.1 m/s up to the largest)") : "r >= " + f2(from) + " m";
+    for (auto it = g.rbegin(); it != g.rend() && holds(*it); ++it) from = it->param;
+    const auto first = std::find_if(g.begin(), g.end(), holds);
+    if (first == g.end()) return std::string("none up to r = ") + (g.empty() ? "?" : f2(g.back().param)) + " m";
+    if (from == first->param) return "r >= " + f2(from) + " m";
+    return "smallest r = " + f2(first->param) + " m, but not every larger radius" +
+           (from < 0 ? std::string(" (the largest swept fails)") : " (every radius from " + f2(from) + " m)");
   };
   std::string md = "# crawlsim reproduction of Dresscher et al. (SIMPAR 2014), Fig. 13 and eq. (5)\n\n";
   if (robot_line.empty() && fs::exists(dir + "/crab/sweep.json")) {

@@ -4,7 +4,8 @@
 # speeds 0.05:1.1:0.05: every crab angle of a 15-degree grid walks at least 0.3 m/s; on a 1-degree
 # grid from 30 to 60 degrees no angle's maximum is more than 0.1 m/s below the mean of its two
 # neighbours; the 4-fold symmetric robot walks exactly along its diagonal (45 degrees) as fast
-# as at 44 and 46 degrees (within 0.05 m/s).
+# as at 44 and 46 degrees (within 0.05 m/s); the random gait holds the paper's normal turn at
+# r = 0.5 m and 0.1 m/s for 25 s, turning left and right.
 set -u
 bin=$1; root=$2; fails=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -25,5 +26,9 @@ dips=$(maxima "$tmp/c1" | awk '{ a[NR] = $1; v[NR] = $2 } END {
 read -r v44 v45 v46 < <(maxima "$tmp/sq" | awk '{ printf "%s ", $2 }')
 awk -v a="$v44" -v b="$v45" -v c="$v46" 'BEGIN { e = 0.05 + 1e-9; exit !(b > 0 && b - a <= e && a - b <= e && b - c <= e && c - b <= e) }' \
   || fail "square robot: 44, 45, 46 deg walk $v44, $v45, $v46 m/s"
+for dir in left right; do
+  "$bin" simulate --motion turn --radius 0.5 --speed 0.1 --direction "$dir" --gait random -q --out "$tmp/turn-$dir" \
+    || fail "random gait: the $dir turn at r = 0.5 m, 0.1 m/s does not hold 25 s"
+done
 [ $fails -eq 0 ] && echo "omni: all checks passed"
 exit $((fails > 0))

@@ -31,6 +31,8 @@ grep -q '<code>' "$tmp/r/report.html" || { echo "FAIL: inline code is not render
 ! grep -q '`' "$tmp/r/report.html" || { echo "FAIL: report.html shows raw backticks"; fails=$((fails + 1)); }
 grep -q "## Provenance" "$tmp/r/report.md" && grep -q "crawlsim reproduce --out" "$tmp/r/report.md" ||
   { echo "FAIL: the report lacks its provenance (command line)"; fails=$((fails + 1)); }
+grep -Eq '^\| normal turns hold 0.1 m/s \| for r > 0.45 m \| wave: (r >= [0-9.]+ m|smallest r = [0-9.]+ m, but not every larger radius \(.*\)|none up to r = [0-9.]+ m); random: ' \
+  "$tmp/r/report.md" || { echo "FAIL: the report's turn line is not in a documented form"; fails=$((fails + 1)); }
 grep -q "0.4 m/s" "$tmp/r/report.md" || { echo "FAIL: report lacks the paper's 0.4 m/s"; fails=$((fails + 1)); }
 echo "report: $fails problems"
 [ "$fails" -eq 0 ]
