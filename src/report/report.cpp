@@ -582,8 +582,7 @@ std::string starts_section(const std::vector<MaxVelocityRow>& crab, const std::v
          "condition. Over the starts of each cell: the median (quartiles) of the highest speed that walked " + duration + ", the "
          "fraction of starts that walk at 0.75 m/s, and start 0 (the config's stance).\n\n"
          "| crab angle | wave: median (quartiles) | wave: starts walking 0.75 m/s | wave: start 0 | random: median "
-         "(quartiles) | random: starts walking 0.75 m/s | random: start 0 |\n|---|---|---|---|---|---|---|\n" + out +
-         "\n[![Success rate against speed, forward](success_forward.svg)](success_forward.svg)\n\n";
+         "(quartiles) | random: starts walking 0.75 m/s | random: start 0 |\n|---|---|---|---|---|---|---|\n" + out + "\n";
 }
 
 /// The terrain table: per density, each gait's median highest speed and success rate at the lowest
@@ -783,8 +782,12 @@ std::string write_report(const std::string& dir) {
     const auto success = read_success_rate(dir + "/crab/success_rate.csv");
     const std::string section = starts_section(panels["crab"], success, duration);
     if (!section.empty()) {
-      pending[dir + "/success_forward.svg"] = success_rate_figure(success, 0.0, "Starts that walk " + duration + " against speed, forward", duration);
       md += section;
+      const bool forward = std::any_of(success.begin(), success.end(), [](const SuccessRateRow& r) { return std::abs(r.param) < 1e-9; });
+      if (forward) {
+        pending[dir + "/success_forward.svg"] = success_rate_figure(success, 0.0, "Starts that walk " + duration + " against speed, forward", duration);
+        md += "[![Success rate against speed, forward](success_forward.svg)](success_forward.svg)\n\n";
+      }
     }
   }
   if (!terrain_rows.empty()) {

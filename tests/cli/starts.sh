@@ -85,5 +85,11 @@ grep -q '<img src="robot.svg"' "$tmp/rep/report.html" || fail "report.html lacks
 grep -q '<code>crab/runs.csv</code>\|href="crab/runs.csv"' "$tmp/rep/report.html" || fail "report.html does not link crab/runs.csv"
 grep -q '`' "$tmp/rep/report.html" && fail "report.html shows raw backticks"
 grep -q '<table>' "$tmp/rep/report.html" || fail "report.html has no tables"
+# Without the forward direction in the sweep there is no forward success-rate figure, nor a link to one.
+"$bin" sweep --motion crab --angles 45deg:90deg:45deg --speeds 0.1:0.3:0.2 --duration 2 --starts 2 --seed 1 --quiet \
+  --out "$tmp/rep45/crab" || fail "sweep without 0 deg"
+"$bin" report "$tmp/rep45" >/dev/null || fail "report of a sweep without 0 deg"
+[ ! -e "$tmp/rep45/success_forward.svg" ] || fail "a sweep without 0 deg has a forward success-rate figure"
+grep -q "success_forward" "$tmp/rep45/report.md" && fail "report.md links a forward success-rate figure it has not drawn"
 [ $fails -eq 0 ] && echo "starts: all checks passed"
 exit $((fails > 0))
