@@ -48,7 +48,7 @@ void add_run_options(po::options_description& desc) {
 
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
   RunInputs in{load_robot_option(vm), motion_name_or_file(vm["motion"].as<std::string>()),
-               gait_name_or_file(vm["gait"].as<std::string>()), {}, std::nullopt, {}};
+               gait_name_or_file(vm["gait"].as<std::string>()), {}, std::nullopt, {}, {}, {}};
   bounded_option(vm, "speed", limits::kMinSpeed, limits::kMaxSpeed, in.motion.speed);
   bounded_option(vm, "radius", limits::kMinRadius, limits::kMaxRadius, in.motion.radius);
   positive_option(vm, "duration", in.motion.duration);

@@ -38,13 +38,13 @@ Vec2 uniform_in_disk(double radius, StartRandom& rng) {
 
 /// A foot of `leg` drawn until it lies in its reachable area at least `margin` inside (exact
 /// containment); nullopt after kMaxStanceDraws tries.
-std::optional<Vec2> draw_foot(const LegModel& leg, const StartSpec& spec, const std::optional<Vec2>& turn, const Terrain* terrain,
+std::optional<Vec2> draw_foot(const RobotModel& robot, LegId id, const StartSpec& spec, bool turns, const Terrain* terrain,
                               StartRandom& rng, int& budget) {
+  const LegModel& leg = robot.leg(id);
   while (budget-- > 0) {
     const Vec2 f = spec.perturb > 0.0 ? Vec2(leg.initial_foot_B + uniform_in_disk(spec.perturb, rng))
                                       : uniform_in_polygon(leg.area.vertices_B(), rng);
-    const bool in_reach = turn && spec.perturb > 0.0 ? leg.area.contains_B(f) && leg.area.inner_distance_B(f + *turn) >= turn->norm()
-                                                      : leg.area.contains_B(f);
+    const bool in_reach = leg.area.contains_B(f) && (!turns || robot.turned_reach_slack(id, f) >= 0.0);
     if (in_reach && (spec.perturb > 0.0 || leg.area.inner_distance_B(f) >= spec.margin) && !(terrain && terrain->forbidden(f)))
       return f;
   }
@@ -83,14 +83,14 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
     return s;
   }
   s.kind = spec.perturb > 0.0 ? "perturbed" : "random";
-  const std::optional<Vec2> turn = spec.perturb > 0.0 ? robot.start_com_offset_motion : std::nullopt;
+  const bool turns = spec.perturb > 0.0 && robot.start_com_offset_motion;
   StartRandom rng(spec.seed, start);
   int budget = kMaxStanceDraws;
   for (s.draws = 1; budget > 0; ++s.draws) {
     std::array<Vec2, kLegCount> feet{};
     bool found = true;
     for (LegId leg : kAllLegs) {
-      const auto foot = draw_foot(robot.leg(leg), spec, turn, terrain, rng, budget);
+      const auto foot = draw_foot(robot, leg, spec, turns, terrain, rng, budget);
       if (!foot) {
         found = false;
         break;
@@ -98,8 +98,8 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
       feet[static_cast<std::size_t>(index(leg))] = *foot;
     }
     if (!found) break;
-    const bool supported = turn ? support_margin({feet.begin(), feet.end()}, robot.com_B - *turn) >= turn->norm() + robot.safety_margin
-                                : supports({feet.begin(), feet.end()}, robot.com_B, robot.safety_margin);
+    const bool supported = turns ? robot.turned_support_slack({feet.begin(), feet.end()}) >= 0.0
+                                 : supports({feet.begin(), feet.end()}, robot.com_B, robot.safety_margin);
     if (supported) {
       s.feet_B = feet;
       return s;

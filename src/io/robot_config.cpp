@@ -179,11 +179,11 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
       if (!m.area.contains_B(m.initial_foot_B))
         root.at("initial_stance").at("com_offset").fail("shifting the feet by this offset puts " + std::string(leg_name(m.id)) +
                                                         "'s initial foot outside its reachable area");
-      if (motion_frame && !(m.area.inner_distance_B(m.area.centroid_B() + shift + *com_offset) >= com_offset->norm()))
+      if (const double slack = r.turned_reach_slack(m.id, m.initial_foot_B); motion_frame && !(slack >= 0.0))
         root.at("initial_stance").at("com_offset").fail(
             "turned with the direction of motion, this offset puts " + std::string(leg_name(m.id)) +
             "'s initial foot outside its reachable area for some direction (at most " +
-            format_double(std::max(0.0, m.area.inner_distance_B(m.area.centroid_B() + shift + *com_offset)), "%.6g") + " m long)");
+            format_double(std::max(0.0, slack + com_offset->norm()), "%.6g") + " m long)");
     }
   }
 }
@@ -229,7 +229,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
     throw ConfigError(file, where,
                       "initial CoM is outside the support pattern of the initial feet (eroded by the safety margin)");
   }
-  if (const auto& o = r.start_com_offset_motion; o && !(support_margin(feet, r.com_B - *o) >= o->norm() + r.safety_margin))
+  if (r.start_com_offset_motion && !(r.turned_support_slack(feet) >= 0.0))
     throw ConfigError(file, "/initial_stance/com_offset",
                       "turned with the direction of motion, this offset puts the initial CoM outside the support pattern of the "
                       "initial feet (eroded by the safety margin) for some direction");

@@ -164,8 +164,8 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
                                                 "max_success_speed_median_mps", "max_success_speed_q3_mps",
                                                 "max_success_speed_max_mps"};
   const bool spread = csv.has_column("samples");
-  const std::optional<std::size_t> c_density =
-      csv.has_column("terrain_density") ? std::optional<std::size_t>(csv.column("terrain_density")) : std::nullopt;
+  const bool has_density = csv.has_column("terrain_density");
+  const std::size_t c_density = has_density ? csv.column("terrain_density") : 0;
   std::array<std::size_t, 5> c_spread{};
   std::size_t c_starts = 0;
   if (spread) {
@@ -196,7 +196,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
       }
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
       r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
-    if (c_density) r.density = bounded(i, *c_density, 0.0, limits::kMaxTerrainDensity);
+    if (has_density) r.density = bounded(i, c_density, 0.0, limits::kMaxTerrainDensity);
     if (spread) {
       const double n = bounded(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
       if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of samples");

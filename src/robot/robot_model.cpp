@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/robot/robot_model.hpp"
 
+#include "crawlsim/geometry/support_pattern.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -26,6 +28,16 @@ std::array<Vec2, kLegCount> RobotModel::initial_feet_B(double direction_B) const
   const Vec2 turned(c * o.x() - s * o.y(), s * o.x() + c * o.y());
   for (Vec2& f : feet) f += o - turned;
   return feet;
+}
+
+double RobotModel::turned_reach_slack(LegId id, const Vec2& foot_B) const {
+  const Vec2 o = start_com_offset_motion.value_or(Vec2(0.0, 0.0));
+  return leg(id).area.inner_distance_B(foot_B + o) - o.norm();
+}
+
+double RobotModel::turned_support_slack(const std::vector<Vec2>& feet_B) const {
+  const Vec2 o = start_com_offset_motion.value_or(Vec2(0.0, 0.0));
+  return support_margin(feet_B, com_B - o) - o.norm() - safety_margin;
 }
 
 double RobotModel::gap_d() const {

@@ -63,6 +63,14 @@ struct RobotModel {
   /// The feet a run moving along `direction_B` [rad] at the start begins with, in B [m]:
   /// initial_foot_B, turned to that direction for a motion-frame initial condition.
   std::array<Vec2, kLegCount> initial_feet_B(double direction_B) const;
+  /// How far [m] a forward-stance foot of `leg` at foot_B stays inside its reachable area when
+  /// the stance turns to any direction of motion: the turned feet lie on the circle of radius |o|
+  /// around foot_B + o (o = start_com_offset_motion), so this is that point's inner distance less
+  /// |o|; ≥ 0 iff the foot is in reach for every direction. Without an offset: the inner distance.
+  double turned_reach_slack(LegId leg, const Vec2& foot_B) const;
+  /// The same for the CoM over forward-stance feet: the support margin around com_B − o less |o|
+  /// and the safety margin; ≥ 0 iff the CoM is supported for every direction.
+  double turned_support_slack(const std::vector<Vec2>& feet_B) const;
 
   const LegModel& leg(LegId id) const { return legs[static_cast<std::size_t>(index(id))]; }
   /// Stroke: the reachable area's extent along body x [m] (l_step of eq. 2–5; same for all legs
