@@ -86,6 +86,27 @@ std::vector<MaxVelocityRow> of_gait(const std::vector<MaxVelocityRow>& rows, con
   return out;
 }
 
+/// The swept radii [m] at which every start of `gait`'s left turn walked at `speed` [m/s], as
+/// ranges of consecutive grid radii ("0.50, 2.00–2.50 m"), or why there are none.
+std::string turn_radii_holding(const std::vector<SuccessRateRow>& rows, const std::string& gait, double speed) {
+  std::vector<std::pair<double, bool>> radii;
+  for (const auto& r : rows)
+    if (r.gait == gait && r.direction == "left" && std::abs(r.speed - speed) < 1e-9)
+      radii.emplace_back(r.param, r.starts > 0 && r.successes == r.starts);
+  if (radii.empty()) return "(" + f2(speed) + " m/s not in the speed grid)";
+  std::sort(radii.begin(), radii.end());
+  std::string out;
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    if (!radii[i].second) continue;
+    std::size_t j = i;
+    while (j + 1 < radii.size() && radii[j + 1].second) ++j;
+    out += (out.empty() ? "" : ", ") + f2(radii[i].first) + (j > i ? "–" + f2(radii[j].first) : std::string());
+    i = j;
+  }
+  const std::string swept = " of " + f2(radii.front().first) + "–" + f2(radii.back().first) + " m";
+  return out.empty() ? "none" + swept : "r = " + out + " m" + swept;
+}
+
 /// A Cartesian plot area: origin (x0, y0) in SVG units, pw × ph wide, values 0…x_top, 0…y_top.
 struct PlotArea {
   double x0, y0, pw, ph, x_top, y_top;
@@ -700,17 +721,6 @@ std::string write_report(const std::string& dir) {
       if (r.gait == gait && std::abs(r.param - deg * kPi / 180.0) < 1e-6) return f2(r.max_success) + " m/s";
     return std::string("(not swept)");
   };
-  auto turn_threshold = [](const std::vector<MaxVelocityRow>& rows, const std::string& gait) {
-    const auto g = of_gait(rows, gait);
-    const auto holds = [](const MaxVelocityRow& r) { return !(r.max_success + 1e-9 < 0.1); };
-    double from = -1.0;
-    for (auto it = g.rbegin(); it != g.rend() && holds(*it); ++it) from = it->param;
-    const auto first = std::find_if(g.begin(), g.end(), holds);
-    if (first == g.end()) return std::string("none up to r = ") + (g.empty() ? "?" : f2(g.back().param)) + " m";
-    if (from == first->param) return "r >= " + f2(from) + " m";
-    return "smallest r = " + f2(first->param) + " m, but not every larger radius" +
-           (from < 0 ? std::string(" (the largest swept fails)") : " (every radius from " + f2(from) + " m)");
-  };
   std::string md = "# crawlsim reproduction of Dresscher et al. (SIMPAR 2014), Fig. 13 and eq. (5)\n\n";
   if (robot_line.empty() && fs::exists(dir + "/crab/sweep.json")) {
     const auto j = load_json_file(dir + "/crab/sweep.json");
@@ -758,8 +768,10 @@ std::string write_report(const std::string& dir) {
   }
   if (panels.count("turn")) {
     const auto& t = panels["turn"];
-    md += "| normal turns hold 0.1 m/s | for r > 0.45 m | wave: " + turn_threshold(t, "wave") + "; random: " +
-          turn_threshold(t, "random") + " |\n";
+    const std::string rates = dir + "/turn/success_rate.csv";
+    const auto success = fs::exists(rates) ? read_success_rate(rates) : std::vector<SuccessRateRow>{};
+    md += "| normal turns walk 0.1 m/s (every start, left turns) | for r > 0.45 m | wave: " + turn_radii_holding(success, "wave", 0.1) +
+          "; random: " + turn_radii_holding(success, "random", 0.1) + " |\n";
     md += "| normal turns: better gait | random | wave best " + f2(best(t, "wave", nullptr)) + " m/s, random best " +
           f2(best(t, "random", nullptr)) + " m/s |\n";
     pending[dir + "/fig13b.svg"] = radius_speed_figure(t, "Fig. 13b — normal turn: maximum stable speed against radius", true);

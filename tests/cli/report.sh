@@ -31,8 +31,26 @@ grep -q '<code>' "$tmp/r/report.html" || { echo "FAIL: inline code is not render
 ! grep -q '`' "$tmp/r/report.html" || { echo "FAIL: report.html shows raw backticks"; fails=$((fails + 1)); }
 grep -q "## Provenance" "$tmp/r/report.md" && grep -q "crawlsim reproduce --out" "$tmp/r/report.md" ||
   { echo "FAIL: the report lacks its provenance (command line)"; fails=$((fails + 1)); }
-grep -Eq '^\| normal turns hold 0.1 m/s \| for r > 0.45 m \| wave: (r >= [0-9.]+ m|smallest r = [0-9.]+ m, but not every larger radius \(.*\)|none up to r = [0-9.]+ m); random: ' \
-  "$tmp/r/report.md" || { echo "FAIL: the report's turn line is not in a documented form"; fails=$((fails + 1)); }
+# The turn line lists the radii whose 0.1-m/s left turn walked, computed here from success_rate.csv.
+expected=$(python3 - "$tmp/r/turn/success_rate.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+def radii(gait):
+    rs = sorted((float(r["radius_m"]), r["successes"] == r["samples"]) for r in rows
+                if r["gait"] == gait and r["direction"] == "left" and abs(float(r["speed_mps"]) - 0.1) < 1e-9)
+    groups, i = [], 0
+    while i < len(rs):
+        if rs[i][1]:
+            j = i
+            while j + 1 < len(rs) and rs[j + 1][1]: j += 1
+            groups.append("%.2f" % rs[i][0] + ("\u2013%.2f" % rs[j][0] if j > i else "")); i = j
+        i += 1
+    swept = " of %.2f\u2013%.2f m" % (rs[0][0], rs[-1][0])
+    return ("r = " + ", ".join(groups) + " m" if groups else "none") + swept
+print("| normal turns walk 0.1 m/s (every start, left turns) | for r > 0.45 m | wave: %s; random: %s |" % (radii("wave"), radii("random")))
+PY
+)
+grep -qxF "$expected" "$tmp/r/report.md" || { echo "FAIL: the report's turn line is not: $expected"; grep "normal turns" "$tmp/r/report.md"; fails=$((fails + 1)); }
 grep -q "0.4 m/s" "$tmp/r/report.md" || { echo "FAIL: report lacks the paper's 0.4 m/s"; fails=$((fails + 1)); }
 echo "report: $fails problems"
 [ "$fails" -eq 0 ]
