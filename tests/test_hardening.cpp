@@ -66,6 +66,25 @@ TEST_CASE("an angle grid runs each direction once and every grid is bounded", "[
   CHECK_FALSE(parse_angle("1e308deg").has_value());
 }
 
+TEST_CASE("grid values are the numbers their decimal spellings parse to", "[hardening]") {
+  const auto speeds = Grid::parse("0.05:10:0.05", false, "speeds").values();
+  REQUIRE(speeds.size() == 200);
+  CHECK(speeds[2] == 0.15);   // not 0.05 + 2 * 0.05 = 0.15000000000000002
+  CHECK(speeds.back() == 10.0);
+  const auto radii = Grid::parse("0.4:0.75:0.05", false, "radii").values();
+  REQUIRE(radii.size() == 8);
+  CHECK(radii[4] == 0.6);
+  CHECK(radii[6] == 0.7);
+  const auto angles = Grid::parse("0:345deg:15deg", true, "angles").values();
+  REQUIRE(angles.size() == 24);
+  for (int k = 0; k < 24; ++k) CHECK(angles[static_cast<std::size_t>(k)] == *parse_angle(std::to_string(15 * k) + "deg"));
+  CHECK(Grid::parse("0:360deg:90deg", true, "angles").values().size() == 4);
+  const auto mixed = Grid::parse("0:1.5:45deg", true, "angles").values();  // deg step, rad bounds: not rounded
+  REQUIRE(mixed.size() == 2);
+  CHECK(mixed[1] == 45.0 * kPi / 180.0);
+  CHECK_THROWS_WITH(Grid::parse("0:90deg:45", true, "angles"), Catch::Contains("STEP must be at most 360 deg"));
+}
+
 TEST_CASE("a sweep of more than 10^6 runs or an unbounded run is refused", "[hardening]") {
   SweepSpec spec;
   spec.params.assign(1000, 0.0);

@@ -26,6 +26,15 @@ po::variables_map parse_options(const std::string& command, const po::options_de
   } catch (const po::error& e) {
     throw UsageError("crawlsim " + command + ": " + e.what() + " (see crawlsim " + command + " --help)");
   }
+  for (const auto& [name, value] : vm) {
+    const auto* option = desc.find_nothrow(name, false);
+    if (value.defaulted() || (option && option->semantic()->min_tokens() == 0)) continue;
+    const auto* text = boost::any_cast<std::string>(&value.value());
+    const auto* list = boost::any_cast<std::vector<std::string>>(&value.value());
+    const bool empty = (text && text->empty()) ||
+                       (list && std::any_of(list->begin(), list->end(), [](const std::string& t) { return t.empty(); }));
+    if (empty) throw UsageError("crawlsim " + command + ": --" + name + " is empty (see crawlsim " + command + " --help)");
+  }
   return vm;
 }
 

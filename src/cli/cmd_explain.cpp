@@ -74,8 +74,7 @@ int cmd_explain(const std::vector<std::string>& args) {
   const ExplainOutput out = explain_decision(in);
   const std::string dir = vm["out"].as<std::string>();
   ensure_directory(dir);
-  write_file_atomic(dir + "/explain.svg", explain_svg(in, out));
-  write_file_atomic(dir + "/explain.json", explain_json(in, out).dump(2) + "\n");
+  write_files_atomic({{dir + "/explain.svg", explain_svg(in, out)}, {dir + "/explain.json", explain_json(in, out).dump(2) + "\n"}});
   std::cout << "decision for " << leg_name(out.decision.lt) << " at t = " << in.t << " s: "
             << (out.decision.found ? "foothold found" : "no foothold — " + out.decision.reason) << "\nwrote " << dir
             << "/{explain.svg,explain.json}\n";

@@ -85,15 +85,10 @@ int cmd_terrain(const std::vector<std::string>& args) {
     svg_path = out.size() > 5 && out.substr(out.size() - 5) == ".json" ? out.substr(0, out.size() - 5) + ".svg" : out + ".svg";
     svg = terrain_figure(cfg.terrain, lo, hi, "Terrain " + name + " (W, window of --extent)");
   }
-  write_file_atomic(out, doc.dump(2) + "\n");
-  if (!svg_path.empty()) {
-    try {
-      write_file_atomic(svg_path, svg);
-    } catch (...) {
-      std::filesystem::remove(out);
-      throw;
-    }
-  }
+  if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty()) ensure_directory(parent.string());
+  std::vector<std::pair<std::string, std::string>> files{{out, doc.dump(2) + "\n"}};
+  if (!svg_path.empty()) files.emplace_back(svg_path, svg);
+  write_files_atomic(files);
   std::cout << "terrain: " << out << (svg_path.empty() ? "" : " and " + svg_path) << "; " << forbidden << " of " << all
             << " cells in the window forbidden (" << format_double(all > 0 ? 100.0 * forbidden / all : 0.0, "%.1f") << " %)\n";
   return kExitOk;

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/experiment/sweep.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -42,9 +44,11 @@ std::string actuator_columns(const RunRecord* r) {
 std::vector<double> Grid::values() const {
   std::vector<double> v;
   for (long i = 0;; ++i) {
-    const double x = from + static_cast<double>(i) * step;
-    if (x > to + 1e-9 * step) break;
-    if (angles && x >= from + 2.0 * kPi - 1e-9) break;
+    const double raw = from + static_cast<double>(i) * step;
+    const double u = snap ? std::strtod(format_double(raw, "%.15g").c_str(), nullptr) : raw;
+    if (u > to + 1e-9 * step) break;
+    const double x = in_unit(u);
+    if (angles && x >= in_unit(from) + 2.0 * kPi - 1e-9) break;
     v.push_back(x);
     if (i + 1 >= limits::kMaxGridValues) break;
   }
@@ -56,18 +60,25 @@ Grid Grid::parse(const std::string& text, bool angles, const std::string& option
   std::stringstream ss(text);
   std::string p;
   while (std::getline(ss, p, ':')) parts.push_back(p);
+  const auto in_degrees = [](const std::string& s) { return s.size() > 3 && s.compare(s.size() - 3, 3, "deg") == 0; };
+  Grid g;
+  g.angles = angles;
+  const auto zero = [](const std::string& s) { return parse_number(s) == std::optional<double>(0.0); };
+  const auto n_deg = std::count_if(parts.begin(), parts.end(), in_degrees);
+  const auto n_zero = std::count_if(parts.begin(), parts.end(), zero);
+  g.degrees = angles && n_deg > 0 && n_deg + n_zero == static_cast<std::ptrdiff_t>(parts.size());
+  g.snap = !angles || g.degrees || n_deg == 0;
+  const bool degrees = g.degrees;
   auto value = [&](const std::string& s) {
-    const auto v = angles ? parse_angle(s) : parse_number(s);
-    if (!v) throw UsageError("--" + option + ": '" + s + "' is not a number" + (angles ? " or angle" : ""));
+    const auto v = degrees ? parse_number(s.substr(0, s.size() - 3)) : angles ? parse_angle(s) : parse_number(s);
+    if (!v || !std::isfinite(g.in_unit(*v))) throw UsageError("--" + option + ": '" + s + "' is not a number" + (angles ? " or angle" : ""));
     return *v;
   };
   auto bounded = [&](double v) {
-    if (angles && std::abs(v) > limits::kMaxAngle)
+    if (angles && std::abs(g.in_unit(v)) > limits::kMaxAngle)
       throw UsageError("--" + option + ": angles must be " + limits::range_text(-360, 360) + " deg");
     return v;
   };
-  Grid g;
-  g.angles = angles;
   if (parts.size() == 1) {
     g.from = g.to = bounded(value(parts[0]));
     g.step = 1.0;
@@ -78,6 +89,7 @@ Grid Grid::parse(const std::string& text, bool angles, const std::string& option
   g.to = bounded(value(parts[1]));
   g.step = value(parts[2]);
   if (!(g.step > 0.0)) throw UsageError("--" + option + ": STEP must be positive");
+  if (angles && g.in_unit(g.step) > 2.0 * kPi + 1e-12) throw UsageError("--" + option + ": STEP must be at most 360 deg");
   if (g.to < g.from) throw UsageError("--" + option + ": TO must not be below FROM");
   if (!((g.to - g.from) / g.step < static_cast<double>(limits::kMaxGridValues)))
     throw UsageError("--" + option + ": more than " + std::to_string(limits::kMaxGridValues) + " grid values");

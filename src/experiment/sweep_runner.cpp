@@ -78,13 +78,13 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
                    const RobotModel& robot, const std::vector<StartStance>& stances, const nlohmann::json& provenance) {
   const auto runs = enumerate_runs(spec);
   const double vmax = sweep_vmax(robot);
-  write_file_atomic(dir + "/runs.csv", runs_csv(spec, runs, records));
+  std::vector<std::pair<std::string, std::string>> files{{dir + "/runs.csv", runs_csv(spec, runs, records)}};
   std::vector<std::optional<double>> vmax_alpha;
   if (spec.motion == MotionType::Crab)
     for (double alpha : spec.params) vmax_alpha.push_back(directional_vmax(robot, alpha).vmax);
-  write_file_atomic(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax, vmax_alpha));
-  write_file_atomic(dir + "/success_rate.csv", success_rate_csv(spec, runs, records));
-  write_file_atomic(dir + "/starts.csv", starts_csv(stances));
+  files.emplace_back(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax, vmax_alpha));
+  files.emplace_back(dir + "/success_rate.csv", success_rate_csv(spec, runs, records));
+  files.emplace_back(dir + "/starts.csv", starts_csv(stances));
   nlohmann::json sweep{{"crawlsim_version", std::string(version())},
                        {"inputs", spec.to_json()},
                        {"vmax_eq4", vmax},
@@ -95,8 +95,9 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
     for (const StartStance& s : stances) feet.push_back(s.to_json());
     sweep["starts"] = feet;
   }
-  write_file_atomic(dir + "/sweep.json", sweep.dump(2) + "\n");
-  write_file_atomic(dir + "/provenance.json", provenance.dump(2) + "\n");
+  files.emplace_back(dir + "/sweep.json", sweep.dump(2) + "\n");
+  files.emplace_back(dir + "/provenance.json", provenance.dump(2) + "\n");
+  write_files_atomic(files);
 }
 
 }  // namespace

@@ -819,7 +819,7 @@ std::string write_report(const std::string& dir) {
   html += markdown_to_html(md);
   html += "</body></html>\n";
   pending[dir + "/report.html"] = html;
-  for (const auto& [path, text] : pending) write_file_atomic(path, text);
+  write_files_atomic({pending.begin(), pending.end()});
   if (!pending.count(dir + "/success_forward.svg")) fs::remove(dir + "/success_forward.svg");
   return dir + "/report.html";
 }

@@ -36,9 +36,9 @@ void write_run(const std::string& dir, const RunResult& r, const nlohmann::json&
   ensure_directory(dir);
   std::string events;
   for (const auto& e : r.events) events += e.dump() + "\n";
-  write_file_atomic(dir + "/timeline.csv", r.timeline_csv);
-  write_file_atomic(dir + "/events.jsonl", events);
-  write_file_atomic(dir + "/summary.json", run_summary(r, config).dump(2) + "\n");
+  write_files_atomic({{dir + "/timeline.csv", r.timeline_csv},
+                      {dir + "/events.jsonl", events},
+                      {dir + "/summary.json", run_summary(r, config).dump(2) + "\n"}});
 }
 
 }  // namespace crawlsim

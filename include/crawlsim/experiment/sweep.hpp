@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/io/robot_config.hpp"
@@ -20,11 +21,19 @@ namespace crawlsim {
 /// @brief An inclusive grid FROM:TO:STEP; values are FROM + i·STEP (no accumulation), TO
 /// included when it falls on the grid (within 1e-9·STEP).
 struct Grid {
-  double from = 0.0, to = 0.0, step = 1.0;
+  double from = 0.0, to = 0.0, step = 1.0;  ///< in the grid's unit
+  bool degrees = false;  ///< every part carried "deg" (or is 0)
+  bool snap = true;      ///< all parts in one unit as typed (values rounded as below); false for mixed deg/rad
+  /// A value in the grid's unit as a number [rad for angles]: deg·π/180 as parse_angle() does.
+  double in_unit(double v) const { return degrees ? v * kPi / 180.0 : v; }
+  /// from + i·step, when `snap` rounded to 15 significant digits (so 0.05:1.1:0.05 gives 0.15, not
+  /// 0.15000000000000002: a grid value is the number its decimal spelling parses to, as in
+  /// `simulate --speed 0.15` or `--crab-angle 15deg`), in_unit().
   std::vector<double> values() const;
   /// Parses "FROM:TO:STEP" (each part may carry a "deg" suffix when `angles`) or a single value.
   /// At most limits::kMaxGridValues values; an angle grid drops values that repeat an earlier
-  /// direction (0:360deg:15deg gives 0° once), and every angle must be within ±360°.
+  /// direction (0:360deg:15deg gives 0° once), every angle must be within ±360° and STEP at
+  /// most 360°.
   static Grid parse(const std::string& text, bool angles, const std::string& option);
   bool angles = false;
 };

@@ -2,12 +2,19 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace crawlsim {
 
 /// @brief Writes a whole file atomically: into `path.tmp.<pid>` beside it, then rename(2).
 /// Readers never see a partial file; an interrupted write leaves the old file (or none).
 void write_file_atomic(const std::string& path, const std::string& contents);
+
+/// Writes several files so that a failure leaves none of them new: every file is first written
+/// to its temporary beside it (all temporaries removed when one fails), then all are renamed.
+/// IoError names the file and the operating system's reason.
+void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Creates a directory and its parents if missing (IoError when that is impossible).
 void ensure_directory(const std::string& path);
