@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -258,6 +260,41 @@ int cmd_merge(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
+namespace {
+/// The grid options of a reproduce command line as given (option name → its tokens), for
+/// DIR/reproduce-options.json.
+nlohmann::json grid_tokens(const po::options_description& desc, const std::vector<std::string>& args) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& o : po::command_line_parser(args).options(desc).run().options)
+    if (std::find(std::begin(kGridOptions), std::end(kGridOptions), o.string_key) != std::end(kGridOptions) ||
+        o.string_key == "angles" || o.string_key == "radii")
+      out[o.string_key] = o.value;
+  return out;
+}
+
+/// `reproduce --resume` without grid options: the options saved by the interrupted reproduction,
+/// then the ones given now (--jobs, --quiet, ...).
+std::optional<std::vector<std::string>> saved_reproduction(const std::string& out, const std::vector<std::string>& args) {
+  const std::string path = out + "/reproduce-options.json";
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const nlohmann::json doc = load_json_file(path);
+  const JsonNode root(doc, path, "");
+  root.allow_only({"options"});
+  const JsonNode options = root.at("options");
+  std::vector<std::string> merged;
+  for (const auto& [key, value] : options.raw().items()) {
+    if (std::find(std::begin(kGridOptions), std::end(kGridOptions), key) == std::end(kGridOptions) && key != "angles" &&
+        key != "radii")
+      options.at(key).fail("not a grid option of crawlsim reproduce");
+    merged.push_back("--" + key);
+    for (std::size_t i = 0; i < options.at(key).array_size(); ++i) merged.push_back(options.at(key).at(i).as_string());
+  }
+  if (merged.empty()) return std::nullopt;
+  merged.insert(merged.end(), args.begin(), args.end());
+  return merged;
+}
+}  // namespace
+
 int cmd_reproduce(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim reproduce options");
   desc.add_options()("help,h", "show this help")
@@ -280,6 +317,9 @@ int cmd_reproduce(const std::vector<std::string>& args) {
     return kExitOk;
   }
   const std::string out = vm["out"].as<std::string>();
+  const bool grid_given = any_grid_option(vm) || given(vm, "angles") || given(vm, "radii");
+  if (vm.count("resume") && !grid_given)
+    if (const auto merged = saved_reproduction(out, args)) return cmd_reproduce(*merged);
   const RobotConfig robot = load_robot_option(vm);
   if (vm.count("terrain"))
     throw UsageError("crawlsim reproduce takes --terrain-density (random terrains); run one terrain file with crawlsim sweep --terrain");
@@ -301,6 +341,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   const double stroke = robot.model.stroke_x();
   const double periodic_top = PeriodicGait::top_speed(stroke, robot.model.transfer.foot_speed, robot.model.transfer.clearance);
   ensure_directory(out);
+  if (!vm.count("resume")) write_file_atomic(out + "/reproduce-options.json", nlohmann::json{{"options", grid_tokens(desc, args)}}.dump(2) + "\n");
   nlohmann::json curve = nlohmann::json::array();
   for (int deg = 0; deg < 360; ++deg) {
     const auto v = directional_vmax(robot.model, deg * kPi / 180.0).vmax;

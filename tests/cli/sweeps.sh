@@ -72,5 +72,13 @@ done
 "$bin" sweep --motion crab --resume --out "$tmp/j1" --quiet || { echo "FAIL: resume of a finished sweep from its folder"; fails=$((fails + 1)); }
 [ "$("$bin" sweep --motion crab --angles 0:360deg:90deg --speeds 0.1 --duration 1 --gait wave -q --out "$tmp/full" && cut -d, -f4 "$tmp/full/runs.csv" | tail -n +2 | tr '\n' ' ')" = "0 1.5707963267948966 3.141592653589793 4.71238898038469 " ] \
   || { echo "FAIL: 0:360deg:90deg must run each direction once"; fails=$((fails + 1)); }
+# A reproduction with its own grid, killed and resumed with --resume alone, gives the same sweeps.
+rargs=(--speeds 0.05:1.1:0.05 --angles 0:315deg:45deg --radii 0.5:2:0.5 --duration 20 --quiet)
+setsid "$bin" reproduce "${rargs[@]}" --jobs 2 --out "$tmp/rk" >/dev/null & pid=$!
+started "$tmp/rk/crab" 8
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.2
+"$bin" reproduce --out "$tmp/rk" --resume --quiet >/dev/null || { echo "FAIL: reproduce --resume alone"; fails=$((fails + 1)); }
+"$bin" reproduce "${rargs[@]}" --jobs 2 --out "$tmp/ru" >/dev/null || { echo "FAIL: reproduce"; fails=$((fails + 1)); }
+for m in crab turn crab-turn; do same "$tmp/ru/$m" "$tmp/rk/$m"; done
 echo "sweeps: $fails problems (killed after $lines finished runs, resumed $resumed)"
 [ "$fails" -eq 0 ]
