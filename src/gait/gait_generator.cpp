@@ -152,18 +152,19 @@ std::vector<LegId> GaitGenerator::leg_preference_in(double s, const std::array<V
   std::vector<Ranked<FT>> ranked;
   const auto ok = [&](LegId leg) { return lift_ok[static_cast<std::size_t>(index(leg))]; };
   const Vec2 o = motion_.com_W(s), u = motion_.tangent_W(s);
-  for (int pos = 0; pos < kLegCount; ++pos) {
-    const LegId leg = seq[static_cast<std::size_t>(pos)];
-    const LegId next = seq[static_cast<std::size_t>((pos + 1) % kLegCount)];
+  const int first = priority_ ? static_cast<int>(std::find(seq.begin(), seq.end(), *priority_) - seq.begin()) : 0;
+  for (int k = 0; k < kLegCount; ++k) {
+    const LegId leg = seq[static_cast<std::size_t>((first + k) % kLegCount)];
+    const LegId next = seq[static_cast<std::size_t>((first + k + 1) % kLegCount)];
     const int tie_rank = (ok(leg) ? 0 : 2) + (ok(next) ? 0 : 1);
     const Vec2& f = feet_W[static_cast<std::size_t>(index(leg))];
     const double lateral = std::abs(u.x() * (f.y() - o.y()) - u.y() * (f.x() - o.x()));
-    ranked.push_back({frame.km(leg, point_of<FT>(f)), tie_rank, pos, lateral});
+    ranked.push_back({frame.km(leg, point_of<FT>(f)), tie_rank, k, lateral});
   }
   std::vector<LegId> order;
   if (priority_) order.push_back(*priority_);
-  for (int pos : rank_with_tolerance(ranked, params_.km_tolerance)) {
-    const LegId leg = seq[static_cast<std::size_t>(pos)];
+  for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {
+    const LegId leg = seq[static_cast<std::size_t>((first + k) % kLegCount)];
     if (std::find(order.begin(), order.end(), leg) == order.end()) order.push_back(leg);
   }
   return order;
@@ -233,12 +234,13 @@ LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const B
     const auto npos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
     return seq[(npos + 1) % 4];
   }
+  const int npos = static_cast<int>(std::find(seq.begin(), seq.end(), nlt) - seq.begin());
   std::vector<Ranked<FT>> left;
-  for (int p = 0; p < kLegCount; ++p) {
-    const LegId leg = seq[static_cast<std::size_t>(p)];
-    if (leg != lt && leg != nlt) left.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, p});
+  for (int k = 1; k < kLegCount; ++k) {
+    const LegId leg = seq[static_cast<std::size_t>((npos + k) % kLegCount)];
+    if (leg != lt) left.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, k});
   }
-  return seq[static_cast<std::size_t>(rank_with_tolerance(left, params_.km_tolerance).front())];
+  return seq[static_cast<std::size_t>((npos + rank_with_tolerance(left, params_.km_tolerance).front()) % kLegCount)];
 }
 
 FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
