@@ -5,7 +5,7 @@
 # grid from 30 to 60 degrees no angle's maximum is more than 0.1 m/s below the mean of its two
 # neighbours; the 4-fold symmetric robot walks exactly along its diagonal (45 degrees) as fast
 # as at 44 and 46 degrees (within 0.05 m/s); the random gait holds the paper's normal turn at
-# r = 0.5 m and 0.1 m/s for 25 s, turning left and right.
+# r = 0.5 m and 0.1 m/s for 25 s, turning left and right, the two turns mirror images.
 set -u
 bin=$1; root=$2; fails=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -27,8 +27,17 @@ read -r v44 v45 v46 < <(maxima "$tmp/sq" | awk '{ printf "%s ", $2 }')
 awk -v a="$v44" -v b="$v45" -v c="$v46" 'BEGIN { e = 0.05 + 1e-9; exit !(b > 0 && b - a <= e && a - b <= e && b - c <= e && c - b <= e) }' \
   || fail "square robot: 44, 45, 46 deg walk $v44, $v45, $v46 m/s"
 for dir in left right; do
-  "$bin" simulate --motion turn --radius 0.5 --speed 0.1 --direction "$dir" --gait random -q --out "$tmp/turn-$dir" \
+  "$bin" simulate --motion turn --radius 0.5 --speed 0.1 --direction "$dir" --gait random -q --out "$tmp/slow-$dir" \
     || fail "random gait: the $dir turn at r = 0.5 m, 0.1 m/s does not hold 25 s"
+  "$bin" simulate --motion turn --radius 0.5 --speed 0.15 --direction "$dir" --gait random -q --out "$tmp/fast-$dir" >/dev/null
+done
+# Left and right turns are mirror images: the same transfers and margins, the legs' sides swapped.
+mirror() { python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); m = {"LF": "RF", "RF": "LF", "LR": "RR", "RR": "LR"}
+seq = s["leg_sequence"].split(); seq = [m[l] for l in seq] if sys.argv[2] == "1" else seq
+print(s["success"], repr(s["end_time"]), s["transfers"], repr(s["min_stability_margin"]), " ".join(seq))' "$1" "$2"; }
+for run in slow fast; do
+  [ "$(mirror "$tmp/$run-left/summary.json" 0)" = "$(mirror "$tmp/$run-right/summary.json" 1)" ] \
+    || fail "random gait: the left and right $run turns at r = 0.5 m are not mirror images"
 done
 [ $fails -eq 0 ] && echo "omni: all checks passed"
 exit $((fails > 0))
