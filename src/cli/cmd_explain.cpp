@@ -49,6 +49,7 @@ int cmd_explain(const std::vector<std::string>& args) {
                desc,
                "  crawlsim simulate --speed 0.3 --out runs/fwd && crawlsim explain --run runs/fwd --decision 1 --out ex/first\n"
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --speed 0.6 --out runs/crab45   # fails (exit 1)\n"
+               "  crawlsim explain --run runs/crab45 --time 25 --out ex/crab45      # its last decision before the fall\n"
                "  crawlsim explain --run runs/fast --decision 5 --out ex/stuck       # after simulate --speed 1.0: why none was found (exit 1)\n"
                "writes DIR/explain.svg (areas O, D, A, B, C, combination, chosen foothold) and DIR/explain.json\n");
     return kExitOk;

@@ -65,7 +65,8 @@ int cmd_vmax(const std::vector<std::string>& args) {
     in.a.reset();
   }
   if (!in.d && !(in.a.value_or(0.08) < in.l_step))
-    throw UsageError("--a must be smaller than l_step (" + format_double(in.l_step, "%.6g") +
+    throw UsageError(std::string(vm.count("a") ? "--a" : "a (the paper's 0.08 m; give --a or --d)") + " must be smaller than " +
+                     (vm.count("l-step") ? "--l-step" : "l_step") + " (" + format_double(in.l_step, "%.6g") +
                      " m): eq. (4) gives no positive speed otherwise");
   if (vm.count("l-step") || vm.count("a") || vm.count("d") || vm.count("t-step"))
     in.source = vm.count("robot") ? in.source + " with overrides" : "command line";

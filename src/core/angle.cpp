@@ -8,6 +8,7 @@ namespace crawlsim {
 
 std::optional<double> parse_number(std::string_view text) {
   if (text.empty()) return std::nullopt;
+  if (text.find_first_not_of("0123456789+-.eE") != std::string_view::npos) return std::nullopt;  // no hex, inf, nan, spaces
   std::string s(text);
   std::size_t used = 0;
   double value = 0.0;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
@@ -308,17 +309,25 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& fil
     if (std::find(spec.gaits.begin(), spec.gaits.end(), *mode) != spec.gaits.end()) g.fail("gait listed twice");
     spec.gaits.push_back(*mode);
   });
+  std::set<double> seen;
   array_of(params_key, [&](const JsonNode& v) {
-    spec.params.push_back(crab ? v.as_number_in(-limits::kMaxAngle, limits::kMaxAngle)
-                               : v.as_number_in(limits::kMinRadius, limits::kMaxRadius));
+    const double x = crab ? v.as_number_in(-limits::kMaxAngle, limits::kMaxAngle) : v.as_number_in(limits::kMinRadius, limits::kMaxRadius);
+    if (!seen.insert(x).second) v.fail("listed twice");
+    spec.params.push_back(x);
   });
   spec.directions.clear();
   array_of("directions", [&](const JsonNode& d) {
     const int v = d.as_integer_in(-1, 1);
     if (v == 0) d.fail("expected 1 (left) or -1 (right)");
+    if (std::find(spec.directions.begin(), spec.directions.end(), v) != spec.directions.end()) d.fail("listed twice");
     spec.directions.push_back(v);
   });
-  array_of("speeds", [&](const JsonNode& v) { spec.speeds.push_back(v.as_number_in(limits::kMinSpeed, limits::kMaxSpeed)); });
+  seen.clear();
+  array_of("speeds", [&](const JsonNode& v) {
+    const double x = v.as_number_in(limits::kMinSpeed, limits::kMaxSpeed);
+    if (!seen.insert(x).second) v.fail("listed twice");
+    spec.speeds.push_back(x);
+  });
   spec.duration = root.number_in("duration", 1e-9, limits::kMaxDuration);
   nlohmann::json gait = root.at("gait").raw();
   if (!gait.is_object()) root.at("gait").fail("expected an object");

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <thread>
 #include <tuple>
@@ -104,12 +105,19 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
 
 double sweep_vmax(const RobotModel& robot) { return compute_vmax(vmax_inputs_from_robot(robot, "")).vmax; }
 
-std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint) {
+std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint, int* unreadable) {
   std::vector<RunRecord> out;
   std::ifstream in(path);
   std::string line;
-  while (std::getline(in, line))
-    if (auto r = RunRecord::from_line(line); r && r->spec == fingerprint) out.push_back(*r);
+  int bad = 0;
+  bool last_bad = false;
+  while (std::getline(in, line)) {
+    auto r = RunRecord::from_line(line);
+    last_bad = !r || r->spec != fingerprint;
+    if (last_bad) ++bad;
+    else out.push_back(*r);
+  }
+  if (unreadable) *unreadable = bad - (last_bad ? 1 : 0);
   return out;
 }
 
@@ -231,8 +239,12 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
 
   std::map<long, RunRecord> done;
   const std::string fingerprint = spec_fingerprint(spec);
-  for (const RunRecord& r : read_checkpoint(ckpt_path, fingerprint))
+  int unreadable = 0;
+  for (const RunRecord& r : read_checkpoint(ckpt_path, fingerprint, &unreadable))
     if (r.id >= 0 && r.id < static_cast<long>(runs.size()) && r.id % opt.shard_n == opt.shard_k - 1) done.emplace(r.id, r);
+  if (unreadable > 0)
+    std::cerr << "crawlsim: warning: " << ckpt_path << ": " << unreadable
+              << " line(s) before the last are not finished runs of this sweep; those runs are run again\n";
   {
     std::string clean;
     for (const auto& [id, r] : done) clean += r.to_json().dump() + "\n";

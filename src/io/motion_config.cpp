@@ -13,6 +13,9 @@ MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file) {
   MotionSpec m;
   const std::string type = root.one_of("type", {"crab", "turn", "crab-turn"});
   m.type = *parse_motion_type(type);
+  if (m.type == MotionType::Crab)
+    for (const char* key : {"radius", "direction"})
+      if (root.has(key)) root.at(key).fail(std::string("applies to turns (turn, crab-turn); a crab motion has no ") + key);
   m.speed = root.number_in_or("speed", m.speed, limits::kMinSpeed, limits::kMaxSpeed);
   m.crab_angle = root.angle_in_or("crab_angle", m.crab_angle, limits::kMaxAngle);
   m.radius = root.number_in_or("radius", m.radius, limits::kMinRadius, limits::kMaxRadius);

@@ -64,7 +64,10 @@ std::string actuator_section(const std::string& motion, const std::vector<MaxVel
   if (out.empty()) return out;
   return "\n## Actuator requirements — " + motion +
          "\n\nLargest value over the fastest successful run of every curve (crab angle or radius; with starts, of start 0) of the sweep; the "
-         "robot's body.mass is an example value unless the robot file says otherwise. Torques need three-dof legs.\n\n"
+         "robot's body.mass is an example value unless the robot file says otherwise. Torques need three-dof legs. The friction "
+         "coefficient is the largest |f_t|/f_n of a stance foot; the four-foot force split (docs/model.md, \"Actuator requirements\") leaves "
+         "a foot about to be lifted almost no normal force but its share of the horizontal force, so the value grows "
+         "without bound near lift-offs: a large one describes that split, not a ground the robot needs.\n\n"
          "| gait | curves with a success | fastest run | peak normal force [N] | friction coefficient needed | peak hip-yaw torque [N·m] | "
          "peak hip-pitch torque [N·m] | peak knee torque [N·m] | peak joint speed [rad/s] | peak joint power [W] |\n"
          "|---|---|---|---|---|---|---|---|---|---|\n" +

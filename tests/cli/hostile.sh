@@ -27,7 +27,8 @@ case_() {  # case_ EXIT FRAGMENT ARGS...  (OUT in ARGS is the folder that must s
 R=$tmp/run
 # finite values that used to reach an exact conversion as inf/NaN
 case_ 2 "--speed must be between" simulate --speed 1e-300 --out OUT
-case_ 2 "--crab-angle: expected an angle" simulate --crab-angle 1e308deg --out OUT
+case_ 2 "--crab-angle: the angle must be between -360deg and 360deg" simulate --crab-angle 1e308deg --out OUT
+case_ 2 "--crab-angle: expected an angle" simulate --crab-angle 0x10deg --out OUT
 case_ 2 "--crab-angle: the angle must be between" simulate --crab-angle 1e6 --out OUT
 case_ 2 "--radius must be between" simulate --motion turn --radius 1e-300 --out OUT
 # hangs and unbounded memory
@@ -51,7 +52,8 @@ case_ 2 "too many positional" vmax 0.5
 case_ 2 "--decision and --time are alternatives" explain --run "$R" --decision 1 --time 10 --out OUT
 case_ 2 "--decision: N counts from 1" explain --run "$R" --decision 0 --out OUT
 case_ 2 "--robot goes with --state" explain --run "$R" --decision 1 --robot "$src/configs/robots/dresscher2014.json" --out OUT
-case_ 2 "--a must be smaller than l_step" vmax --a 1 --l-step 0.5
+case_ 2 "--a must be smaller than --l-step" vmax --a 1 --l-step 0.5
+case_ 2 "a (the paper's 0.08 m; give --a or --d) must be smaller than --l-step" vmax --l-step 0
 case_ 2 "--l-step must be between" vmax --l-step 1e308 --d 1e308
 case_ 2 "--t-step must be between" vmax --t-step 1e-300
 # messages

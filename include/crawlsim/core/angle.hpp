@@ -12,7 +12,8 @@ inline constexpr double kPi = 3.14159265358979323846;
 /// @return the angle [rad], or nothing when the text is not an angle.
 std::optional<double> parse_angle(std::string_view text);
 
-/// Parses a plain finite number; nothing when the text is not one.
+/// Parses a plain finite decimal number ("0.3", "-2e-3"); nothing when the text is not one
+/// (hexadecimal, inf, nan and spaces included).
 std::optional<double> parse_number(std::string_view text);
 
 }  // namespace crawlsim

@@ -50,8 +50,9 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
 void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir, const std::string& command_line);
 
 /// Reads the valid records of a checkpoint that belong to the sweep with this fingerprint (a
-/// torn or foreign line, or one of another sweep, is skipped).
-std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint);
+/// torn or foreign line, or one of another sweep, is skipped). With `unreadable`, also counts the
+/// skipped lines other than a last one (a torn last line is what SIGKILL leaves).
+std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint, int* unreadable = nullptr);
 
 /// The eq. (4) bound used for ratios: V = (l_step + d)/(7 t_step) from the robot geometry.
 double sweep_vmax(const RobotModel& robot);
