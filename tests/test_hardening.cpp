@@ -83,6 +83,14 @@ TEST_CASE("grid values are the numbers their decimal spellings parse to", "[hard
   REQUIRE(mixed.size() == 2);
   CHECK(mixed[1] == 45.0 * kPi / 180.0);
   CHECK_THROWS_WITH(Grid::parse("0:90deg:45", true, "angles"), Catch::Contains("STEP must be at most 360 deg"));
+  CHECK(Grid::parse("-350deg:350deg:70deg", true, "angles").values().size() == 11);  // -350 is 10, 350 is -10: all distinct
+  CHECK(Grid::parse("-360deg:360deg:90deg", true, "angles").values().size() == 4);
+  const auto fine = Grid::parse("0.1234567890123456:0.3:0.1", false, "speeds").values();
+  REQUIRE(fine.size() == 2);
+  CHECK(fine[0] == *parse_number("0.1234567890123456"));  // FROM as spelled, not rounded to 15 digits
+  CHECK(fine[1] == *parse_number("0.2234567890123456"));
+  CHECK(Grid::parse("1.0000000000000002:1.1:1", false, "radii").values().front() == *parse_number("1.0000000000000002"));
+  CHECK(Grid::parse("2.5e-3:0.01:2.5e-3", false, "speeds").values()[2] == 0.0075);
 }
 
 TEST_CASE("a sweep of more than 10^6 runs or an unbounded run is refused", "[hardening]") {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -42,6 +43,9 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const RunResult r = sim.run();
   const nlohmann::json config = in.config();
   const std::string out = vm["out"].as<std::string>();
+  if (vm.count("svg"))
+    for (const char* f : {"/run.svg", "/gait.svg"})
+      if (std::filesystem::is_directory(out + f)) throw IoError("cannot write " + out + f + ": it is a directory");
   write_run(out, r, config);
   if (vm.count("svg")) draw_run(out);
   else remove_run_drawings(out);

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <optional>
 #include <filesystem>
@@ -261,35 +262,48 @@ int cmd_merge(const std::vector<std::string>& args) {
 }
 
 namespace {
-/// The grid options of a reproduce command line as given (option name → its tokens), for
-/// DIR/reproduce-options.json.
+bool is_grid_option(const std::string& key) {
+  return key == "angles" || key == "radii" ||
+         std::find(std::begin(kGridOptions), std::end(kGridOptions), key) != std::end(kGridOptions);
+}
+
+/// The grid options of a reproduce command line as given (option name → its value), file paths
+/// made absolute, for DIR/reproduce-options.json.
 nlohmann::json grid_tokens(const po::options_description& desc, const std::vector<std::string>& args) {
   nlohmann::json out = nlohmann::json::object();
-  for (const auto& o : po::command_line_parser(args).options(desc).run().options)
-    if (std::find(std::begin(kGridOptions), std::end(kGridOptions), o.string_key) != std::end(kGridOptions) ||
-        o.string_key == "angles" || o.string_key == "radii")
-      out[o.string_key] = o.value;
+  for (const auto& o : po::command_line_parser(args).options(desc).run().options) {
+    if (!is_grid_option(o.string_key) || o.value.size() != 1) continue;
+    const bool file = (o.string_key == "robot" || o.string_key == "gait") && std::filesystem::exists(o.value.front());
+    out[o.string_key] = file ? std::filesystem::absolute(o.value.front()).string() : o.value.front();
+  }
   return out;
 }
 
-/// `reproduce --resume` without grid options: the options saved by the interrupted reproduction,
-/// then the ones given now (--jobs, --quiet, ...).
-std::optional<std::vector<std::string>> saved_reproduction(const std::string& out, const std::vector<std::string>& args) {
+/// `reproduce --resume`: the options saved by the interrupted reproduction that are not given
+/// now, then the ones given now; nothing when the folder holds no reproduction.
+std::vector<std::string> saved_reproduction(const std::string& out, const std::vector<std::string>& args,
+                                            const po::variables_map& vm) {
   const std::string path = out + "/reproduce-options.json";
-  if (!std::filesystem::exists(path)) return std::nullopt;
+  if (!std::filesystem::exists(path))
+    throw UsageError(out + ": nothing to resume (no reproduce-options.json: was a reproduction started in this folder?)");
   const nlohmann::json doc = load_json_file(path);
   const JsonNode root(doc, path, "");
   root.allow_only({"options"});
   const JsonNode options = root.at("options");
+  options.require_object();
   std::vector<std::string> merged;
   for (const auto& [key, value] : options.raw().items()) {
-    if (std::find(std::begin(kGridOptions), std::end(kGridOptions), key) == std::end(kGridOptions) && key != "angles" &&
-        key != "radii")
-      options.at(key).fail("not a grid option of crawlsim reproduce");
+    const JsonNode v = options.at(key);
+    if (!is_grid_option(key)) v.fail("not a grid option of crawlsim reproduce");
+    const std::string text = v.as_string();
+    const bool flag = !text.empty() && text.front() == '-' && !(text.size() > 1 && std::isdigit(static_cast<unsigned char>(text[1])));
+    if (text.empty() || flag)
+      v.fail("expected the option's value, found \"" + text + "\"");
+    if (given(vm, key.c_str())) continue;
     merged.push_back("--" + key);
-    for (std::size_t i = 0; i < options.at(key).array_size(); ++i) merged.push_back(options.at(key).at(i).as_string());
+    merged.push_back(text);
   }
-  if (merged.empty()) return std::nullopt;
+  merged.push_back("--resume-merged");
   merged.insert(merged.end(), args.begin(), args.end());
   return merged;
 }
@@ -301,9 +315,11 @@ int cmd_reproduce(const std::vector<std::string>& args) {
       ("out", po::value<std::string>()->default_value("results"), "report folder")
       ("angles", po::value<std::string>()->default_value(kDefaultAngles), "Fig. 13a crab angles")
       ("radii", po::value<std::string>()->default_value("0.25:3:0.25"), "Fig. 13b/c radii [m]")
-      ("resume", "continue an interrupted reproduction");
+      ("resume", "continue an interrupted reproduction (with the grid options it was started with)");
   add_grid_options(desc);
-  const auto vm = parse_options("reproduce", desc, args);
+  po::options_description all;
+  all.add(desc).add_options()("resume-merged", "");
+  const auto vm = parse_options("reproduce", all, args);
   if (vm.count("help")) {
     print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json] [--starts N [--seed S]]\n"
                "                          [--kernel filtered|exact] [--resume]", desc,
@@ -317,9 +333,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
     return kExitOk;
   }
   const std::string out = vm["out"].as<std::string>();
-  const bool grid_given = any_grid_option(vm) || given(vm, "angles") || given(vm, "radii");
-  if (vm.count("resume") && !grid_given)
-    if (const auto merged = saved_reproduction(out, args)) return cmd_reproduce(*merged);
+  if (vm.count("resume") && !vm.count("resume-merged")) return cmd_reproduce(saved_reproduction(out, args, vm));
   const RobotConfig robot = load_robot_option(vm);
   if (vm.count("terrain"))
     throw UsageError("crawlsim reproduce takes --terrain-density (random terrains); run one terrain file with crawlsim sweep --terrain");
@@ -341,7 +355,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   const double stroke = robot.model.stroke_x();
   const double periodic_top = PeriodicGait::top_speed(stroke, robot.model.transfer.foot_speed, robot.model.transfer.clearance);
   ensure_directory(out);
-  if (!vm.count("resume")) write_file_atomic(out + "/reproduce-options.json", nlohmann::json{{"options", grid_tokens(desc, args)}}.dump(2) + "\n");
+  if (!vm.count("resume")) write_file_atomic(out + "/reproduce-options.json", nlohmann::json{{"options", grid_tokens(all, args)}}.dump(2) + "\n");
   nlohmann::json curve = nlohmann::json::array();
   for (int deg = 0; deg < 360; ++deg) {
     const auto v = directional_vmax(robot.model, deg * kPi / 180.0).vmax;

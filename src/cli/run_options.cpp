@@ -49,6 +49,9 @@ void add_run_options(po::options_description& desc) {
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
   RunInputs in{load_robot_option(vm), motion_name_or_file(vm["motion"].as<std::string>()),
                gait_name_or_file(vm["gait"].as<std::string>()), {}, std::nullopt, {}, {}, {}};
+  if (in.motion.type == MotionType::Crab)
+    for (const char* o : {"radius", "direction"})
+      if (vm.count(o)) throw UsageError(std::string("--") + o + " applies to turns (turn, crab-turn); a crab motion has none");
   bounded_option(vm, "speed", limits::kMinSpeed, limits::kMaxSpeed, in.motion.speed);
   bounded_option(vm, "radius", limits::kMinRadius, limits::kMaxRadius, in.motion.radius);
   positive_option(vm, "duration", in.motion.duration);

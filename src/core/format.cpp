@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/core/format.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -14,9 +15,15 @@ std::string format_double(double v, const char* printf_format) {
 
 std::string format_shortest(double v) {
   char buf[64];
-  for (int digits = 1; digits <= 17; ++digits) {
+  int digits = 1;
+  for (; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     if (std::strtod(buf, nullptr) == v) break;
+  }
+  const double a = std::fabs(v);
+  if (a >= 1.0 && a < 1e15) {  // whole-number digits in full: 10, not 1e+01
+    const int whole = static_cast<int>(std::floor(std::log10(a))) + 1;
+    if (whole > digits) std::snprintf(buf, sizeof buf, "%.*g", whole, v);
   }
   return buf;
 }

@@ -96,7 +96,10 @@ std::string turn_radii_holding(const std::vector<SuccessRateRow>& rows, const st
   for (const auto& r : rows)
     if (r.gait == gait && r.direction == "left" && std::abs(r.speed - speed) < 1e-9)
       radii.emplace_back(r.param, r.starts > 0 && r.successes == r.starts);
-  if (radii.empty()) return "(" + f2(speed) + " m/s not in the speed grid)";
+  if (radii.empty()) {
+    const bool swept = std::any_of(rows.begin(), rows.end(), [&](const SuccessRateRow& r) { return r.gait == gait; });
+    return swept ? "(" + f2(speed) + " m/s not in the speed grid)" : std::string("(not swept)");
+  }
   std::sort(radii.begin(), radii.end());
   std::string out;
   for (std::size_t i = 0; i < radii.size(); ++i) {

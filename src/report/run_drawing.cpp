@@ -115,7 +115,7 @@ std::vector<RunEvent> read_events(const std::string& path) {
     ev.t = e.number_in("t", 0.0, limits::kMaxDuration);
     if (ev.kind == "touchdown") {
       ev.leg = event_leg(e);
-      ev.at = e.vec2("at");
+      ev.at = limits::world_point(e.at("at"));
     } else if (ev.kind == "lift") {
       ev.leg = event_leg(e);
       ev.touchdown_t = e.number_in("touchdown_t", 0.0, limits::kMaxDuration);
@@ -139,10 +139,10 @@ RunSummary read_summary(const std::string& path, double last_sample_t) {
   const JsonNode root(doc, path, "");
   RunSummary s;
   s.success = root.boolean_or("success", false);
-  s.end_time = root.number_or("end_time", last_sample_t);
+  s.end_time = root.has("end_time") ? root.number_in("end_time", 0.0, limits::kMaxDuration) : last_sample_t;
   if (root.has("failure") && root.at("failure").raw().is_object()) {
     const JsonNode f = root.at("failure");
-    s.failure_time = f.number_or("time", 0.0);
+    s.failure_time = f.has("time") ? f.number_in("time", 0.0, limits::kMaxDuration) : 0.0;
     s.failure_reason = f.string_or("reason", "");
     if (f.has("leg") && !f.at("leg").raw().is_null()) s.failure_leg = f.string("leg");
   }

@@ -73,6 +73,11 @@ printf 'motion,gait,crab_angle_rad,crab_angle_deg,direction,max_success_speed_mp
 case_ 2 "no rows after the header" report "$tmp/rep"
 case_ 2 "larger than 512 MiB" vmax --robot /dev/zero
 case_ 2 "--mass must be between" actuators --mass 1e7 --out OUT
+case_ 2 "nothing to resume (no reproduce-options.json" reproduce --out OUT --resume
+case_ 2 "--radius applies to turns" simulate --motion crab --radius 3 --out OUT
+case_ 2 "--direction applies to turns" simulate --direction right --out OUT
+case_ 2 "--out is empty" simulate --out ''
+case_ 2 "--robot is empty" simulate --robot '' --out OUT
 printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [5, -5], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}\n' > "$tmp/in/far.json"
 case_ 2 "/feet/RF: the foot is outside RF's reachable area" explain --state "$tmp/in/far.json" --out OUT
 printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [0.6, -0.55], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}\n' > "$tmp/in/ok.json"
