@@ -284,14 +284,19 @@ nlohmann::json grid_tokens(const po::options_description& desc, const std::vecto
 std::vector<std::string> saved_reproduction(const std::string& out, const std::vector<std::string>& args,
                                             const po::variables_map& vm) {
   const std::string path = out + "/reproduce-options.json";
-  if (!std::filesystem::exists(path))
-    throw UsageError(out + ": nothing to resume (no reproduce-options.json: was a reproduction started in this folder?)");
+  std::vector<std::string> merged;
+  if (!std::filesystem::exists(path)) {
+    if (!std::filesystem::exists(out + "/crab/sweep-spec.json"))
+      throw UsageError(out + ": nothing to resume (no reproduce-options.json: was a reproduction started in this folder?)");
+    merged.push_back("--resume-merged");  // a folder of an older crawlsim: its sweeps say whether the options match
+    merged.insert(merged.end(), args.begin(), args.end());
+    return merged;
+  }
   const nlohmann::json doc = load_json_file(path);
   const JsonNode root(doc, path, "");
   root.allow_only({"options"});
   const JsonNode options = root.at("options");
   options.require_object();
-  std::vector<std::string> merged;
   for (const auto& [key, value] : options.raw().items()) {
     const JsonNode v = options.at(key);
     if (!is_grid_option(key)) v.fail("not a grid option of crawlsim reproduce");
