@@ -52,7 +52,7 @@ double angle_option(const po::variables_map& vm, const std::string& name) {
   const std::string text = vm[name].as<std::string>();
   const auto a = parse_angle(text);
   if (!a) {
-    const bool big = text.size() > 3 && text.compare(text.size() - 3, 3, "deg") == 0 && parse_number(text.substr(0, text.size() - 3));
+    const bool big = has_degree_suffix(text) && parse_number(text.substr(0, text.size() - 3));
     throw UsageError("--" + name + (big ? ": the angle must be between -360deg and 360deg, got '"
                                         : ": expected an angle in radians or with a 'deg' suffix, got '") + text + "'");
   }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/sim/run_writer.hpp"
@@ -44,8 +44,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const nlohmann::json config = in.config();
   const std::string out = vm["out"].as<std::string>();
   if (vm.count("svg"))
-    for (const char* f : {"/run.svg", "/gait.svg"})
-      if (std::filesystem::is_directory(out + f)) throw IoError("cannot write " + out + f + ": it is a directory");
+    for (const char* f : {"/run.svg", "/gait.svg"}) check_writable(out + f);
   write_run(out, r, config);
   if (vm.count("svg")) draw_run(out);
   else remove_run_drawings(out);

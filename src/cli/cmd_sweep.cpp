@@ -279,34 +279,37 @@ nlohmann::json grid_tokens(const po::options_description& desc, const std::vecto
   return out;
 }
 
-/// `reproduce --resume`: the options saved by the interrupted reproduction that are not given
-/// now, then the ones given now; nothing when the folder holds no reproduction.
-std::vector<std::string> saved_reproduction(const std::string& out, const std::vector<std::string>& args,
-                                            const po::variables_map& vm) {
-  const std::string path = out + "/reproduce-options.json";
-  std::vector<std::string> merged;
-  if (!std::filesystem::exists(path)) {
-    if (!std::filesystem::exists(out + "/crab/sweep-spec.json"))
-      throw UsageError(out + ": nothing to resume (no reproduce-options.json: was a reproduction started in this folder?)");
-    merged.push_back("--resume-merged");  // a folder of an older crawlsim: its sweeps say whether the options match
-    merged.insert(merged.end(), args.begin(), args.end());
-    return merged;
-  }
+/// The grid options saved in a reproduce-options.json (name, value), checked: grid options only,
+/// each a value, not a flag.
+std::vector<std::pair<std::string, std::string>> saved_options(const std::string& path) {
   const nlohmann::json doc = load_json_file(path);
   const JsonNode root(doc, path, "");
   root.allow_only({"options"});
   const JsonNode options = root.at("options");
   options.require_object();
+  std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [key, value] : options.raw().items()) {
     const JsonNode v = options.at(key);
     if (!is_grid_option(key)) v.fail("not a grid option of crawlsim reproduce");
     const std::string text = v.as_string();
     const bool flag = !text.empty() && text.front() == '-' && !(text.size() > 1 && std::isdigit(static_cast<unsigned char>(text[1])));
-    if (text.empty() || flag)
-      v.fail("expected the option's value, found \"" + text + "\"");
-    if (given(vm, key.c_str())) continue;
-    merged.push_back("--" + key);
-    merged.push_back(text);
+    if (text.empty() || flag) v.fail("expected the option's value, found \"" + text + "\"");
+    out.emplace_back(key, text);
+  }
+  return out;
+}
+
+/// `reproduce --resume`: the options saved by the interrupted reproduction that are not given
+/// now, then the ones given now (UsageError when the folder holds no reproduction).
+std::vector<std::string> saved_reproduction(const std::string& out, const std::vector<std::string>& args,
+                                            const po::variables_map& vm) {
+  const std::string path = out + "/reproduce-options.json";
+  std::vector<std::string> merged;
+  if (std::filesystem::exists(path)) {
+    for (const auto& [key, text] : saved_options(path))
+      if (!given(vm, key.c_str())) merged.insert(merged.end(), {"--" + key, text});
+  } else if (!std::filesystem::exists(out + "/crab/sweep-spec.json")) {  // a folder of an older crawlsim has sweeps only
+    throw UsageError(out + ": nothing to resume (no reproduce-options.json: was a reproduction started in this folder?)");
   }
   merged.push_back("--resume-merged");
   merged.insert(merged.end(), args.begin(), args.end());

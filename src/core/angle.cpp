@@ -21,10 +21,11 @@ std::optional<double> parse_number(std::string_view text) {
   return value;
 }
 
+bool has_degree_suffix(std::string_view text) { return text.size() > 3 && text.substr(text.size() - 3) == "deg"; }
+
 std::optional<double> parse_angle(std::string_view text) {
-  constexpr std::string_view suffix = "deg";
-  if (text.size() > suffix.size() && text.substr(text.size() - suffix.size()) == suffix) {
-    auto deg = parse_number(text.substr(0, text.size() - suffix.size()));
+  if (has_degree_suffix(text)) {
+    auto deg = parse_number(text.substr(0, text.size() - 3));
     if (!deg) return std::nullopt;
     const double rad = *deg * kPi / 180.0;
     if (!std::isfinite(rad)) return std::nullopt;

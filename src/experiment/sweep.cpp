@@ -94,11 +94,10 @@ Grid Grid::parse(const std::string& text, bool angles, const std::string& option
   std::stringstream ss(text);
   std::string p;
   while (std::getline(ss, p, ':')) parts.push_back(p);
-  const auto in_degrees = [](const std::string& s) { return s.size() > 3 && s.compare(s.size() - 3, 3, "deg") == 0; };
   Grid g;
   g.angles = angles;
   const auto zero = [](const std::string& s) { return parse_number(s) == std::optional<double>(0.0); };
-  const auto n_deg = std::count_if(parts.begin(), parts.end(), in_degrees);
+  const auto n_deg = std::count_if(parts.begin(), parts.end(), [](const std::string& s) { return has_degree_suffix(s); });
   const auto n_zero = std::count_if(parts.begin(), parts.end(), zero);
   g.degrees = angles && n_deg > 0 && n_deg + n_zero == static_cast<std::ptrdiff_t>(parts.size());
   const bool snap = !angles || g.degrees || n_deg == 0;
@@ -404,13 +403,20 @@ std::vector<RunSpec> enumerate_runs(const SweepSpec& spec) {
   return runs;
 }
 
+namespace {
+/// The directions of motion [rad] the sweep's runs start in: its crab angles, or forward (turns).
+std::vector<double> start_directions(const SweepSpec& spec) {
+  return spec.motion == MotionType::Crab ? spec.params : std::vector<double>{0.0};
+}
+}  // namespace
+
 std::vector<std::shared_ptr<const Terrain>> sweep_terrains(const SweepSpec& spec, const RobotModel& robot) {
   const TerrainSweep& ts = spec.terrain;
   if (!ts.any()) return {nullptr};
   std::vector<std::shared_ptr<const Terrain>> out;
   if (!ts.generated()) {
     auto cfg = parse_terrain(ts.file_source, ts.file);
-    check_terrain_for_robot(cfg.terrain, robot, ts.file, spec.motion == MotionType::Crab ? spec.params : std::vector<double>{0.0});
+    check_terrain_for_robot(cfg.terrain, robot, ts.file, start_directions(spec));
     out.push_back(std::make_shared<const Terrain>(std::move(cfg.terrain)));
     return out;
   }
@@ -432,7 +438,7 @@ std::vector<StartStance> sweep_stances(const SweepSpec& spec, const RobotModel& 
     for (const StartStance& st : stances)
       try {
         check_terrain_for_robot(*file_terrain, with_stance(robot, st), spec.terrain.file,
-                                spec.motion == MotionType::Crab ? spec.params : std::vector<double>{0.0});
+                                start_directions(spec));
       } catch (const ConfigError& e) {
         throw UsageError("start " + std::to_string(st.start) + ": " + e.what());
       }

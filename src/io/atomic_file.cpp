@@ -21,8 +21,7 @@ std::string temp_of(const std::string& path) { return path + ".tmp." + std::to_s
 /// Writes `contents` to `path`'s temporary file; IoError naming `path` on failure.
 void write_temp(const std::string& path, const std::string& contents) {
   const std::string tmp = temp_of(path);
-  if (path.empty()) throw IoError("cannot write a file with an empty name");
-  if (std::filesystem::is_directory(path)) throw IoError("cannot write " + path + ": it is a directory");
+  check_writable(path);
   errno = 0;
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
   if (!out) throw IoError("cannot write " + path + ": " + reason());
@@ -35,6 +34,11 @@ void write_temp(const std::string& path, const std::string& contents) {
   }
 }
 }  // namespace
+
+void check_writable(const std::string& path) {
+  if (path.empty()) throw IoError("cannot write a file with an empty name");
+  if (std::filesystem::is_directory(path)) throw IoError("cannot write " + path + ": it is a directory");
+}
 
 void write_file_atomic(const std::string& path, const std::string& contents) { write_files_atomic({{path, contents}}); }
 

@@ -6,6 +6,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/json_reader.hpp"
 
 namespace crawlsim {
@@ -97,6 +98,13 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   const auto v = parse_number(cell);
   if (!v) fail(row, col, "expected a finite number, found \"" + cell + "\"");
   return *v;
+}
+
+double CsvTable::number_in(std::size_t row, std::size_t col, double lo, double hi, const std::string& unit) const {
+  const double v = number(row, col);
+  if (v < lo || v > hi)
+    fail(row, col, "must be " + limits::range_text(lo, hi) + (unit.empty() ? "" : " " + unit) + ", found " + text(row, col));
+  return v;
 }
 
 std::optional<double> CsvTable::number_or_empty(std::size_t row, std::size_t col) const {

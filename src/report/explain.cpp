@@ -306,7 +306,10 @@ ExplainInput explain_input_from_state(const std::string& path, const RobotConfig
   const nlohmann::json doc = load_json_file(path);
   const JsonNode root(doc, path, "");
   root.allow_only({"t", "lt", "feet"});
-  ExplainInput in{robot, motion, gait, 0.0, LegId::LF, {}, {}, KernelKind::Filtered, nullptr};
+  ExplainInput in;
+  in.robot = robot;
+  in.motion = motion;
+  in.gait = gait;
   in.t = root.number_in("t", 0.0, limits::kMaxDuration);
   const JsonNode lt = root.at("lt");
   const auto leg = parse_leg(lt.as_string());
@@ -333,10 +336,10 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   const nlohmann::json summary = load_json_file(dir + "/summary.json");
   const JsonNode cfg(summary, dir + "/summary.json", "");
   const JsonNode config = cfg.at("config");
-  ExplainInput in{parse_robot(config.at("robot").raw(), dir + "/summary.json#/config/robot"),
-                  parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion"),
-                  parse_gait(config.at("gait").raw(), dir + "/summary.json#/config/gait"),
-                  0.0, LegId::LF, {}, {}, KernelKind::Filtered, nullptr};
+  ExplainInput in;
+  in.robot = parse_robot(config.at("robot").raw(), dir + "/summary.json#/config/robot");
+  in.motion = parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion");
+  in.gait = parse_gait(config.at("gait").raw(), dir + "/summary.json#/config/gait");
   if (config.has("terrain")) {
     TerrainConfig t = parse_terrain(config.at("terrain").raw(), dir + "/summary.json#/config/terrain");
     in.terrain = std::make_shared<const Terrain>(std::move(t.terrain));

@@ -177,11 +177,6 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
   const std::size_t c_gait = csv.column("gait"), c_dir = csv.column("direction"), c_max = csv.column("max_success_speed_mps"),
                     c_cont = csv.column("max_contiguous_speed_mps"), c_reason = csv.column("first_failure_reason"),
                     c_motion = csv.column("motion"), c_vmax = csv.column("vmax_eq4_mps");
-  auto bounded = [&](std::size_t r, std::size_t c, double lo, double hi) {
-    const double v = csv.number(r, c);
-    if (v < lo || v > hi) csv.fail(r, c, "must be " + limits::range_text(lo, hi) + ", found " + csv.text(r, c));
-    return v;
-  };
   std::optional<std::size_t> c_alpha;
   if (csv.has_column("vmax_alpha_mps")) c_alpha = csv.column("vmax_alpha_mps");
   std::array<std::optional<std::size_t>, kActuatorColumns.size()> c_act;
@@ -210,12 +205,12 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
     r.direction = csv.text(i, c_dir);
     if (!motion.empty() && (motion == "crab") != crab)
       csv.fail(i, c_param, std::string("a ") + motion + " sweep has column " + (motion == "crab" ? "crab_angle_rad" : "radius_m"));
-    r.param = crab ? bounded(i, c_param, -limits::kMaxAngle, limits::kMaxAngle)
-                   : bounded(i, c_param, limits::kMinRadius, limits::kMaxRadius);
-    r.max_success = bounded(i, c_max, 0.0, limits::kMaxSpeed);
-    r.max_contiguous = bounded(i, c_cont, 0.0, limits::kMaxSpeed);
+    r.param = crab ? csv.number_in(i, c_param, -limits::kMaxAngle, limits::kMaxAngle)
+                   : csv.number_in(i, c_param, limits::kMinRadius, limits::kMaxRadius);
+    r.max_success = csv.number_in(i, c_max, 0.0, limits::kMaxSpeed);
+    r.max_contiguous = csv.number_in(i, c_cont, 0.0, limits::kMaxSpeed);
     r.first_failure_reason = csv.text(i, c_reason);
-    r.vmax = bounded(i, c_vmax, 0.0, kMaxReportVmax);
+    r.vmax = csv.number_in(i, c_vmax, 0.0, kMaxReportVmax);
     if (c_alpha)
       if (const auto v = csv.number_or_empty(i, *c_alpha)) {
         if (*v < 0.0 || *v > kMaxReportVmax) csv.fail(i, *c_alpha, "must be " + limits::range_text(0.0, kMaxReportVmax));
@@ -223,14 +218,14 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
       }
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
       r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
-    if (has_density) r.density = bounded(i, c_density, 0.0, limits::kMaxTerrainDensity);
+    if (has_density) r.density = csv.number_in(i, c_density, 0.0, limits::kMaxTerrainDensity);
     if (spread) {
-      const double n = bounded(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
+      const double n = csv.number_in(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
       if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of samples");
       r.starts = static_cast<int>(n);
       std::array<double, 5> q{};
       for (std::size_t k = 0; k < 5; ++k) {
-        q[k] = bounded(i, c_spread[k], 0.0, limits::kMaxSpeed);
+        q[k] = csv.number_in(i, c_spread[k], 0.0, limits::kMaxSpeed);
         if (k > 0 && q[k] < q[k - 1]) csv.fail(i, c_spread[k], "quantiles must not decrease (min <= q1 <= median <= q3 <= max)");
       }
       r.spread = q;

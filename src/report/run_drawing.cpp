@@ -71,17 +71,12 @@ Timeline read_timeline(const std::string& path) {
   const auto value = [&](std::size_t r, std::optional<std::size_t> c) {
     return c ? csv.number_or_empty(r, *c).value_or(std::nan("")) : std::nan("");
   };
-  const auto bounded = [&](std::size_t r, std::size_t c, double lo, double hi, const char* unit) {
-    const double v = csv.number(r, c);
-    if (!(v >= lo && v <= hi)) csv.fail(r, c, "must be " + limits::range_text(lo, hi) + " " + unit + ", found " + csv.text(r, c));
-    return v;
-  };
   const double w = limits::kMaxWorldCoordinate;
   for (std::size_t r = 0; r < csv.rows(); ++r) {
-    Sample s{bounded(r, c_t, 0.0, limits::kMaxDuration, "s"), bounded(r, c_x, -w, w, "m"), bounded(r, c_y, -w, w, "m"),
+    Sample s{csv.number_in(r, c_t, 0.0, limits::kMaxDuration, "s"), csv.number_in(r, c_x, -w, w, "m"), csv.number_in(r, c_y, -w, w, "m"),
              value(r, c_margin), {}, {}, {}, {}};
     for (std::size_t k = 0; k < kLegCount; ++k) {
-      s.feet[k] = Vec2(bounded(r, c_fx[k], -w, w, "m"), bounded(r, c_fy[k], -w, w, "m"));
+      s.feet[k] = Vec2(csv.number_in(r, c_fx[k], -w, w, "m"), csv.number_in(r, c_fy[k], -w, w, "m"));
       s.km[k] = value(r, c_km[k]);
       s.fz[k] = value(r, c_fz[k]);
       for (std::size_t j = 0; j < 3; ++j) s.tau[k][j] = value(r, c_tau[k][j]);

@@ -8,6 +8,9 @@ namespace crawlsim {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
+/// Whether the text ends in the degree suffix "deg" after at least one character.
+bool has_degree_suffix(std::string_view text);
+
 /// @brief Parses an angle written in radians ("0.785") or degrees with a suffix ("45deg").
 /// @return the angle [rad], or nothing when the text is not an angle.
 std::optional<double> parse_angle(std::string_view text);

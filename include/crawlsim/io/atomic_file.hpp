@@ -16,6 +16,9 @@ void write_file_atomic(const std::string& path, const std::string& contents);
 /// IoError names the file and the operating system's reason.
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
 
+/// IoError unless `path` can be the name of a file to write: not empty, not a directory.
+void check_writable(const std::string& path);
+
 /// Creates a directory and its parents if missing (IoError when that is impossible).
 void ensure_directory(const std::string& path);
 

@@ -24,6 +24,8 @@ class CsvTable {
   const std::string& text(std::size_t row, std::size_t col) const;
   /// A finite number (ConfigError otherwise).
   double number(std::size_t row, std::size_t col) const;
+  /// A number within [lo, hi] (ConfigError "must be between lo and hi[ unit], found …" otherwise).
+  double number_in(std::size_t row, std::size_t col, double lo, double hi, const std::string& unit = "") const;
   /// Empty cell: nothing; otherwise a finite number.
   std::optional<double> number_or_empty(std::size_t row, std::size_t col) const;
   [[noreturn]] void fail(std::size_t row, std::size_t col, const std::string& problem) const;
