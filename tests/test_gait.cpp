@@ -8,6 +8,7 @@
 #include "crawlsim/gait/foothold_areas.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/sim/simulator.hpp"
 #include "crawlsim/theory/vmax.hpp"
 #include "sim_fixture.hpp"
@@ -355,6 +356,44 @@ TEST_CASE("the same direction gives the same answer, and a 1e-15 rad nudge does 
       const RunResult r = quiet_run(robot, v, alpha);
       CHECK(r.success == ref.success);
       if (std::abs(alpha) < 1e-9 || alpha == 2 * kPi) CHECK(r.transfers == ref.transfers);
+    }
+  }
+}
+
+TEST_CASE("a direction typed in degrees is the same vector however it is spelled, and mirrors exactly", "[motion][continuity]") {
+  // "Ddeg" parses to D * pi / 180 with D the double nearest the decimal; D = micro / 1e6 for
+  // a spelling with six decimals, so the mirrored spellings are built from micro-degrees.
+  const auto rad = [](double micro) { return (micro / 1e6) * kPi / 180.0; };
+  for (double micro : {0.0, 5e6, 10e6, 12.5e6, 30e6, 33333333.0, 44e6, 45e6, 46e6, 60e6, 89999999.0, 90e6, 135e6, 170e6, 180e6}) {
+    INFO(micro / 1e6 << " deg");
+    const Vec2 u = unit_direction(rad(micro));
+    CHECK(u.x() == Approx(std::cos(rad(micro))).margin(1e-15));
+    CHECK(u.y() == Approx(std::sin(rad(micro))).margin(1e-15));
+    CHECK(unit_direction(rad(micro - 360e6)) == u);
+    CHECK(unit_direction(rad(micro + 360e6)) == u);
+    CHECK(unit_direction(rad(-micro)) == Vec2(u.x(), -u.y() + 0.0));
+    CHECK(unit_direction(rad(180e6 - micro)) == Vec2(-u.x(), u.y()));
+    CHECK(unit_direction(rad(180e6 + micro)) == Vec2(-u.x(), -u.y() + 0.0));
+    CHECK(unit_direction(rad(90e6 - micro)) == Vec2(u.y(), u.x()));
+  }
+  CHECK(*parse_angle("33.333333deg") == rad(33333333.0));
+  CHECK(unit_direction(*parse_angle("-326.666667deg")) == unit_direction(*parse_angle("33.333333deg")));
+  CHECK(unit_direction(*parse_angle("350deg")) == unit_direction(*parse_angle("-10deg")));
+  CHECK(unit_direction(1e-3) == Vec2(std::cos(1e-3), std::sin(1e-3)));  // radians not from degrees: cos, sin
+}
+
+TEST_CASE("mirror directions on the front-rear and left-right symmetric default robot give the same run", "[gait][symmetry]") {
+  const RobotModel robot = default_robot().model;
+  const auto rad = [](double deg) { return deg * kPi / 180.0; };
+  for (double v : {0.5, 0.8}) {  // 0.8 m/s is the edge at 10 deg: 350 deg walked while 10 deg fell
+    const RunResult ref = quiet_run(robot, v, rad(10.0));
+    for (double deg : {-10.0, 350.0, 170.0, 190.0, -170.0}) {
+      INFO(v << " m/s at " << deg << " deg");
+      const RunResult r = quiet_run(robot, v, rad(deg));
+      CHECK(r.success == ref.success);
+      CHECK(r.end_time == ref.end_time);
+      CHECK(r.transfers == ref.transfers);
+      CHECK(r.min_margin == ref.min_margin);
     }
   }
 }

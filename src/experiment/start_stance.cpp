@@ -122,6 +122,8 @@ RobotModel with_stance(RobotModel robot, const StartStance& stance) {
   for (LegId leg : kAllLegs) {
     const auto i = static_cast<std::size_t>(index(leg));
     robot.legs[i].initial_foot_B = stance.feet_B[i];
+    if (stance.kind == "perturbed" && robot.start_com_offset_motion)
+      robot.legs[i].start_pivot_B = stance.feet_B[i] + *robot.start_com_offset_motion;
   }
   return robot;
 }

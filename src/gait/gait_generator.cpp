@@ -14,6 +14,7 @@
 #include "crawlsim/geometry/inscribed_disk.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 
 namespace crawlsim {
 
@@ -89,7 +90,8 @@ double sequence_angle(const RobotModel& robot, double angle) {
   const double lx = 0.5 * ((c(LegId::LF) - c(LegId::LR)).x() + (c(LegId::RF) - c(LegId::RR)).x());
   const double ly = 0.5 * ((c(LegId::LF) - c(LegId::RF)).y() + (c(LegId::LR) - c(LegId::RR)).y());
   if (!(lx > 0.0) || !(ly > 0.0) || lx == ly) return angle;
-  return std::atan2(lx * std::sin(angle), ly * std::cos(angle));
+  const Vec2 u = unit_direction(angle);
+  return std::atan2(lx * u.y(), ly * u.x());
 }
 
 int crawl_sector(const RobotModel& robot, double angle) { return crab_sector(sequence_angle(robot, angle)); }

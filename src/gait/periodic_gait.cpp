@@ -7,6 +7,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 
 namespace crawlsim {
 
@@ -27,7 +28,7 @@ double PeriodicGait::top_speed(double c, double vf, double h) { return c * vf / 
 PeriodicGait::PeriodicGait(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
     : robot_(robot), motion_(motion) {
   const double alpha = motion.crab_angle_B(0.0);
-  const Vec2 u_B(std::cos(alpha), std::sin(alpha));
+  const Vec2 u_B = unit_direction(alpha);
   chord_ = std::numeric_limits<double>::infinity();
   for (LegId leg : kAllLegs) {
     const auto& area = robot.leg(leg).area;

@@ -176,6 +176,10 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
       if (!m.area.contains_B(m.initial_foot_B)) f.fail("initial foot is outside the leg's reachable area");
     } else {
       m.initial_foot_B = m.area.centroid_B() + shift;
+      if (motion_frame) {
+        m.start_pivot_B = m.area.centroid_B() + Vec2(r.com_B - centres);
+        m.initial_foot_B = m.start_pivot_B - *com_offset;
+      }
       if (!m.area.contains_B(m.initial_foot_B))
         root.at("initial_stance").at("com_offset").fail("shifting the feet by this offset puts " + std::string(leg_name(m.id)) +
                                                         "'s initial foot outside its reachable area");

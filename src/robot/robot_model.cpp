@@ -2,6 +2,7 @@
 #include "crawlsim/robot/robot_model.hpp"
 
 #include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,9 +25,9 @@ std::array<Vec2, kLegCount> RobotModel::initial_feet_B(double direction_B) const
   for (const LegModel& l : legs) feet[static_cast<std::size_t>(index(l.id))] = l.initial_foot_B;
   if (!start_com_offset_motion) return feet;
   const Vec2& o = *start_com_offset_motion;
-  const double c = std::cos(direction_B), s = std::sin(direction_B);
-  const Vec2 turned(c * o.x() - s * o.y(), s * o.x() + c * o.y());
-  for (Vec2& f : feet) f += o - turned;
+  const Vec2 d = unit_direction(direction_B);
+  const Vec2 turned(d.x() * o.x() - d.y() * o.y(), d.y() * o.x() + d.x() * o.y());
+  for (const LegModel& l : legs) feet[static_cast<std::size_t>(index(l.id))] = l.start_pivot_B - turned;
   return feet;
 }
 

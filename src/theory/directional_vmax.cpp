@@ -9,6 +9,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 
 namespace crawlsim {
@@ -26,7 +27,7 @@ namespace {
 
 DirectionalVmax for_sector(const RobotModel& robot, double alpha, int k) {
   static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
-  const Vec2 u(std::cos(alpha), std::sin(alpha));
+  const Vec2 u = unit_direction(alpha);
   DirectionalVmax r;
   r.crab_angle = alpha;
   r.sector = k;

@@ -30,6 +30,10 @@ struct LegModel {
   Vec2 pivot_B{0.0, 0.0};
   ReachableArea area;
   Vec2 initial_foot_B{0.0, 0.0};  ///< initial stance (Fig. 14)
+  /// With a motion-frame start: the point the start foot circles, initial_foot_B + o; the foot
+  /// for direction α is start_pivot_B − R(α)·o, so directions 180° apart give feet mirrored
+  /// through the pivots exactly (robot_config sets it, with_stance moves it with a perturbation).
+  Vec2 start_pivot_B{0.0, 0.0};
   /// The 3-DOF leg of Fig. 2b when the area was derived from one (kept for the joint
   /// kinematics along a run, docs/model.md "Actuator requirements").
   std::optional<ThreeDofLegParams> three_dof;
