@@ -51,7 +51,7 @@ void add_grid_options(po::options_description& desc) {
       ("terrain-density", po::value<std::string>(), "random-cell terrains at densities FROM:TO:STEP (0 ... 0.9)")
       ("terrain-seeds", po::value<int>()->default_value(1), "with --terrain-density: terrains per density (seeds S ... S+K-1)")
       ("terrain-seed", po::value<std::string>()->default_value("0"), "with --terrain-density: the first seed S")
-      ("terrain-cell", po::value<double>()->default_value(0.1), "with --terrain-density: cell edge [m]")
+      ("terrain-cell", po::value<double>()->default_value(0.1, "0.1"), "with --terrain-density: cell edge [m]")
       ("terrain-clearance", po::value<double>()->default_value(1e-3), "with --terrain-density: foothold clearance [m]");
 }
 

@@ -39,7 +39,7 @@ int cmd_terrain(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim terrain options");
   desc.add_options()("help,h", "show this help")
       ("density", po::value<double>(), "probability that a cell is forbidden, 0 ... 0.9 (required)")
-      ("cell", po::value<double>()->default_value(0.1), "cell edge [m]")
+      ("cell", po::value<double>()->default_value(0.1, "0.1"), "cell edge [m]")
       ("seed", po::value<std::string>()->default_value("0"), "seed of the cells (0 ... 2^53-1)")
       ("clearance", po::value<double>()->default_value(1e-3), "footholds keep this distance from forbidden ground [m]")
       ("robot", po::value<std::string>(), "robot whose start area is kept free (default: embedded dresscher2014)")

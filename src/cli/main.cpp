@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "cli_common.hpp"
 #include "crawlsim/core/version.hpp"
 #include "crawlsim/experiment/sweep_runner.hpp"
+#include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/config_error.hpp"
 
 namespace {
@@ -59,15 +61,20 @@ int main(int argc, char** argv) {
     std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
     return cli::kExitBadInput;
   } catch (const SweepInterrupted& e) {
+    remove_new_empty_directories();
     std::cerr << "crawlsim: " << e.what() << "\n";
     std::signal(e.signal(), SIG_DFL);
     std::raise(e.signal());
     return 128 + e.signal();
   } catch (const std::exception& e) {
+    remove_new_empty_directories();
     const ErrorKind kind = classify(e);
-    std::cerr << "crawlsim: " << error_label(kind) << ": " << e.what() << "\n";
+    const auto* fs = dynamic_cast<const std::filesystem::filesystem_error*>(&e);
+    std::cerr << "crawlsim: " << error_label(kind) << ": "
+              << (fs ? "cannot access " + fs->path1().string() + ": " + fs->code().message() : std::string(e.what())) << "\n";
     return exit_code_of(kind);
   } catch (...) {
+    remove_new_empty_directories();
     std::cerr << "crawlsim: internal error: unknown exception\n";
     return exit_code::kInternal;
   }

@@ -240,11 +240,17 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   std::map<long, RunRecord> done;
   const std::string fingerprint = spec_fingerprint(spec);
   int unreadable = 0;
-  for (const RunRecord& r : read_checkpoint(ckpt_path, fingerprint, &unreadable))
-    if (r.id >= 0 && r.id < static_cast<long>(runs.size()) && r.id % opt.shard_n == opt.shard_k - 1) done.emplace(r.id, r);
+  int foreign = 0;
+  for (const RunRecord& r : read_checkpoint(ckpt_path, fingerprint, &unreadable)) {
+    const bool ours = r.id >= 0 && r.id < static_cast<long>(runs.size()) && r.id % opt.shard_n == opt.shard_k - 1;
+    if (!ours || !done.emplace(r.id, r).second) ++foreign;
+  }
   if (unreadable > 0)
     std::cerr << "crawlsim: warning: " << ckpt_path << ": " << unreadable
               << " line(s) before the last are not finished runs of this sweep; those runs are run again\n";
+  if (foreign > 0)
+    std::cerr << "crawlsim: warning: " << ckpt_path << ": " << foreign
+              << " line(s) name a run id outside this sweep (or shard) or repeat an earlier line; ignored\n";
   {
     std::string clean;
     for (const auto& [id, r] : done) clean += r.to_json().dump() + "\n";

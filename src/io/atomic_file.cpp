@@ -3,11 +3,13 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 #include "crawlsim/io/config_error.hpp"
 
@@ -16,12 +18,21 @@ namespace crawlsim {
 namespace {
 std::string reason() { return std::strerror(errno); }
 
-std::string temp_of(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+std::atomic<unsigned long> temp_counter{0};
 
-/// Writes `contents` to `path`'s temporary file; IoError naming `path` on failure.
-void write_temp(const std::string& path, const std::string& contents) {
-  const std::string tmp = temp_of(path);
+/// A short hidden name beside `path`, unique in this process: a file name that fits the
+/// file system's limit still fits when it is being written.
+std::string temp_of(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string name = ".crawlsim-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++) + ".tmp";
+  return (parent / name).string();
+}
+
+/// Writes `contents` to a temporary file beside `path` and returns its name; IoError naming
+/// `path` on failure.
+std::string write_temp(const std::string& path, const std::string& contents) {
   check_writable(path);
+  const std::string tmp = temp_of(path);
   errno = 0;
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
   if (!out) throw IoError("cannot write " + path + ": " + reason());
@@ -32,40 +43,74 @@ void write_temp(const std::string& path, const std::string& contents) {
     std::remove(tmp.c_str());
     throw IoError("cannot write " + path + ": " + why);
   }
+  return tmp;
 }
 }  // namespace
 
 void check_writable(const std::string& path) {
   if (path.empty()) throw IoError("cannot write a file with an empty name");
-  if (std::filesystem::is_directory(path)) throw IoError("cannot write " + path + ": it is a directory");
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw IoError("cannot write " + path + ": it is a directory");
+  if (ec && ec != std::errc::no_such_file_or_directory) throw IoError("cannot write " + path + ": " + ec.message());
 }
 
 void write_file_atomic(const std::string& path, const std::string& contents) { write_files_atomic({{path, contents}}); }
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::size_t written = 0;
+  std::vector<std::string> temps;
   try {
-    for (; written < files.size(); ++written) write_temp(files[written].first, files[written].second);
+    for (const auto& [path, contents] : files) temps.push_back(write_temp(path, contents));
   } catch (...) {
-    for (std::size_t k = 0; k < written; ++k) std::remove(temp_of(files[k].first).c_str());
+    for (const std::string& t : temps) std::remove(t.c_str());
     throw;
   }
   for (std::size_t k = 0; k < files.size(); ++k) {
     const std::string& path = files[k].first;
-    if (std::rename(temp_of(path).c_str(), path.c_str()) != 0) {
+    if (std::rename(temps[k].c_str(), path.c_str()) != 0) {
       const std::string why = reason();
-      for (std::size_t m = k; m < files.size(); ++m) std::remove(temp_of(files[m].first).c_str());
+      for (std::size_t m = k; m < files.size(); ++m) std::remove(temps[m].c_str());
       throw IoError("cannot write " + path + ": " + why);
     }
   }
 }
 
+namespace {
+std::mutex created_mutex;
+std::vector<std::filesystem::path>& created_directories() {
+  static std::vector<std::filesystem::path> created;
+  return created;
+}
+}  // namespace
+
 void ensure_directory(const std::string& path) {
-  std::error_code ec;
-  std::filesystem::create_directories(path, ec);
   if (path.empty()) throw IoError("cannot create a directory with an empty name");
-  if (ec || !std::filesystem::is_directory(path))
+  std::vector<std::filesystem::path> missing;
+  std::error_code ec;
+  for (std::filesystem::path p = std::filesystem::absolute(path, ec); !ec && !p.empty() && !std::filesystem::exists(p, ec);
+       p = p.parent_path())
+    missing.push_back(p);
+  ec.clear();
+  std::filesystem::create_directories(path, ec);
+  {
+    const std::lock_guard<std::mutex> lock(created_mutex);
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it)
+      if (std::filesystem::is_directory(*it)) created_directories().push_back(*it);
+  }
+  std::error_code status_ec;
+  if (!ec && !std::filesystem::is_directory(path, status_ec)) ec = status_ec;
+  if (ec || !std::filesystem::is_directory(path, status_ec))
     throw IoError("cannot create directory " + path + ": " + (ec ? ec.message() : std::string("a file of that name exists")));
+}
+
+void remove_new_empty_directories() {
+  const std::lock_guard<std::mutex> lock(created_mutex);
+  auto& created = created_directories();
+  for (auto it = created.rbegin(); it != created.rend(); ++it) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(*it, ec) && std::filesystem::is_empty(*it, ec)) std::filesystem::remove(*it, ec);
+  }
+  created.clear();
 }
 
 }  // namespace crawlsim

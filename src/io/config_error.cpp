@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/config_error.hpp"
 
+#include <filesystem>
+
 namespace crawlsim {
 
 namespace {
@@ -18,6 +20,7 @@ ConfigError::ConfigError(std::string file, std::string pointer, std::string prob
 ErrorKind classify(const std::exception& e) {
   if (dynamic_cast<const ConfigError*>(&e)) return ErrorKind::Config;
   if (dynamic_cast<const IoError*>(&e)) return ErrorKind::Io;
+  if (dynamic_cast<const std::filesystem::filesystem_error*>(&e)) return ErrorKind::Io;
   if (dynamic_cast<const UsageError*>(&e)) return ErrorKind::Usage;
   return ErrorKind::Internal;
 }

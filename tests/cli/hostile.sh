@@ -82,5 +82,9 @@ printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [5, -5], "RR": [-
 case_ 2 "/feet/RF: the foot is outside RF's reachable area" explain --state "$tmp/in/far.json" --out OUT
 printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [0.6, -0.55], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}\n' > "$tmp/in/ok.json"
 case_ 2 "the periodic gait has no foothold search" explain --state "$tmp/in/ok.json" --gait periodic --out OUT
+# names the file system refuses: the folders made for them are removed again, exit 2 (not 3)
+long=$(printf 't%.0s' $(seq 256))
+case_ 2 "File name too long" terrain --density 0.1 --out "OUT/a/b/$long.json"
+case_ 2 "File name too long" simulate --duration 1 --out "OUT/a/$long/run"
 echo "$count hostile command lines checked, $fails problems"
 [ "$fails" -eq 0 ]

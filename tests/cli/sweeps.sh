@@ -80,5 +80,12 @@ kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null; sleep 0.2
 "$bin" reproduce --out "$tmp/rk" --resume --quiet >/dev/null || { echo "FAIL: reproduce --resume alone"; fails=$((fails + 1)); }
 "$bin" reproduce "${rargs[@]}" --jobs 2 --out "$tmp/ru" >/dev/null || { echo "FAIL: reproduce"; fails=$((fails + 1)); }
 for m in crab turn crab-turn; do same "$tmp/ru/$m" "$tmp/rk/$m"; done
+# a checkpoint line repeated or naming a run outside the sweep is ignored with a warning
+cp -r "$tmp/j1" "$tmp/dup"
+head -1 "$tmp/dup/checkpoint.jsonl" >> "$tmp/dup/checkpoint.jsonl"
+head -1 "$tmp/dup/checkpoint.jsonl" | sed 's/"id":[0-9]*/"id":9999/' >> "$tmp/dup/checkpoint.jsonl"
+warn=$("$bin" sweep "${args[@]}" --resume --out "$tmp/dup" 2>&1 >/dev/null)
+case "$warn" in *"2 line(s) name a run id outside this sweep"*) ;; *) echo "FAIL: no warning for repeated/foreign checkpoint lines: $warn"; fails=$((fails + 1));; esac
+same "$tmp/j1" "$tmp/dup"
 echo "sweeps: $fails problems (killed after $lines finished runs, resumed $resumed)"
 [ "$fails" -eq 0 ]

@@ -46,7 +46,8 @@ inline constexpr int kInternal = 3;  ///< a bug in crawlsim
 /// @brief The error taxonomy: every exception crawlsim can raise falls into one of these.
 enum class ErrorKind { Config, Io, Usage, Internal };
 
-/// Classifies an exception (anything not a ConfigError, IoError or UsageError is internal).
+/// Classifies an exception (a std::filesystem error is I/O; anything not a ConfigError, IoError,
+/// UsageError or filesystem error is internal).
 ErrorKind classify(const std::exception& e);
 /// The exit code of an error kind: Config, Io and Usage give 2, Internal gives 3.
 int exit_code_of(ErrorKind kind);
