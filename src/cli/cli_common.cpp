@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
@@ -70,7 +71,7 @@ void positive_option(const po::variables_map& vm, const char* name, double& targ
 void bounded_option(const po::variables_map& vm, const char* name, double lo, double hi, double& target) {
   if (!vm.count(name)) return;
   const double v = vm[name].as<double>();
-  if (!(v >= lo && v <= hi)) throw UsageError(std::string("--") + name + " must be " + limits::range_text(lo, hi));
+  if (!(v >= lo && v <= hi)) throw UsageError(std::string("--") + name + " must be " + limits::range_text(lo, hi) + ", found " + format_double(v, "%.15g"));
   target = v;
 }
 

@@ -213,7 +213,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
     r.vmax = csv.number_in(i, c_vmax, 0.0, kMaxReportVmax);
     if (c_alpha)
       if (const auto v = csv.number_or_empty(i, *c_alpha)) {
-        if (*v < 0.0 || *v > kMaxReportVmax) csv.fail(i, *c_alpha, "must be " + limits::range_text(0.0, kMaxReportVmax));
+        if (*v < 0.0 || *v > kMaxReportVmax) csv.fail(i, *c_alpha, "must be " + limits::range_text(0.0, kMaxReportVmax) + ", found " + csv.text(i, *c_alpha));
         r.vmax_alpha = *v;
       }
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
@@ -243,7 +243,7 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
                     c_ok = csv.column("successes"), c_rate = csv.column("success_rate");
   auto whole = [&](std::size_t r, std::size_t c, int lo, int hi) {
     const double v = csv.number(r, c);
-    if (!(v >= lo && v <= hi) || v != std::floor(v)) csv.fail(r, c, "expected a whole number " + limits::range_text(lo, hi));
+    if (!(v >= lo && v <= hi) || v != std::floor(v)) csv.fail(r, c, "expected a whole number " + limits::range_text(lo, hi) + ", found " + csv.text(r, c));
     return static_cast<int>(v);
   };
   std::vector<SuccessRateRow> rows;
@@ -252,14 +252,14 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
     r.gait = gait_cell(csv, i, c_gait);
     r.direction = csv.text(i, c_dir);
     r.param = csv.number(i, c_param);
-    if (std::abs(r.param) > limits::kMaxRadius) csv.fail(i, c_param, "out of range");
+    if (std::abs(r.param) > limits::kMaxRadius) csv.fail(i, c_param, "must be " + limits::range_text(-limits::kMaxRadius, limits::kMaxRadius) + ", found " + csv.text(i, c_param));
     r.speed = csv.number(i, c_speed);
-    if (!(r.speed >= 0.0 && r.speed <= limits::kMaxSpeed)) csv.fail(i, c_speed, "must be " + limits::range_text(0.0, limits::kMaxSpeed));
+    if (!(r.speed >= 0.0 && r.speed <= limits::kMaxSpeed)) csv.fail(i, c_speed, "must be " + limits::range_text(0.0, limits::kMaxSpeed) + ", found " + csv.text(i, c_speed));
     r.starts = whole(i, c_n, 1, static_cast<int>(limits::kMaxGridRuns));
     r.successes = whole(i, c_ok, 0, r.starts);
     if (csv.has_column("terrain_density")) {
       const double d = csv.number(i, csv.column("terrain_density"));
-      if (!(d >= 0.0 && d <= limits::kMaxTerrainDensity)) csv.fail(i, csv.column("terrain_density"), "must be " + limits::range_text(0.0, limits::kMaxTerrainDensity));
+      if (!(d >= 0.0 && d <= limits::kMaxTerrainDensity)) csv.fail(i, csv.column("terrain_density"), "must be " + limits::range_text(0.0, limits::kMaxTerrainDensity) + ", found " + csv.text(i, csv.column("terrain_density")));
       r.density = d;
     }
     if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > 1e-9)
