@@ -311,10 +311,11 @@ std::vector<std::string> saved_reproduction(const std::string& out, const std::v
   } else if (!std::filesystem::exists(out + "/crab/sweep-spec.json")) {  // a folder of an older crawlsim has sweeps only
     throw UsageError(out + ": nothing to resume (no reproduce-options.json: was a reproduction started in this folder?)");
   }
-  merged.push_back("--resume-merged");
   merged.insert(merged.end(), args.begin(), args.end());
   return merged;
 }
+
+int run_reproduction(const po::options_description& all, const po::variables_map& vm, const std::vector<std::string>& args);
 }  // namespace
 
 int cmd_reproduce(const std::vector<std::string>& args) {
@@ -325,9 +326,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
       ("radii", po::value<std::string>()->default_value("0.25:3:0.25"), "Fig. 13b/c radii [m]")
       ("resume", "continue an interrupted reproduction (with the grid options it was started with)");
   add_grid_options(desc);
-  po::options_description all;
-  all.add(desc).add_options()("resume-merged", "");
-  const auto vm = parse_options("reproduce", all, args);
+  const auto vm = parse_options("reproduce", desc, args);
   if (vm.count("help")) {
     print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json] [--starts N [--seed S]]\n"
                "                          [--kernel filtered|exact] [--resume]", desc,
@@ -340,8 +339,15 @@ int cmd_reproduce(const std::vector<std::string>& args) {
                "random terrains), OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg, OUT/robot.svg\n");
     return kExitOk;
   }
+  if (!vm.count("resume")) return run_reproduction(desc, vm, args);
+  const auto merged = saved_reproduction(vm["out"].as<std::string>(), args, vm);
+  return run_reproduction(desc, parse_options("reproduce", desc, merged), merged);
+}
+
+namespace {
+/// The reproduction itself, from parsed options (with --resume: the saved ones merged in).
+int run_reproduction(const po::options_description& all, const po::variables_map& vm, const std::vector<std::string>& args) {
   const std::string out = vm["out"].as<std::string>();
-  if (vm.count("resume") && !vm.count("resume-merged")) return cmd_reproduce(saved_reproduction(out, args, vm));
   const RobotConfig robot = load_robot_option(vm);
   if (vm.count("terrain"))
     throw UsageError("crawlsim reproduce takes --terrain-density (random terrains); run one terrain file with crawlsim sweep --terrain");
@@ -397,6 +403,7 @@ int cmd_reproduce(const std::vector<std::string>& args) {
   std::cout << "report: " << report << "\n";
   return kExitOk;
 }
+}  // namespace
 
 int cmd_report(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim report options");
