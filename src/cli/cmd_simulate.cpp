@@ -43,11 +43,14 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const RunResult r = sim.run();
   const nlohmann::json config = in.config();
   const std::string out = vm["out"].as<std::string>();
-  if (vm.count("svg"))
-    for (const char* f : {"/run.svg", "/gait.svg"}) check_writable(out + f);
-  write_run(out, r, config);
-  if (vm.count("svg")) draw_run(out);
-  else remove_run_drawings(out);
+  auto files = run_files(out, r, config);
+  if (vm.count("svg")) {
+    const RunTexts texts{files[0].second, files[1].second, files[2].second};
+    for (auto& drawing : run_drawings(out, texts)) files.push_back(std::move(drawing));
+  }
+  ensure_directory(out);
+  write_files_atomic(files);
+  if (!vm.count("svg")) remove_run_drawings(out);
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_type_name(motion.type) << " at " << motion.speed
               << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";

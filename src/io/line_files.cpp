@@ -112,8 +112,9 @@ std::optional<double> CsvTable::number_or_empty(std::size_t row, std::size_t col
   return number(row, col);
 }
 
-std::vector<JsonLine> load_jsonl_file(const std::string& path) {
-  const std::string text = read_input_file(path);
+std::vector<JsonLine> load_jsonl_file(const std::string& path) { return parse_jsonl(read_input_file(path), path); }
+
+std::vector<JsonLine> parse_jsonl(const std::string& text, const std::string& path) {
   std::istringstream in(text);
   std::vector<JsonLine> out;
   std::string line;

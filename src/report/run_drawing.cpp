@@ -43,8 +43,8 @@ struct Timeline {
 
 std::string f2(double v) { return format_double(std::abs(v) < 0.005 ? 0.0 : v, "%.2f"); }
 
-Timeline read_timeline(const std::string& path) {
-  const CsvTable csv = CsvTable::load(path);
+Timeline read_timeline(const std::string& text, const std::string& path) {
+  const CsvTable csv = CsvTable::parse(text, path);
   const std::size_t c_t = csv.column("t"), c_x = csv.column("com_x"), c_y = csv.column("com_y"),
                     c_margin = csv.column("stability_margin");
   const auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
@@ -101,9 +101,9 @@ LegId event_leg(const JsonNode& e) {
   return *leg;
 }
 
-std::vector<RunEvent> read_events(const std::string& path) {
+std::vector<RunEvent> read_events(const std::string& text, const std::string& path) {
   std::vector<RunEvent> out;
-  for (const JsonLine& l : load_jsonl_file(path)) {
+  for (const JsonLine& l : parse_jsonl(text, path)) {
     const JsonNode e(l.value, l.where(path), "");
     RunEvent ev;
     ev.kind = e.string("event");
@@ -129,8 +129,8 @@ struct RunSummary {
   std::shared_ptr<const Terrain> terrain;  ///< config.terrain, when the run had one
 };
 
-RunSummary read_summary(const std::string& path, double last_sample_t) {
-  const nlohmann::json doc = load_json_file(path);
+RunSummary read_summary(const std::string& text, const std::string& path, double last_sample_t) {
+  const nlohmann::json doc = parse_json_text(text, path);
   const JsonNode root(doc, path, "");
   RunSummary s;
   s.success = root.boolean_or("success", false);
@@ -152,11 +152,11 @@ RunSummary read_summary(const std::string& path, double last_sample_t) {
 
 }  // namespace
 
-void draw_run(const std::string& dir) {
-  const Timeline timeline = read_timeline(dir + "/timeline.csv");
+std::vector<std::pair<std::string, std::string>> run_drawings(const std::string& dir, const RunTexts& texts) {
+  const Timeline timeline = read_timeline(texts.timeline_csv, dir + "/timeline.csv");
   const auto& samples = timeline.samples;
-  const RunSummary summary = read_summary(dir + "/summary.json", samples.back().t);
-  const std::vector<RunEvent> events = read_events(dir + "/events.jsonl");
+  const RunSummary summary = read_summary(texts.summary_json, dir + "/summary.json", samples.back().t);
+  const std::vector<RunEvent> events = read_events(texts.events_jsonl, dir + "/events.jsonl");
   const double t_end = summary.end_time;
 
   // --- run.svg: top view
@@ -242,7 +242,7 @@ void draw_run(const std::string& dir) {
   run.line(20, top + plot_h + 30, 20 + scale * 0.5, top + plot_h + 30, "#111", 3.0);
   run.text(20 + scale * 0.25, top + plot_h + 24, "0.5 m", 11, "middle");
   run.end_group();
-  write_file_atomic(dir + "/run.svg", run.str());
+  std::vector<std::pair<std::string, std::string>> files{{dir + "/run.svg", run.str()}};
 
   // --- gait.svg: gait diagram, margin and KM; with a body mass the normal forces and, for
   // three-dof legs, the joint torques
@@ -326,7 +326,16 @@ void draw_run(const std::string& dir) {
     g.text(x0 + 200.0 * k + 26, 174, std::string(leg_name(static_cast<LegId>(k))) + " (KM, forces, torques)", 11);
   }
   g.end_group();
-  write_file_atomic(dir + "/gait.svg", g.str());
+  files.emplace_back(dir + "/gait.svg", g.str());
+  return files;
+}
+
+void draw_run(const std::string& dir) {
+  RunTexts texts;
+  texts.timeline_csv = read_input_file(dir + "/timeline.csv");
+  texts.events_jsonl = read_input_file(dir + "/events.jsonl");
+  texts.summary_json = read_input_file(dir + "/summary.json");
+  write_files_atomic(run_drawings(dir, texts));
 }
 
 void remove_run_drawings(const std::string& dir) {

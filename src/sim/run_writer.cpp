@@ -32,13 +32,18 @@ nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
   return j;
 }
 
-void write_run(const std::string& dir, const RunResult& r, const nlohmann::json& config) {
-  ensure_directory(dir);
+std::vector<std::pair<std::string, std::string>> run_files(const std::string& dir, const RunResult& r,
+                                                           const nlohmann::json& config) {
   std::string events;
   for (const auto& e : r.events) events += e.dump() + "\n";
-  write_files_atomic({{dir + "/timeline.csv", r.timeline_csv},
-                      {dir + "/events.jsonl", events},
-                      {dir + "/summary.json", run_summary(r, config).dump(2) + "\n"}});
+  return {{dir + "/timeline.csv", r.timeline_csv},
+          {dir + "/events.jsonl", events},
+          {dir + "/summary.json", run_summary(r, config).dump(2) + "\n"}};
+}
+
+void write_run(const std::string& dir, const RunResult& r, const nlohmann::json& config) {
+  ensure_directory(dir);
+  write_files_atomic(run_files(dir, r, config));
 }
 
 }  // namespace crawlsim

@@ -47,5 +47,7 @@ struct JsonLine {
 
 /// Reads a JSON Lines file (blank lines skipped); a malformed line is a ConfigError naming `file:line`.
 std::vector<JsonLine> load_jsonl_file(const std::string& path);
+/// The same for the text of one, `file` naming it in messages.
+std::vector<JsonLine> parse_jsonl(const std::string& text, const std::string& file);
 
 }  // namespace crawlsim
