@@ -356,9 +356,10 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   for (const std::string& d : dirs)
     if (fs::equivalent(d, out_dir, ec))
       throw UsageError("crawlsim merge: --out " + out_dir + " is one of the shard folders; choose another --out");
+  std::optional<nlohmann::json> existing;
   if (fs::exists(out_dir + "/sweep-spec.json")) {
-    const auto doc = load_json_file(out_dir + "/sweep-spec.json");
-    if (doc.is_object() && doc.contains("shard"))
+    existing = load_json_file(out_dir + "/sweep-spec.json");
+    if (existing->is_object() && existing->contains("shard"))
       throw UsageError("crawlsim merge: --out " + out_dir + " holds a shard of a sweep; choose another --out");
   }
   std::optional<ShardFolder> base;
@@ -378,6 +379,19 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
     for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl", spec_fingerprint(SweepSpec::from_json(f.doc, d + "/sweep-spec.json"))))
       if (r.id % f.n == f.k - 1) all.emplace(r.id, r);
   }
+  if (existing && *existing != base->doc)
+    throw UsageError("crawlsim merge: --out " + out_dir + " holds a different sweep; choose another --out");
+  const int lock = existing ? ::open((out_dir + "/sweep-spec.json").c_str(), O_RDONLY) : -1;
+  if (existing && (lock < 0 || ::flock(lock, LOCK_EX | LOCK_NB) != 0)) {
+    if (lock >= 0) ::close(lock);
+    throw UsageError("crawlsim merge: --out " + out_dir + " is in use by a running sweep (wait for it, or stop it first)");
+  }
+  const struct Unlock {
+    int fd;
+    ~Unlock() {
+      if (fd >= 0) ::close(fd);
+    }
+  } unlock{lock};
   const int n = base->n;
   for (int k = 0; k < n; ++k)
     if (!seen_shard[static_cast<std::size_t>(k)]) throw UsageError("shard " + std::to_string(k + 1) + "/" + std::to_string(n) + " is missing");

@@ -20,6 +20,9 @@ for k in 1 2 3; do "$bin" sweep "${args[@]}" --jobs 1 --shard $k/3 --out "$tmp/s
 "$bin" merge "$tmp/s1" "$tmp/s2" "$tmp/s3" --out "$tmp/merged" || { echo "FAIL: merge"; fails=$((fails + 1)); }
 same "$tmp/j1" "$tmp/merged"
 "$bin" merge "$tmp/s1" "$tmp/s2" --out "$tmp/bad" >/dev/null 2>&1; [ $? -eq 2 ] || { echo "FAIL: merge of incomplete shards must exit 2"; fails=$((fails + 1)); }
+"$bin" sweep --motion crab --angles 0 --speeds 0.1 --duration 1 --quiet --out "$tmp/other" || fails=$((fails + 1))
+"$bin" merge "$tmp/s1" "$tmp/s2" "$tmp/s3" --out "$tmp/other" >/dev/null 2>&1; [ $? -eq 2 ] || { echo "FAIL: merge over a different sweep must exit 2"; fails=$((fails + 1)); }
+[ "$(wc -l < "$tmp/other/runs.csv")" -eq 4 ] || { echo "FAIL: merge over a different sweep changed it"; fails=$((fails + 1)); }
 
 if command -v parallel >/dev/null; then
   CRAWLSIM=$bin bash "$src/scripts/sweep-parallel.sh" 3 "$tmp/par" "${args[@]}" >/dev/null || { echo "FAIL: sweep-parallel.sh"; fails=$((fails + 1)); }
