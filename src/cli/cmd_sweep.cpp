@@ -11,6 +11,7 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/core/version.hpp"
 #include "crawlsim/experiment/sweep_runner.hpp"
 #include "crawlsim/gait/periodic_gait.hpp"
@@ -106,8 +107,9 @@ SweepSpec make_spec(MotionType motion, const po::variables_map& vm, const RobotC
   else if (direction == "both") spec.directions = {1, -1};
   else throw UsageError("--direction: expected left, right or both");
   spec.duration = vm["duration"].as<double>();
-  if (!(spec.duration > 0.0 && spec.duration <= limits::kMaxDuration))
-    throw UsageError("--duration must be " + limits::range_text(0, limits::kMaxDuration) + " s (and positive)");
+  if (!(spec.duration >= limits::kMinDuration && spec.duration <= limits::kMaxDuration))
+    throw UsageError("--duration must be " + limits::range_text(limits::kMinDuration, limits::kMaxDuration) + " s, found " +
+                     format_double(spec.duration, "%.15g"));
   spec.starts = start_options(vm);
   spec.terrain = terrain_options(vm);
   if (spec.starts.count == 1 && (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")))

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -32,6 +34,22 @@ void print_usage() {
             << crawlsim::cli::kExitCodesHelp;
 }
 
+int run_command(const std::string& command, const std::vector<std::string>& args) {
+  using namespace crawlsim;
+  if (command == "vmax") return cli::cmd_vmax(args);
+  if (command == "simulate") return cli::cmd_simulate(args);
+  if (command == "sweep") return cli::cmd_sweep(args);
+  if (command == "merge") return cli::cmd_merge(args);
+  if (command == "reproduce") return cli::cmd_reproduce(args);
+  if (command == "report") return cli::cmd_report(args);
+  if (command == "explain") return cli::cmd_explain(args);
+  if (command == "draw") return cli::cmd_draw(args);
+  if (command == "actuators") return cli::cmd_actuators(args);
+  if (command == "terrain") return cli::cmd_terrain(args);
+  std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
+  return cli::kExitBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,27 +57,22 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_usage();
+    std::cout.flush();
+    if (!std::cout) return cli::kExitBadInput;
     return args.empty() ? cli::kExitBadInput : cli::kExitOk;
   }
   if (args[0] == "--version" || args[0] == "-V") {
-    std::cout << "crawlsim " << version() << "\n";
-    return cli::kExitOk;
+    std::cout << "crawlsim " << version() << std::endl;
+    return std::cout ? cli::kExitOk : cli::kExitBadInput;
   }
   const std::string command = args[0];
   args.erase(args.begin());
   try {
-    if (command == "vmax") return cli::cmd_vmax(args);
-    if (command == "simulate") return cli::cmd_simulate(args);
-    if (command == "sweep") return cli::cmd_sweep(args);
-    if (command == "merge") return cli::cmd_merge(args);
-    if (command == "reproduce") return cli::cmd_reproduce(args);
-    if (command == "report") return cli::cmd_report(args);
-    if (command == "explain") return cli::cmd_explain(args);
-    if (command == "draw") return cli::cmd_draw(args);
-    if (command == "actuators") return cli::cmd_actuators(args);
-    if (command == "terrain") return cli::cmd_terrain(args);
-    std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
-    return cli::kExitBadInput;
+    const int rc = run_command(command, args);
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout) throw IoError(std::string("cannot write to standard output") + (errno ? ": " + std::string(std::strerror(errno)) : ""));
+    return rc;
   } catch (const SweepInterrupted& e) {
     remove_new_empty_directories();
     std::cerr << "crawlsim: " << e.what() << "\n";

@@ -55,7 +55,7 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
   bounded_option(vm, "speed", limits::kMinSpeed, limits::kMaxSpeed, in.motion.speed);
   bounded_option(vm, "radius", limits::kMinRadius, limits::kMaxRadius, in.motion.radius);
   positive_option(vm, "duration", in.motion.duration);
-  bounded_option(vm, "duration", 0.0, limits::kMaxDuration, in.motion.duration);
+  bounded_option(vm, "duration", limits::kMinDuration, limits::kMaxDuration, in.motion.duration);
   if (vm.count("crab-angle")) in.motion.crab_angle = angle_option(vm, "crab-angle");
   if (vm.count("direction")) {
     const std::string d = vm["direction"].as<std::string>();

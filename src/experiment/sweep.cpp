@@ -362,7 +362,7 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& doc, const std::string& fil
     if (!seen.insert(x).second) v.fail("listed twice");
     spec.speeds.push_back(x);
   });
-  spec.duration = root.number_in("duration", 1e-9, limits::kMaxDuration);
+  spec.duration = root.number_in("duration", limits::kMinDuration, limits::kMaxDuration);
   nlohmann::json gait = root.at("gait").raw();
   if (!gait.is_object()) root.at("gait").fail("expected an object");
   gait["mode"] = "wave";

@@ -22,7 +22,8 @@ MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file) {
   m.direction = root.one_of("direction", {"left", "right"}, std::string("left")) == "left" ? 1 : -1;
   if (root.has("duration")) {
     m.duration = root.number("duration", NumberRule::Positive);
-    if (m.duration > limits::kMaxDuration) root.at("duration").fail("must be " + limits::range_text(0, limits::kMaxDuration) + " s");
+    if (!(m.duration >= limits::kMinDuration && m.duration <= limits::kMaxDuration))
+      root.at("duration").fail("must be " + limits::range_text(limits::kMinDuration, limits::kMaxDuration) + " s");
   }
   return m;
 }
