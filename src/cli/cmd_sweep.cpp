@@ -39,7 +39,7 @@ std::string joined(const std::string& command, const std::vector<std::string>& a
   return s;
 }
 
-void add_grid_options(po::options_description& desc) {
+void add_grid_options(po::options_description& desc, bool terrain_file) {
   desc.add_options()("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
       ("gait", po::value<std::string>()->default_value("all"), "wave | random | periodic | both (wave, random) | all | G.json (settings; all modes)")
       ("speeds", po::value<std::string>()->default_value(kDefaultSpeeds), "speed grid FROM:TO:STEP [m/s]")
@@ -48,8 +48,8 @@ void add_grid_options(po::options_description& desc) {
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("quiet,q", "no progress bar");
   add_start_options(desc, true);
-  desc.add_options()("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones (crawlsim terrain)")
-      ("terrain-density", po::value<std::string>(), "random-cell terrains at densities FROM:TO:STEP (0 ... 0.9)")
+  if (terrain_file) desc.add_options()("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones (crawlsim terrain)");
+  desc.add_options()("terrain-density", po::value<std::string>(), "random-cell terrains at densities FROM:TO:STEP (0 ... 0.9)")
       ("terrain-seeds", po::value<int>()->default_value(1), "with --terrain-density: terrains per density (seeds S ... S+K-1)")
       ("terrain-seed", po::value<std::string>()->default_value("0"), "with --terrain-density: the first seed S")
       ("terrain-cell", po::value<double>()->default_value(0.1, "0.1"), "with --terrain-density: cell edge [m]")
@@ -206,7 +206,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
       ("resume", "continue an interrupted sweep in --out")
       ("shard", po::value<std::string>(), "K/N: run only the K-th of N deterministic parts (merge them with crawlsim merge)")
       ("out", po::value<std::string>(), "output folder (required)");
-  add_grid_options(desc);
+  add_grid_options(desc, true);
   const auto vm = parse_options("sweep", desc, args);
   if (vm.count("help")) {
     print_help("crawlsim sweep --motion crab|turn|crab-turn [--robot R.json] [--gait wave|random|periodic|both|all]\n"
@@ -234,6 +234,8 @@ int cmd_sweep(const std::vector<std::string>& args) {
   opt.resume = vm.count("resume") > 0;
   shard_option(vm, opt);
   const bool from_folder = opt.resume && !any_grid_option(vm) && std::filesystem::exists(out + "/sweep-spec.json");
+  if (opt.resume && !from_folder && !vm.count("motion"))
+    throw UsageError(out + " holds no sweep to resume (no sweep-spec.json); start one with --motion ...");
   const auto [robot, spec] = from_folder ? spec_from_folder(vm, out, opt) : sweep_from_options(vm);
   opt.label = "sweep " + motion_type_name(spec.motion);
   const auto records = run_sweep(robot, spec, opt);
@@ -327,8 +329,10 @@ int cmd_reproduce(const std::vector<std::string>& args) {
       ("angles", po::value<std::string>()->default_value(kDefaultAngles), "Fig. 13a crab angles")
       ("radii", po::value<std::string>()->default_value("0.25:3:0.25"), "Fig. 13b/c radii [m]")
       ("resume", "continue an interrupted reproduction (with the grid options it was started with)");
-  add_grid_options(desc);
-  const auto vm = parse_options("reproduce", desc, args);
+  add_grid_options(desc, false);
+  po::options_description all;  // --terrain is not a reproduce option, but gets a clear message
+  all.add(desc).add_options()("terrain", po::value<std::string>(), "");
+  const auto vm = parse_options("reproduce", all, args);
   if (vm.count("help")) {
     print_help("crawlsim reproduce [--out results] [--jobs N] [--robot R.json] [--starts N [--seed S]]\n"
                "                          [--kernel filtered|exact] [--resume]", desc,
@@ -341,6 +345,8 @@ int cmd_reproduce(const std::vector<std::string>& args) {
                "random terrains), OUT/vmax.json, OUT/report.html, OUT/report.md, OUT/fig13*.svg, OUT/robot.svg\n");
     return kExitOk;
   }
+  if (vm.count("terrain"))
+    throw UsageError("crawlsim reproduce takes --terrain-density (random terrains); run one terrain file with crawlsim sweep --terrain");
   if (!vm.count("resume")) return run_reproduction(desc, vm, args);
   const auto merged = saved_reproduction(vm["out"].as<std::string>(), args, vm);
   return run_reproduction(desc, parse_options("reproduce", desc, merged), merged);
@@ -351,8 +357,6 @@ namespace {
 int run_reproduction(const po::options_description& all, const po::variables_map& vm, const std::vector<std::string>& args) {
   const std::string out = vm["out"].as<std::string>();
   const RobotConfig robot = load_robot_option(vm);
-  if (vm.count("terrain"))
-    throw UsageError("crawlsim reproduce takes --terrain-density (random terrains); run one terrain file with crawlsim sweep --terrain");
   std::vector<std::pair<std::string, SweepSpec>> sweeps;
   for (MotionType m : {MotionType::Crab, MotionType::Turn, MotionType::CrabTurn}) {
     SweepSpec spec = make_spec(m, vm, robot, vm[m == MotionType::Crab ? "angles" : "radii"].as<std::string>(), "left");

@@ -85,6 +85,7 @@ int cmd_terrain(const std::vector<std::string>& args) {
     svg_path = out.size() > 5 && out.substr(out.size() - 5) == ".json" ? out.substr(0, out.size() - 5) + ".svg" : out + ".svg";
     svg = terrain_figure(cfg.terrain, lo, hi, "Terrain " + name + " (W, window of --extent)");
   }
+  if (!out.empty() && out.back() == '/') throw UsageError("--out must name the terrain file (T.json), not a folder: " + out);
   if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty()) ensure_directory(parent.string());
   std::vector<std::pair<std::string, std::string>> files{{out, doc.dump(2) + "\n"}};
   if (!svg_path.empty()) files.emplace_back(svg_path, svg);

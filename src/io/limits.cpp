@@ -18,7 +18,10 @@ Vec2 world_point(const JsonNode& n) {
 }
 
 std::string range_text(double lo, double hi) {
-  return "between " + format_double(lo, "%.6g") + " and " + format_double(hi, "%.6g");
+  const auto text = [](double x) {  // seeds up to 2^53 - 1 print whole
+    return format_double(x, std::abs(x) > 1e15 && x == std::floor(x) ? "%.0f" : "%.6g");
+  };
+  return "between " + text(lo) + " and " + text(hi);
 }
 
 void check_run_work(const MotionSpec& motion, const GaitParams& gait, double sample_period, const std::string& where) {
