@@ -380,6 +380,11 @@ TEST_CASE("a direction typed in degrees is the same vector however it is spelled
   CHECK(unit_direction(*parse_angle("-326.666667deg")) == unit_direction(*parse_angle("33.333333deg")));
   CHECK(unit_direction(*parse_angle("350deg")) == unit_direction(*parse_angle("-10deg")));
   CHECK(unit_direction(1e-3) == Vec2(std::cos(1e-3), std::sin(1e-3)));  // radians not from degrees: cos, sin
+  CHECK(canonical_angle(*parse_angle("-270deg")) == *parse_angle("90deg"));
+  CHECK(canonical_angle(*parse_angle("-180deg")) == *parse_angle("180deg"));
+  CHECK(canonical_angle(*parse_angle("350deg")) == *parse_angle("-10deg"));
+  CHECK(canonical_angle(2.0) == 2.0);
+  CHECK(canonical_angle(-4.0) == Approx(2 * kPi - 4.0));
 }
 
 TEST_CASE("mirror directions on the front-rear and left-right symmetric default robot give the same run", "[gait][symmetry]") {

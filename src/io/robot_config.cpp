@@ -12,6 +12,7 @@
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
 
 namespace crawlsim {
@@ -84,7 +85,7 @@ std::vector<Vec2> read_three_dof(const JsonNode& area, const Vec2& pivot_B, std:
   p.femur = length_or(area, "femur", std::nullopt, NumberRule::Positive);
   p.tibia = length_or(area, "tibia", std::nullopt, NumberRule::Positive);
   p.height = length_or(area, "height", std::nullopt, NumberRule::Positive);
-  p.mount_yaw = area.angle_in_or("mount_yaw", 0.0, limits::kMaxAngle);
+  p.mount_yaw = canonical_angle(area.angle_in_or("mount_yaw", 0.0, limits::kMaxAngle));
   p.hip_yaw_limits = read_limits(area, "hip_yaw_limits", p.hip_yaw_limits, limits::kMaxAngle);
   p.hip_pitch_limits = read_limits(area, "hip_pitch_limits", p.hip_pitch_limits, limits::kMaxAngle);
   p.knee_limits = read_limits(area, "knee_limits", p.knee_limits, limits::kMaxAngle);

@@ -36,6 +36,15 @@ Vec2 octant_direction(double micro) {
 }
 }  // namespace
 
+double canonical_angle(double a) {
+  if (const auto micro = micro_degrees(a)) {
+    const double r = std::remainder(*micro, kTurnMicro);
+    return ((r == -0.5 * kTurnMicro ? 0.5 * kTurnMicro : r) / kMicro) * kPi / 180.0;
+  }
+  const double r = std::remainder(a, 2.0 * kPi);
+  return r <= -kPi ? r + 2.0 * kPi : r;
+}
+
 Vec2 unit_direction(double a) {
   if (const auto micro = micro_degrees(a)) return octant_direction(*micro);
   const double quarter = std::nearbyint(a / (0.5 * kPi));

@@ -20,6 +20,10 @@ inline constexpr double kDegreeRecoveryLimit = 1e6;
 /// spelled differently (350deg, −10deg) gives the same vector to the last bit, and mirror
 /// images about the axes and diagonals (α, −α, 180° − α, 90° − α) give mirrored vectors exactly.
 Vec2 unit_direction(double a);
+/// The angle of the same direction in (−π, π] [rad]: for an angle typed in degrees (as
+/// unit_direction recognises it) the degree value reduced exactly, so `-270deg` and `90deg`
+/// give the same double; otherwise std::remainder(a, 2π).
+double canonical_angle(double a);
 
 /// @brief A planar rigid-body pose: the body frame B's origin in W [m] and its yaw [rad].
 struct Pose2 {
