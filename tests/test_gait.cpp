@@ -97,7 +97,7 @@ CheckStats check_timeline(const std::string& csv, const RobotModel& robot, doubl
 }
 
 void check_transfers(const RunResult& r, const RobotModel& robot) {
-  for (const auto& e : r.events) {
+  for (const auto& e : r.events()) {
     if (e.at("event") != "lift") continue;
     const Vec2 from(e["from"][0].get<double>(), e["from"][1].get<double>());
     const Vec2 to(e["to"][0].get<double>(), e["to"][1].get<double>());
@@ -193,8 +193,7 @@ TEST_CASE("a run is deterministic: same inputs, identical timeline and events", 
   const RunResult a = run(robot, MotionType::Crab, 0.4, GaitMode::Wave, 0.0, 2.0, 3.0);
   const RunResult b = run(robot, MotionType::Crab, 0.4, GaitMode::Wave, 0.0, 2.0, 3.0);
   CHECK(a.timeline_csv == b.timeline_csv);
-  REQUIRE(a.events.size() == b.events.size());
-  for (std::size_t i = 0; i < a.events.size(); ++i) CHECK(a.events[i].dump() == b.events[i].dump());
+  CHECK(a.event_lines == b.event_lines);
 }
 
 TEST_CASE_METHOD(Fig14Forward, "area D is sound and covers most of its exact set at the Fig. 14 stance", "[gait][areas]") {

@@ -384,7 +384,7 @@ TEST_CASE("a stance foot whose normal force turns negative is flagged, exactly w
       negative += run.table.at(r, n + "_contact") == 1.0 && run.table.at(r, n + "_fz") < -eps;
     }
   long events = 0;
-  for (const auto& e : run.result.events) events += e.at("event") == "negative_normal_force";
+  for (const auto& e : run.result.events()) events += e.at("event") == "negative_normal_force";
   REQUIRE(run.result.actuators.has_value());
   CHECK(negative > 0);
   CHECK(events > 0);

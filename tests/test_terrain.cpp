@@ -69,7 +69,7 @@ TEST_CASE("no touchdown of the free gaits is ever on forbidden ground, nor close
           INFO(motion_type_name(m.type) << " " << gait_mode_name(mode) << " density " << density << " seed " << seed);
           CHECK(r.failure_reason != "foot landed in a forbidden zone");
           runs_walking += r.success;
-          for (const auto& e : r.events)
+          for (const auto& e : r.events())
             if (e.at("event") == "touchdown") {
               const Vec2 at(e.at("at")[0].get<double>(), e.at("at")[1].get<double>());
               ++touchdowns;

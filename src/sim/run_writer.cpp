@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
-#include "crawlsim/io/json_reader.hpp"
 
 namespace crawlsim {
 
@@ -37,12 +35,8 @@ nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
 std::vector<std::pair<std::string, std::string>> run_files(const std::string& dir, const RunResult& r,
                                                            const nlohmann::json& config) {
   std::string events;
-  for (const auto& e : r.events) events += e.dump() + "\n";
-  for (const auto& [name, size] : {std::pair{"timeline.csv", r.timeline_csv.size()}, std::pair{"events.jsonl", events.size()}})
-    if (size > kMaxInputBytes)
-      throw UsageError(dir + "/" + name + " would be " + std::to_string(size >> 20) + " MiB, more than the " +
-                       std::to_string(kMaxInputBytes >> 20) + " MiB crawlsim reads back (draw, explain): shorten the run" +
-                       (std::string(name) == "timeline.csv" ? " or sample less often (--sample-period)" : ""));
+  events.reserve(r.event_bytes);
+  for (const std::string& line : r.event_lines) events += line + "\n";
   return {{dir + "/timeline.csv", r.timeline_csv},
           {dir + "/events.jsonl", events},
           {dir + "/summary.json", run_summary(r, config).dump(2) + "\n"}};

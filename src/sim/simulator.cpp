@@ -9,6 +9,8 @@
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/statics/step_profile.hpp"
 
@@ -96,12 +98,26 @@ double Simulator::margin(double t) const {
   return support_margin(stance_feet(), motion_->com_W(motion_->path_length(t))) - robot_.safety_margin;
 }
 
+std::vector<nlohmann::json> RunResult::events() const {
+  std::vector<nlohmann::json> out;
+  for (const std::string& line : event_lines) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+void Simulator::record(RunResult& out, const nlohmann::json& event) const {
+  out.event_lines.push_back(event.dump());
+  out.event_bytes += out.event_lines.back().size() + 1;
+  if (out.event_bytes > kMaxInputBytes)
+    throw UsageError("the run's events.jsonl would exceed the " + std::to_string(kMaxInputBytes >> 20) +
+                     " MiB crawlsim reads back (draw, explain): shorten the run or lengthen the control period");
+}
+
 void Simulator::sample(double t, RunResult& out) const {
   std::string extra;
   if (actuators_) {
     const ActuatorSample a = actuators_->sample(t, foot_inputs(t));
     for (nlohmann::json& e : out.actuators->add(a))
-      if (options_.record) out.events.push_back(std::move(e));
+      if (options_.record) record(out, e);
     if (options_.record) extra = actuators_->csv_fields(a);
   }
   if (!options_.record) return;
@@ -122,6 +138,9 @@ void Simulator::sample(double t, RunResult& out) const {
     row += "," + (contact_[i] ? num(frame.km_double(leg, feet_W_[i])) : std::string());
   }
   out.timeline_csv += row + extra + "\n";
+  if (out.timeline_csv.size() > kMaxInputBytes)
+    throw UsageError("the run's timeline.csv would exceed the " + std::to_string(kMaxInputBytes >> 20) +
+                     " MiB crawlsim reads back (draw, explain): sample less often (--sample-period) or shorten the run");
 }
 
 RunResult Simulator::run() {
@@ -164,7 +183,7 @@ RunResult Simulator::run() {
     out.failure_reason = v.reason + (terrain_blocked ? " (S1 found no foothold on allowed ground)" : "");
     out.failure_leg = v.leg;
     if (options_.record)
-      out.events.push_back({{"t", tf}, {"event", "failure"}, {"reason", out.failure_reason},
+      record(out, {{"t", tf}, {"event", "failure"}, {"reason", out.failure_reason},
                             {"leg", v.leg ? nlohmann::json(std::string(leg_name(*v.leg))) : nlohmann::json(nullptr)}});
   };
   std::optional<PeriodicGait> plan;
@@ -196,7 +215,7 @@ RunResult Simulator::run() {
     out.transfers += 1;
     out.sequence.push_back(leg);
     if (options_.record)
-      out.events.push_back({{"t", t}, {"event", "lift"}, {"leg", std::string(leg_name(leg))},
+      record(out, {{"t", t}, {"event", "lift"}, {"leg", std::string(leg_name(leg))},
                             {"from", point_json(feet_W_[i])}, {"to", point_json(to)},
                             {"touchdown_t", transfer_->t_touchdown}});
   };
@@ -228,7 +247,7 @@ RunResult Simulator::run() {
           } else {
             e["reason"] = d.reason;
           }
-          out.events.push_back(e);
+          record(out, e);
         }
         if (d.found) lift(d.lt, d.foothold_W);
         terrain_blocked = !d.found && d.reason.rfind("no foothold on allowed ground", 0) == 0;
@@ -293,7 +312,7 @@ RunResult Simulator::run() {
       }
       contact_[i] = true;
       if (options_.record)
-        out.events.push_back({{"t", t}, {"event", "touchdown"}, {"leg", std::string(leg_name(tr.leg))},
+        record(out, {{"t", t}, {"event", "touchdown"}, {"leg", std::string(leg_name(tr.leg))},
                               {"at", point_json(tr.to_W)}});
     }
     if (lift_leg && t < duration) {
@@ -315,7 +334,7 @@ RunResult Simulator::run() {
   out.success = true;
   out.end_time = duration;
   out.distance = motion_->path_length(duration);
-  if (options_.record) out.events.push_back({{"t", duration}, {"event", "success"}});
+  if (options_.record) record(out, {{"t", duration}, {"event", "success"}});
   return out;
 }
 

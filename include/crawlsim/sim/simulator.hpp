@@ -41,7 +41,10 @@ struct RunResult {
   double min_margin = 0.0;          ///< minimum signed distance CoM–support boundary [m]
   int decisions = 0;                ///< S1 attempts
   std::string timeline_csv;
-  std::vector<nlohmann::json> events;
+  std::vector<std::string> event_lines;  ///< events.jsonl, one JSON document per line (no newline)
+  std::size_t event_bytes = 0;           ///< the size of events.jsonl [bytes]
+  /// The events parsed back (for checks over a run).
+  std::vector<nlohmann::json> events() const;
   std::vector<double> decision_us;  ///< per S1 attempt, when timed
   /// McGhee–Frank longitudinal stability margin: the minimum over the run (sampled at every
   /// event, where it is extremal) of the CoM's distance to the support boundary along the motion [m].
@@ -71,6 +74,8 @@ class Simulator {
   std::vector<Vec2> stance_feet() const;  ///< positions of the feet in contact
   std::array<Vec2, kLegCount> feet_at(double t) const;
   void sample(double t, RunResult& out) const;
+  /// Appends one event line; UsageError once events.jsonl would exceed what crawlsim reads back.
+  void record(RunResult& out, const nlohmann::json& event) const;
   std::array<FootInput, kLegCount> foot_inputs(double t) const;
 
   const RobotModel& robot_;
