@@ -364,6 +364,7 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   }
   std::optional<ShardFolder> base;
   std::map<long, RunRecord> all;
+  std::string unreadable_note;
   std::vector<bool> seen_shard;
   for (const std::string& d : dirs) {
     const ShardFolder f = read_shard_folder(d);
@@ -376,8 +377,12 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
     const std::string shard = std::to_string(f.k) + "/" + std::to_string(f.n);
     if (seen_shard[static_cast<std::size_t>(f.k - 1)]) throw UsageError("shard " + shard + " given twice");
     seen_shard[static_cast<std::size_t>(f.k - 1)] = true;
-    for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl", spec_fingerprint(SweepSpec::from_json(f.doc, d + "/sweep-spec.json"))))
-      if (r.id % f.n == f.k - 1) all.emplace(r.id, r);
+    int unreadable = 0;
+    for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl", spec_fingerprint(SweepSpec::from_json(f.doc, d + "/sweep-spec.json")), &unreadable))
+      if (r.id % f.n != f.k - 1 || !all.emplace(r.id, r).second) ++unreadable;
+    if (unreadable > 0 && unreadable_note.empty())
+      unreadable_note = "; " + d + "/checkpoint.jsonl has " + std::to_string(unreadable) +
+                        " line(s) that are not finished runs of this shard (unreadable, out of range or repeated)";
   }
   if (existing && *existing != base->doc)
     throw UsageError("crawlsim merge: --out " + out_dir + " holds a different sweep; choose another --out");
@@ -403,7 +408,8 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   std::vector<RunRecord> records;
   for (const RunSpec& r : runs) {
     auto it = all.find(r.id);
-    if (it == all.end()) throw UsageError("run " + std::to_string(r.id) + " is missing from the shards (unfinished shard?)");
+    if (it == all.end())
+      throw UsageError("run " + std::to_string(r.id) + " is missing from the shards (unfinished shard?" + unreadable_note + ")");
     records.push_back(it->second);
   }
   ensure_directory(out_dir);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/atomic_file.hpp"
@@ -196,6 +197,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
   }
   if (csv.rows() == 0) throw ConfigError(path, "", "no rows after the header (an unfinished or truncated sweep?)");
   std::vector<MaxVelocityRow> rows;
+  std::map<std::tuple<std::string, double, std::string, double>, std::size_t> seen;  // density -1: none
   for (std::size_t i = 0; i < csv.rows(); ++i) {
     MaxVelocityRow r;
     r.motion = csv.text(i, c_motion);
@@ -218,6 +220,9 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
       }
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
       r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
+    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
+      if (!(std::isnan(r.actuators[k]) || (r.actuators[k] >= 0.0 && r.actuators[k] <= 1e12)))
+        csv.fail(i, *c_act[k], "must be empty or " + limits::range_text(0.0, 1e12) + ", found " + csv.text(i, *c_act[k]));
     if (has_density) r.density = csv.number_in(i, c_density, 0.0, limits::kMaxTerrainDensity);
     if (spread) {
       const double n = csv.number_in(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
@@ -230,6 +235,10 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
       }
       r.spread = q;
     }
+    const auto key = std::make_tuple(r.gait, r.param, r.direction, r.density.value_or(-1.0));
+    if (const auto [it, fresh] = seen.emplace(key, i); !fresh)
+      csv.fail(i, c_param, "repeats the row of line " + std::to_string(it->second + 2) + " (same gait, " +
+                               (crab ? "crab angle" : "radius") + ", direction" + (has_density ? ", density" : "") + ")");
     rows.push_back(r);
   }
   return rows;

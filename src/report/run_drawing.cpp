@@ -68,18 +68,19 @@ Timeline read_timeline(const std::string& text, const std::string& path) {
       out.torques = out.torques || c_tau[k][j].has_value();
     }
   }
-  const auto value = [&](std::size_t r, std::optional<std::size_t> c) {
-    return c ? csv.number_or_empty(r, *c).value_or(std::nan("")) : std::nan("");
+  const double w = limits::kMaxWorldCoordinate, big = 1e12;
+  const auto value = [&](std::size_t r, std::optional<std::size_t> c, double bound, const char* unit) {
+    if (!c || !csv.number_or_empty(r, *c)) return std::nan("");
+    return csv.number_in(r, *c, -bound, bound, unit);
   };
-  const double w = limits::kMaxWorldCoordinate;
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     Sample s{csv.number_in(r, c_t, 0.0, limits::kMaxDuration, "s"), csv.number_in(r, c_x, -w, w, "m"), csv.number_in(r, c_y, -w, w, "m"),
-             value(r, c_margin), {}, {}, {}, {}};
+             value(r, c_margin, w, "m"), {}, {}, {}, {}};
     for (std::size_t k = 0; k < kLegCount; ++k) {
       s.feet[k] = Vec2(csv.number_in(r, c_fx[k], -w, w, "m"), csv.number_in(r, c_fy[k], -w, w, "m"));
-      s.km[k] = value(r, c_km[k]);
-      s.fz[k] = value(r, c_fz[k]);
-      for (std::size_t j = 0; j < 3; ++j) s.tau[k][j] = value(r, c_tau[k][j]);
+      s.km[k] = value(r, c_km[k], w, "m");
+      s.fz[k] = value(r, c_fz[k], big, "N");
+      for (std::size_t j = 0; j < 3; ++j) s.tau[k][j] = value(r, c_tau[k][j], big, "N m");
     }
     out.samples.push_back(s);
   }
