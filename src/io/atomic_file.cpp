@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/atomic_file.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -57,7 +59,28 @@ void check_writable(const std::string& path) {
 
 void write_file_atomic(const std::string& path, const std::string& contents) { write_files_atomic({{path, contents}}); }
 
+namespace {
+/// Holds SIGINT, SIGTERM and SIGHUP back while files are written and renamed: an interrupt
+/// arrives after the set is complete (or removed), never halfway through.
+class SignalHold {
+ public:
+  SignalHold() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, sig);
+    ::pthread_sigmask(SIG_BLOCK, &held, &old_);
+  }
+  ~SignalHold() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  SignalHold(const SignalHold&) = delete;
+  SignalHold& operator=(const SignalHold&) = delete;
+
+ private:
+  sigset_t old_{};
+};
+}  // namespace
+
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  const SignalHold hold;
   std::vector<std::string> temps;
   try {
     for (const auto& [path, contents] : files) temps.push_back(write_temp(path, contents));
