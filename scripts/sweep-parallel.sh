@@ -12,7 +12,6 @@ n=$1; out=$2; shift 2
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${CRAWLSIM:-$here/build/release/crawlsim}
 command -v parallel >/dev/null || { echo "GNU parallel is missing: apt-get install parallel" >&2; exit 1; }
-mkdir -p "$out/shards"
 seq 1 "$n" | parallel -q --halt now,fail=1 ${PARALLEL_JOBS:+-j "$PARALLEL_JOBS"} \
   "$bin" sweep "$@" --jobs 1 --shard {}/"$n" --out "$out/shards/{}" $( [ "${RESUME:-0}" = 1 ] && echo --resume )
 dirs=()

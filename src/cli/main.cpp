@@ -58,12 +58,17 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_usage();
     std::cout.flush();
-    if (!std::cout) return cli::kExitBadInput;
+    if (!std::cout) {
+      std::cerr << "crawlsim: error: cannot write to standard output\n";
+      return cli::kExitBadInput;
+    }
     return args.empty() ? cli::kExitBadInput : cli::kExitOk;
   }
   if (args[0] == "--version" || args[0] == "-V") {
     std::cout << "crawlsim " << version() << std::endl;
-    return std::cout ? cli::kExitOk : cli::kExitBadInput;
+    if (std::cout) return cli::kExitOk;
+    std::cerr << "crawlsim: error: cannot write to standard output\n";
+    return cli::kExitBadInput;
   }
   const std::string command = args[0];
   args.erase(args.begin());

@@ -243,6 +243,8 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
     if (r.reason.size() > 200 || std::any_of(r.reason.begin(), r.reason.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
       n.at("reason").fail("expected a one-line failure reason of at most 200 characters");
     r.leg = n.one_of("leg", {"", "LF", "RF", "RR", "LR"});
+    if (r.success && !(r.reason.empty() && r.leg.empty())) n.at("reason").fail("a successful run has no failure reason or leg");
+    if (!r.success && r.reason.empty()) n.at("reason").fail("a failed run names its failure reason");
     r.transfers = n.at("transfers").as_integer_in(0, 1 << 30);
     r.distance = n.number_in("distance", 0.0, limits::kMaxSpeed * limits::kMaxDuration);
     r.min_margin = n.number_in("min_margin", -limits::kMaxWorldCoordinate, limits::kMaxWorldCoordinate);

@@ -380,6 +380,9 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
     int unreadable = 0;
     for (const RunRecord& r : read_checkpoint(d + "/checkpoint.jsonl", spec_fingerprint(SweepSpec::from_json(f.doc, d + "/sweep-spec.json")), &unreadable))
       if (r.id % f.n != f.k - 1 || !all.emplace(r.id, r).second) ++unreadable;
+    if (unreadable > 0)
+      std::cerr << "crawlsim: warning: " << d << "/checkpoint.jsonl: " << unreadable
+                << " line(s) are not finished runs of this shard (unreadable, out of range or repeated); ignored\n";
     if (unreadable > 0 && unreadable_note.empty())
       unreadable_note = "; " + d + "/checkpoint.jsonl has " + std::to_string(unreadable) +
                         " line(s) that are not finished runs of this shard (unreadable, out of range or repeated)";

@@ -211,6 +211,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
                    : csv.number_in(i, c_param, limits::kMinRadius, limits::kMaxRadius);
     r.max_success = csv.number_in(i, c_max, 0.0, limits::kMaxSpeed);
     r.max_contiguous = csv.number_in(i, c_cont, 0.0, limits::kMaxSpeed);
+    if (r.max_contiguous > r.max_success) csv.fail(i, c_cont, "exceeds max_success_speed_mps (" + csv.text(i, c_max) + ")");
     r.first_failure_reason = csv.text(i, c_reason);
     r.vmax = csv.number_in(i, c_vmax, 0.0, kMaxReportVmax);
     if (c_alpha)

@@ -82,6 +82,8 @@ Timeline read_timeline(const std::string& text, const std::string& path) {
       s.fz[k] = value(r, c_fz[k], big, "N");
       for (std::size_t j = 0; j < 3; ++j) s.tau[k][j] = value(r, c_tau[k][j], big, "N m");
     }
+    if (!out.samples.empty() && s.t < out.samples.back().t)
+      csv.fail(r, c_t, "times must not decrease (the row before has " + csv.text(r - 1, c_t) + ")");
     out.samples.push_back(s);
   }
   if (out.samples.empty()) throw ConfigError(path, "", "no samples (only a header)");
