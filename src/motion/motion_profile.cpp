@@ -45,8 +45,11 @@ double canonical_angle(double a) {
   return r <= -kPi ? r + 2.0 * kPi : r;
 }
 
-Vec2 unit_direction(double a) {
-  if (const auto micro = micro_degrees(a)) return octant_direction(*micro);
+namespace {
+Vec2 rotate_by(const Vec2& d, const Vec2& v) { return Vec2(d.x() * v.x() - d.y() * v.y(), d.y() * v.x() + d.x() * v.y()); }
+
+/// A yaw rotation: (cos, sin), exact on the axes (yaws are path lengths over radii, never typed).
+Vec2 yaw_direction(double a) {
   const double quarter = std::nearbyint(a / (0.5 * kPi));
   if (std::abs(a - quarter * 0.5 * kPi) < kAxisSnap) {
     switch (((static_cast<long>(quarter) % 4) + 4) % 4) {
@@ -59,12 +62,13 @@ Vec2 unit_direction(double a) {
   return Vec2(std::cos(a), std::sin(a));
 }
 
-namespace {
-Vec2 rotate(double a, const Vec2& v) {
-  const Vec2 d = unit_direction(a);
-  return Vec2(d.x() * v.x() - d.y() * v.y(), d.y() * v.x() + d.x() * v.y());
-}
+Vec2 rotate(double yaw, const Vec2& v) { return rotate_by(yaw_direction(yaw), v); }
 }  // namespace
+
+Vec2 unit_direction(double a) {
+  if (const auto micro = micro_degrees(a)) return octant_direction(*micro);
+  return yaw_direction(a);
+}
 
 Vec2 Pose2::to_world(const Vec2& p_B) const { return origin_W + rotate(yaw, p_B); }
 Vec2 Pose2::to_body(const Vec2& p_W) const { return rotate(-yaw, p_W - origin_W); }
@@ -92,20 +96,20 @@ Pose2 MotionProfile::body_pose(double s) const {
 }
 
 Vec2 CrabMotion::com_W(double s) const {
-  return com_B_ + s * unit_direction(spec_.crab_angle);
+  return com_B_ + s * crab_u_;
 }
 
-Vec2 CrabMotion::tangent_W(double) const { return unit_direction(spec_.crab_angle); }
+Vec2 CrabMotion::tangent_W(double) const { return crab_u_; }
 
 Vec2 CircularMotion::com_W(double s) const {
   const double phi = s / spec_.radius;
   const double sigma = spec_.direction;
-  return com_B_ + rotate(spec_.crab_angle, Vec2(spec_.radius * std::sin(phi), sigma * spec_.radius * (1.0 - std::cos(phi))));
+  return com_B_ + rotate_by(crab_u_, Vec2(spec_.radius * std::sin(phi), sigma * spec_.radius * (1.0 - std::cos(phi))));
 }
 
 Vec2 CircularMotion::tangent_W(double s) const {
   const double phi = s / spec_.radius;
-  return rotate(spec_.crab_angle, Vec2(std::cos(phi), spec_.direction * std::sin(phi)));
+  return rotate_by(crab_u_, Vec2(std::cos(phi), spec_.direction * std::sin(phi)));
 }
 
 double CircularMotion::yaw(double s) const { return heading_follows_ ? spec_.direction * s / spec_.radius : 0.0; }

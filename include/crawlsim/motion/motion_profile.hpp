@@ -54,7 +54,8 @@ struct MotionSpec {
 /// Subclasses: straight crab motion, normal turn (x axis tangent), crab turn (fixed heading).
 class MotionProfile {
  public:
-  MotionProfile(const MotionSpec& spec, const Vec2& com_B) : spec_(spec), com_B_(com_B) {}
+  MotionProfile(const MotionSpec& spec, const Vec2& com_B)
+      : spec_(spec), com_B_(com_B), crab_u_(unit_direction(spec.crab_angle)) {}
   virtual ~MotionProfile() = default;
 
   const MotionSpec& spec() const { return spec_; }
@@ -76,6 +77,7 @@ class MotionProfile {
  protected:
   MotionSpec spec_;
   Vec2 com_B_;
+  Vec2 crab_u_;  ///< unit_direction(spec_.crab_angle), computed once
 };
 
 /// Straight motion at a fixed crab angle (Fig. 12a).
