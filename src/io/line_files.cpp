@@ -112,6 +112,12 @@ std::optional<double> CsvTable::number_or_empty(std::size_t row, std::size_t col
   return number(row, col);
 }
 
+std::optional<double> CsvTable::number_in_or_empty(std::size_t row, std::size_t col, double lo, double hi,
+                                                   const std::string& unit) const {
+  if (text(row, col).empty()) return std::nullopt;
+  return number_in(row, col, lo, hi, unit);
+}
+
 std::vector<JsonLine> load_jsonl_file(const std::string& path) { return parse_jsonl(read_input_file(path), path); }
 
 std::vector<JsonLine> parse_jsonl(const std::string& text, const std::string& path) {

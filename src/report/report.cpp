@@ -215,15 +215,9 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
     r.first_failure_reason = csv.text(i, c_reason);
     r.vmax = csv.number_in(i, c_vmax, 0.0, kMaxReportVmax);
     if (c_alpha)
-      if (const auto v = csv.number_or_empty(i, *c_alpha)) {
-        if (*v < 0.0 || *v > kMaxReportVmax) csv.fail(i, *c_alpha, "must be " + limits::range_text(0.0, kMaxReportVmax) + ", found " + csv.text(i, *c_alpha));
-        r.vmax_alpha = *v;
-      }
+      r.vmax_alpha = csv.number_in_or_empty(i, *c_alpha, 0.0, kMaxReportVmax);
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-      r.actuators[k] = c_act[k] ? csv.number_or_empty(i, *c_act[k]).value_or(std::nan("")) : std::nan("");
-    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-      if (!(std::isnan(r.actuators[k]) || (r.actuators[k] >= 0.0 && r.actuators[k] <= 1e12)))
-        csv.fail(i, *c_act[k], "must be empty or " + limits::range_text(0.0, 1e12) + ", found " + csv.text(i, *c_act[k]));
+      r.actuators[k] = c_act[k] ? csv.number_in_or_empty(i, *c_act[k], 0.0, 1e12).value_or(std::nan("")) : std::nan("");
     if (has_density) r.density = csv.number_in(i, c_density, 0.0, limits::kMaxTerrainDensity);
     if (spread) {
       const double n = csv.number_in(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
@@ -261,16 +255,12 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
     SuccessRateRow r;
     r.gait = gait_cell(csv, i, c_gait);
     r.direction = csv.text(i, c_dir);
-    r.param = csv.number(i, c_param);
-    if (std::abs(r.param) > limits::kMaxRadius) csv.fail(i, c_param, "must be " + limits::range_text(-limits::kMaxRadius, limits::kMaxRadius) + ", found " + csv.text(i, c_param));
-    r.speed = csv.number(i, c_speed);
-    if (!(r.speed >= 0.0 && r.speed <= limits::kMaxSpeed)) csv.fail(i, c_speed, "must be " + limits::range_text(0.0, limits::kMaxSpeed) + ", found " + csv.text(i, c_speed));
+    r.param = csv.number_in(i, c_param, -limits::kMaxRadius, limits::kMaxRadius);
+    r.speed = csv.number_in(i, c_speed, 0.0, limits::kMaxSpeed);
     r.starts = whole(i, c_n, 1, static_cast<int>(limits::kMaxGridRuns));
     r.successes = whole(i, c_ok, 0, r.starts);
     if (csv.has_column("terrain_density")) {
-      const double d = csv.number(i, csv.column("terrain_density"));
-      if (!(d >= 0.0 && d <= limits::kMaxTerrainDensity)) csv.fail(i, csv.column("terrain_density"), "must be " + limits::range_text(0.0, limits::kMaxTerrainDensity) + ", found " + csv.text(i, csv.column("terrain_density")));
-      r.density = d;
+      r.density = csv.number_in(i, csv.column("terrain_density"), 0.0, limits::kMaxTerrainDensity);
     }
     if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > 1e-9)
       csv.fail(i, c_rate, "must be successes / samples");

@@ -70,8 +70,7 @@ Timeline read_timeline(const std::string& text, const std::string& path) {
   }
   const double w = limits::kMaxWorldCoordinate, big = 1e12;
   const auto value = [&](std::size_t r, std::optional<std::size_t> c, double bound, const char* unit) {
-    if (!c || !csv.number_or_empty(r, *c)) return std::nan("");
-    return csv.number_in(r, *c, -bound, bound, unit);
+    return c ? csv.number_in_or_empty(r, *c, -bound, bound, unit).value_or(std::nan("")) : std::nan("");
   };
   for (std::size_t r = 0; r < csv.rows(); ++r) {
     Sample s{csv.number_in(r, c_t, 0.0, limits::kMaxDuration, "s"), csv.number_in(r, c_x, -w, w, "m"), csv.number_in(r, c_y, -w, w, "m"),

@@ -28,6 +28,9 @@ class CsvTable {
   double number_in(std::size_t row, std::size_t col, double lo, double hi, const std::string& unit = "") const;
   /// Empty cell: nothing; otherwise a finite number.
   std::optional<double> number_or_empty(std::size_t row, std::size_t col) const;
+  /// Empty cell: nothing; otherwise number_in().
+  std::optional<double> number_in_or_empty(std::size_t row, std::size_t col, double lo, double hi,
+                                           const std::string& unit = "") const;
   [[noreturn]] void fail(std::size_t row, std::size_t col, const std::string& problem) const;
 
  private:
