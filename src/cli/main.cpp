@@ -36,6 +36,14 @@ void print_usage() {
 
 int run_command(const std::string& command, const std::vector<std::string>& args) {
   using namespace crawlsim;
+  if (command.empty() || command == "--help" || command == "-h" || command == "help") {
+    print_usage();
+    return command.empty() ? cli::kExitBadInput : cli::kExitOk;
+  }
+  if (command == "--version" || command == "-V") {
+    std::cout << "crawlsim " << version() << "\n";
+    return cli::kExitOk;
+  }
   if (command == "vmax") return cli::cmd_vmax(args);
   if (command == "simulate") return cli::cmd_simulate(args);
   if (command == "sweep") return cli::cmd_sweep(args);
@@ -55,23 +63,8 @@ int run_command(const std::string& command, const std::vector<std::string>& args
 int main(int argc, char** argv) {
   using namespace crawlsim;
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    print_usage();
-    std::cout.flush();
-    if (!std::cout) {
-      std::cerr << "crawlsim: error: cannot write to standard output\n";
-      return cli::kExitBadInput;
-    }
-    return args.empty() ? cli::kExitBadInput : cli::kExitOk;
-  }
-  if (args[0] == "--version" || args[0] == "-V") {
-    std::cout << "crawlsim " << version() << std::endl;
-    if (std::cout) return cli::kExitOk;
-    std::cerr << "crawlsim: error: cannot write to standard output\n";
-    return cli::kExitBadInput;
-  }
-  const std::string command = args[0];
-  args.erase(args.begin());
+  const std::string command = args.empty() ? std::string() : args[0];
+  if (!args.empty()) args.erase(args.begin());
   try {
     const int rc = run_command(command, args);
     errno = 0;

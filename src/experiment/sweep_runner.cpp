@@ -148,6 +148,18 @@ class StopSignals {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
+/// Opens a sweep folder's sweep-spec.json and takes its exclusive lock (the fd, to keep open while
+/// the folder is in use); UsageError `busy` when a running sweep holds it.
+int lock_spec(const std::string& spec_path, const std::string& busy) {
+  const int fd = ::open(spec_path.c_str(), O_RDONLY);
+  if (fd < 0) throw IoError("cannot open " + spec_path);
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw UsageError(busy);
+  }
+  return fd;
+}
+
 /// Checks or writes DIR/sweep-spec.json and locks it for the sweep (fd kept open, inherited by workers).
 int claim_folder(const SweepOptions& opt, const nlohmann::json& doc) {
   ensure_directory(opt.out_dir);
@@ -170,13 +182,7 @@ int claim_folder(const SweepOptions& opt, const nlohmann::json& doc) {
   } else {
     write_file_atomic(spec_path, doc.dump(2) + "\n");
   }
-  const int lock = ::open(spec_path.c_str(), O_RDONLY);
-  if (lock < 0) throw IoError("cannot open " + spec_path);
-  if (::flock(lock, LOCK_EX | LOCK_NB) != 0) {
-    ::close(lock);
-    throw UsageError(opt.out_dir + " is in use by another running sweep (wait for it, or stop it first)");
-  }
-  return lock;
+  return lock_spec(spec_path, opt.out_dir + " is in use by another running sweep (wait for it, or stop it first)");
 }
 
 [[noreturn]] void worker_main(pid_t parent, const std::function<void()>& work) {
@@ -389,11 +395,9 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
   }
   if (existing && *existing != base->doc)
     throw UsageError("crawlsim merge: --out " + out_dir + " holds a different sweep; choose another --out");
-  const int lock = existing ? ::open((out_dir + "/sweep-spec.json").c_str(), O_RDONLY) : -1;
-  if (existing && (lock < 0 || ::flock(lock, LOCK_EX | LOCK_NB) != 0)) {
-    if (lock >= 0) ::close(lock);
-    throw UsageError("crawlsim merge: --out " + out_dir + " is in use by a running sweep (wait for it, or stop it first)");
-  }
+  const int lock = existing ? lock_spec(out_dir + "/sweep-spec.json", "crawlsim merge: --out " + out_dir +
+                                                                         " is in use by a running sweep (wait for it, or stop it first)")
+                           : -1;
   const struct Unlock {
     int fd;
     ~Unlock() {

@@ -118,12 +118,10 @@ void ensure_directory(const std::string& path) {
   {
     const std::lock_guard<std::mutex> lock(created_mutex);
     for (auto it = missing.rbegin(); it != missing.rend(); ++it)
-      if (std::filesystem::is_directory(*it)) created_directories().push_back(*it);
+      if (std::error_code made; std::filesystem::is_directory(*it, made)) created_directories().push_back(*it);
   }
-  std::error_code status_ec;
-  if (!ec && !std::filesystem::is_directory(path, status_ec)) ec = status_ec;
-  if (ec || !std::filesystem::is_directory(path, status_ec))
-    throw IoError("cannot create directory " + path + ": " + (ec ? ec.message() : std::string("a file of that name exists")));
+  if (!ec && std::filesystem::is_directory(path, ec)) return;
+  throw IoError("cannot create directory " + path + ": " + (ec ? ec.message() : std::string("a file of that name exists")));
 }
 
 void remove_new_empty_directories() {

@@ -107,9 +107,13 @@ std::vector<nlohmann::json> RunResult::events() const {
 void Simulator::record(RunResult& out, const nlohmann::json& event) const {
   out.event_lines.push_back(event.dump());
   out.event_bytes += out.event_lines.back().size() + 1;
-  if (out.event_bytes > kMaxInputBytes)
-    throw UsageError("the run's events.jsonl would exceed the " + std::to_string(kMaxInputBytes >> 20) +
-                     " MiB crawlsim reads back (draw, explain): shorten the run or lengthen the control period");
+  check_readable(out.event_bytes, "events.jsonl", "shorten the run or lengthen the control period");
+}
+
+void Simulator::check_readable(std::size_t bytes, const char* file, const char* remedy) {
+  if (bytes > kMaxInputBytes)
+    throw UsageError(std::string("the run's ") + file + " would exceed the " + std::to_string(kMaxInputBytes >> 20) +
+                     " MiB crawlsim reads back (draw, explain): " + remedy);
 }
 
 void Simulator::sample(double t, RunResult& out) const {
@@ -138,9 +142,7 @@ void Simulator::sample(double t, RunResult& out) const {
     row += "," + (contact_[i] ? num(frame.km_double(leg, feet_W_[i])) : std::string());
   }
   out.timeline_csv += row + extra + "\n";
-  if (out.timeline_csv.size() > kMaxInputBytes)
-    throw UsageError("the run's timeline.csv would exceed the " + std::to_string(kMaxInputBytes >> 20) +
-                     " MiB crawlsim reads back (draw, explain): sample less often (--sample-period) or shorten the run");
+  check_readable(out.timeline_csv.size(), "timeline.csv", "sample less often (--sample-period) or shorten the run");
 }
 
 RunResult Simulator::run() {

@@ -76,6 +76,8 @@ class Simulator {
   void sample(double t, RunResult& out) const;
   /// Appends one event line; UsageError once events.jsonl would exceed what crawlsim reads back.
   void record(RunResult& out, const nlohmann::json& event) const;
+  /// UsageError when a recorded file of `bytes` would exceed what crawlsim reads back (draw, explain).
+  static void check_readable(std::size_t bytes, const char* file, const char* remedy);
   std::array<FootInput, kLegCount> foot_inputs(double t) const;
 
   const RobotModel& robot_;
