@@ -282,98 +282,134 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
     d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
     return d;
   }
-  struct Ring {
-    FT r;           ///< |P − f| bound [m]
-    FT o_end;       ///< area O's span ends at KM_min + TD(r)
-    Region od;      ///< O ∩ D for this ring
-  };
-  std::vector<Ring> od_pieces;
-  const int rings = params_.area_o_transfer == AreaOTransfer::Largest ? params_.o_rings : 1;
-  const FT r_d = c.foot_travel(td_d);
+  if (search_footholds(c, s, c.foot_travel(td_d), c.km_min_upper, d, trace) || params_.area_o != AreaOMode::Soft)
+    return d;
+  d.o_relaxed = true;
+  d.o_vertices = d.od_vertices = 0;
+  d.attempts.clear();
+  if (trace) trace->clear_search();
+  search_footholds(c, s, c.foot_travel(td_d), FT(0), d, trace);
+  return d;
+}
+
+namespace {
+/// O ∩ D as `rings` rings |P − f_LT| ≤ r_i (r_i up to r_d), each ring's area O asking for reach
+/// until o_base + TD(r_i) (docs/model.md, area O); smallest ring first.
+template <class FT>
+std::vector<AreaORing<FT>> od_rings(const BasicStepContext<FT>& c, const GaitParams& params, const FT& r_d,
+                                const FT& o_base, FootholdDecision& d, BasicDecisionTrace<FT>* trace) {
+  const bool largest = params.area_o_transfer == AreaOTransfer::Largest;
+  const int rings = largest ? params.o_rings : 1;
+  std::vector<AreaORing<FT>> out;
   for (int i = rings; i >= 1; --i) {
     const FT r = r_d * FT(i) / FT(rings);
-    const FT td = params_.area_o_transfer == AreaOTransfer::Largest ? (r + c.two_clearance) / c.foot_per_td : c.td_min;
-    const Region O = area_O(c, td);
+    const FT td = largest ? (r + c.two_clearance) / c.foot_per_td : c.td_min;
+    const BasicConvexRegion<FT> O = c.frame->area_over(c.lt, c.td_min, o_base + td);
     if (trace) trace->O_rings.push_back(O);
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
-    Region piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(lt))], r * r, params_.disk_vertices);
-    if (piece.empty() || piece.measure() < FT(params_.min_piece_area)) continue;
+    auto piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, params.disk_vertices);
+    if (piece.empty() || piece.measure() < FT(params.min_piece_area)) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
-    od_pieces.push_back({r, c.km_min_upper + td, std::move(piece)});
+    out.push_back({r, o_base + td, std::move(piece)});
   }
-  std::reverse(od_pieces.begin(), od_pieces.end());
+  std::reverse(out.begin(), out.end());
   if (trace)
-    for (const Ring& ring : od_pieces) trace->OD.push_back(ring.od);
-  if (od_pieces.empty()) {
-    d.reason = "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
-    return d;
-  }
-  const auto seq = wave_sequence(s);
-  const auto pos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), lt) - seq.begin());
+    for (const AreaORing<FT>& ring : out) trace->OD.push_back(ring.od);
+  return out;
+}
+}  // namespace
+
+template <class FT>
+std::vector<LegId> GaitGenerator::nlt_preference(const BasicStepContext<FT>& c, const std::array<LegId, kLegCount>& seq) const {
+  const auto pos = static_cast<std::size_t>(std::find(seq.begin(), seq.end(), c.lt) - seq.begin());
   std::vector<LegId> nlts{seq[(pos + 1) % 4]};
+  if (params_.mode == GaitMode::Wave && params_.strict_wave_nlt) return nlts;
   std::vector<Ranked<FT>> ranked;
   for (int p = 0; p < kLegCount; ++p) {
     const LegId leg = seq[static_cast<std::size_t>(p)];
-    if (leg != lt) ranked.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, (p - static_cast<int>(pos) + 4) % 4});
+    if (leg != c.lt) ranked.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, (p - static_cast<int>(pos) + 4) % 4});
   }
-  if (!(params_.mode == GaitMode::Wave && params_.strict_wave_nlt))
-    for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {
-      const LegId leg = seq[(pos + static_cast<std::size_t>(k)) % 4];
-      if (leg != nlts.front()) nlts.push_back(leg);
-    }
+  for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {
+    const LegId leg = seq[(pos + static_cast<std::size_t>(k)) % 4];
+    if (leg != nlts.front()) nlts.push_back(leg);
+  }
+  return nlts;
+}
 
+template <class FT>
+std::vector<BasicConvexRegion<FT>> GaitGenerator::nlt_pieces(const BasicStepContext<FT>& c, double s, LegId nlt,
+                                                             const std::array<LegId, kLegCount>& seq,
+                                                             const std::vector<AreaORing<FT>>& rings, NltAttempt& a,
+                                                             BasicDecisionTrace<FT>* trace) const {
+  using Region = BasicConvexRegion<FT>;
+  const BasicPathFrame<FT>& frame = *c.frame;
+  const LegId lt = c.lt;
   const int lookahead = params_.mode == GaitMode::Wave ? params_.wave_lookahead : 1;
-  const Vec2 nominal_W = motion_.body_pose(s).to_world(nominal_B(lt, s));
+  const auto instants = lift_instants(c, nlt, params_.lift_samples);
+  a.lift_samples = static_cast<int>(instants.size());
+  std::vector<Region> pieces;
+  const LegId nlt2 = next_after(seq, c, lt, nlt);
+  const bool next_lift = params_.next_lift_check && nlt2 != lt;
+  const Vec2 nlt_line = line_origin_B(nlt, s);
+  const auto& f_lt = c.feet[static_cast<std::size_t>(index(lt))];
+  for (const LiftInstant<FT>& lift : instants) {
+    BasicPieceTrace<FT> pt;
+    std::optional<std::optional<std::vector<BasicLine<FT>>>> wedges;  // next-lift half-planes, once per instant
+    const auto abc = [&](const std::pair<FT, FT>* o_span) {
+      Region base = abc_piece(c, nlt, lift, lookahead, static_cast<const Region*>(nullptr), params_.disk_vertices,
+                              params_.arc_sample_step, trace ? &pt : nullptr, trace ? &trace->window : nullptr, o_span);
+      if (next_lift && !base.empty()) {
+        if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, lift.s, params_.next_lift_fraction, nlt_line);
+        base = clip_by(base, *wedges);
+      }
+      return base;
+    };
+    if (trace && next_lift)
+      pt.next_lift = clip_next_lift(c, nlt, nlt2, lift.s, trace->window, params_.next_lift_fraction, nlt_line);
+    const Region base = frame.straight() ? Region() : abc(nullptr);
+    for (const AreaORing<FT>& ring : rings) {
+      Region p;
+      if (frame.straight()) {
+        const std::pair<FT, FT> o_span{c.td_min, ring.o_end};
+        p = clip_to_disk(abc(&o_span), f_lt, ring.r * ring.r, params_.disk_vertices);
+      } else if (!base.empty()) {
+        p = base.intersected(ring.od);
+      }
+      if (!p.empty() && p.measure() < FT(params_.min_piece_area)) p = Region();
+      if (trace) {
+        pt.piece = p;
+        trace->pieces.push_back(pt);
+      }
+      if (!p.empty()) {
+        a.vertices += static_cast<int>(p.vertices().size());
+        pieces.push_back(std::move(p));
+      }
+      if (!(ring.r < lift.travel)) break;
+    }
+  }
+  if (frame.straight() && params_.side_clearance > 0.0 && !pieces.empty())
+    pieces = keep_side(c, pieces, crawl_side(lt, s), params_.side_clearance, params_.min_piece_area);
+  return pieces;
+}
+
+template <class FT>
+bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, const FT& r_d, const FT& o_base,
+                                     FootholdDecision& d, BasicDecisionTrace<FT>* trace) const {
+  using Region = BasicConvexRegion<FT>;
+  const std::vector<AreaORing<FT>> rings = od_rings(c, params_, r_d, o_base, d, trace);
+  if (rings.empty()) {
+    d.reason = d.o_relaxed ? "O ∩ D empty: no foothold within D stays in reach for its own transfer"
+                           : "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
+    return false;
+  }
+  const auto seq = wave_sequence(s);
+  const Vec2 nominal_W = motion_.body_pose(s).to_world(nominal_B(c.lt, s));
   int forbidden_only = 0;  // NLT attempts whose pieces all lay on forbidden ground
-  for (LegId nlt : nlts) {
+  for (LegId nlt : nlt_preference(c, seq)) {
     NltAttempt a;
     a.nlt = nlt;
-    const auto instants = lift_instants(c, nlt, params_.lift_samples);
-    a.lift_samples = static_cast<int>(instants.size());
-    std::vector<Region> pieces;
-    const LegId nlt2 = next_after(seq, c, lt, nlt);
-    const bool next_lift = params_.next_lift_check && nlt2 != lt;
-    const Vec2 nlt_line = line_origin_B(nlt, s);
-    const auto& f_lt = c.feet[static_cast<std::size_t>(index(lt))];
-    for (const LiftInstant<FT>& lift : instants) {
-      const FT& sl = lift.s;
-      const FT& r_lift = lift.travel;
-      BasicPieceTrace<FT> pt;
-      std::optional<std::optional<std::vector<BasicLine<FT>>>> wedges;  // next-lift half-planes, once per instant
-      const auto abc = [&](const std::pair<FT, FT>* o_span) {
-        Region base = abc_piece(c, nlt, lift, lookahead, static_cast<const Region*>(nullptr), params_.disk_vertices,
-                                params_.arc_sample_step, trace ? &pt : nullptr, trace ? &trace->window : nullptr, o_span);
-        if (next_lift && !base.empty()) {
-          if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, sl, params_.next_lift_fraction, nlt_line);
-          base = clip_by(base, *wedges);
-        }
-        return base;
-      };
-      if (trace && next_lift) pt.next_lift = clip_next_lift(c, nlt, nlt2, sl, trace->window, params_.next_lift_fraction, nlt_line);
-      const Region base = frame.straight() ? Region() : abc(nullptr);
-      for (const Ring& ring : od_pieces) {
-        Region p;
-        if (frame.straight()) {
-          const std::pair<FT, FT> o_span{c.td_min, ring.o_end};
-          p = clip_to_disk(abc(&o_span), f_lt, ring.r * ring.r, params_.disk_vertices);
-        } else if (!base.empty()) {
-          p = base.intersected(ring.od);
-        }
-        if (!p.empty() && p.measure() < FT(params_.min_piece_area)) p = Region();
-        if (trace) {
-          pt.piece = p;
-          trace->pieces.push_back(pt);
-        }
-        if (!p.empty()) {
-          a.vertices += static_cast<int>(p.vertices().size());
-          pieces.push_back(std::move(p));
-        }
-        if (!(ring.r < r_lift)) break;
-      }
-    }
-    if (frame.straight() && params_.side_clearance > 0.0 && !pieces.empty())
-      pieces = keep_side(c, pieces, crawl_side(lt, s), params_.side_clearance, params_.min_piece_area);
+    std::vector<Region> pieces = nlt_pieces(c, s, nlt, seq, rings, a, trace);
     std::vector<Region> uncut;
     bool cut_away = false;
     if (terrain_ && !pieces.empty()) {
@@ -386,34 +422,31 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
       forbidden_only += cut_away;
     }
     a.pieces = static_cast<int>(pieces.size());
-    if (instants.empty()) {
+    if (a.lift_samples == 0) {
       a.rejected = "no lift instant: NLT or the remaining pair reach their limit within 2 TD_min";
     } else if (pieces.empty()) {
       a.rejected = cut_away ? "A ∩ B ∩ C ∩ O ∩ D lies in forbidden zones" : "A ∩ B ∩ C ∩ O ∩ D empty";
-    } else {
-      const auto sel = select_foothold(c, pieces, nominal_W, params_.tie_break, params_.km_tolerance);
-      if (!sel) {
-        a.rejected = "no representable foothold";
-      } else {
-        d.attempts.push_back(a);
-        d.found = true;
-        d.nlt = nlt;
-        if (trace) {
-          trace->uncut = uncut;
-          trace->combined = pieces;
-          trace->chosen = sel->point;
-        }
-        d.foothold_W = sel->point_W;
-        d.km_lt = settle(sel->km);
-        return d;
+    } else if (const auto sel = select_foothold(c, pieces, nominal_W, params_.tie_break, params_.km_tolerance)) {
+      d.attempts.push_back(a);
+      d.found = true;
+      d.nlt = nlt;
+      if (trace) {
+        trace->uncut = uncut;
+        trace->combined = pieces;
+        trace->chosen = sel->point;
       }
+      d.foothold_W = sel->point_W;
+      d.km_lt = settle(sel->km);
+      return true;
+    } else {
+      a.rejected = "no representable foothold";
     }
     d.attempts.push_back(a);
   }
   d.reason = forbidden_only > 0 && forbidden_only == static_cast<int>(d.attempts.size())
                  ? "no foothold on allowed ground: every NLT's A ∩ B ∩ C ∩ O ∩ D lies in forbidden zones"
                  : "no NLT admits a foothold (A ∩ B ∩ C empty for every NLT)";
-  return d;
+  return false;
 }
 
 }  // namespace crawlsim

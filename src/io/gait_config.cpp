@@ -10,7 +10,7 @@ namespace crawlsim {
 GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.allow_only({"$schema", "mode", "control_period", "tie_break", "disk_vertices", "lift_samples",
-                   "wave_lookahead", "area_o_transfer", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step", "km_tolerance", "nominal", "side_clearance"});
+                   "wave_lookahead", "area_o_transfer", "area_o", "o_rings", "next_lift_check", "next_lift_fraction", "strict_wave_nlt", "duty_factor", "min_piece_area", "arc_sample_step", "km_tolerance", "nominal", "side_clearance"});
   if (root.has("$schema")) root.string("$schema");
   GaitParams g;
   g.mode = *parse_gait_mode(root.one_of("mode", {"wave", "random", "periodic"}, std::string("wave")));
@@ -32,6 +32,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
       root.one_of("area_o_transfer", {"largest", "minimal"}, std::string("largest")) == "largest"
           ? AreaOTransfer::Largest
           : AreaOTransfer::Minimal;
+  g.area_o = root.one_of("area_o", {"soft", "strict"}, std::string("soft")) == "soft" ? AreaOMode::Soft : AreaOMode::Strict;
   g.o_rings = root.integer_in_or("o_rings", g.o_rings, 1, limits::kMaxORings);
   if (g.lift_samples * g.o_rings > limits::kMaxLiftRingWork)
     root.at(root.has("o_rings") ? "o_rings" : "lift_samples")
@@ -66,6 +67,7 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"lift_samples", g.lift_samples},
           {"wave_lookahead", g.wave_lookahead},
           {"area_o_transfer", g.area_o_transfer == AreaOTransfer::Largest ? "largest" : "minimal"},
+          {"area_o", g.area_o == AreaOMode::Soft ? "soft" : "strict"},
           {"o_rings", g.o_rings},
           {"next_lift_check", g.next_lift_check},
           {"next_lift_fraction", g.next_lift_fraction},

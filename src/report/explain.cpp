@@ -234,9 +234,10 @@ std::string explain_svg(const ExplainInput& in, const ExplainOutput& out) {
   ly += 70;
   svg.text(px, ly, "KM_min = " + f3(d.km_min) + " m, TD_min = " + f3(d.td_min) + " m", 11);
   svg.text(px, ly + 16, "TD_D = " + f3(d.td_d) + " m, exit of SP(S) = " + f3(d.exit_sp) + " m", 11);
+  if (d.o_relaxed) svg.text(px, ly + 48, "area O relaxed: no foothold beat KM_min + TD", 11, "start", "#a05a00");
   svg.text(px, ly + 32, "vertices: O " + std::to_string(d.o_vertices) + ", D " + std::to_string(d.d_vertices) +
                             ", O∩D " + std::to_string(d.od_vertices), 11);
-  ly += 58;
+  ly += d.o_relaxed ? 74 : 58;
   svg.text(px, ly, "NLT tried:", 12, "start", "#222", true);
   for (const NltAttempt& a : d.attempts) {
     ly += 17;
@@ -270,6 +271,7 @@ nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out) {
   j["km_min"] = d.km_min;
   j["td_min"] = d.td_min;
   j["td_d"] = d.td_d;
+  j["area_o"] = d.o_relaxed ? "relaxed" : "strict";
   nlohmann::json feet;
   for (LegId leg : kAllLegs)
     feet[std::string(leg_name(leg))] = {in.feet_W[static_cast<std::size_t>(index(leg))].x(), in.feet_W[static_cast<std::size_t>(index(leg))].y()};

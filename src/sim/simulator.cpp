@@ -236,6 +236,7 @@ RunResult Simulator::run() {
         if (options_.record) {
           nlohmann::json e{{"t", d.t}, {"event", "decision"}, {"LT", std::string(leg_name(d.lt))}, {"found", d.found},
                            {"km_min", d.km_min}, {"td_min", d.td_min}, {"td_d", d.td_d}, {"exit_sp", d.exit_sp},
+                           {"area_o", d.o_relaxed ? "relaxed" : "strict"},
                            {"vertices", {{"O", d.o_vertices}, {"D", d.d_vertices}, {"OD", d.od_vertices}}}};
           nlohmann::json tried = nlohmann::json::array();
           for (const NltAttempt& a : d.attempts)

@@ -38,6 +38,15 @@ struct BasicDecisionTrace {
   std::vector<Region> uncut;
   std::vector<Region> combined;  ///< the accepted NLT's non-empty pieces (on allowed ground)
   std::optional<BasicPoint<FT>> chosen;
+  /// Forgets everything after area D (S1 searches again with area O relaxed).
+  void clear_search() {
+    O_rings.clear();
+    OD.clear();
+    pieces.clear();
+    uncut.clear();
+    combined.clear();
+    chosen.reset();
+  }
 };
 
 using PieceTrace = BasicPieceTrace<exact::FT>;

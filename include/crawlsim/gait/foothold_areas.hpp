@@ -85,6 +85,15 @@ std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContex
 template <class FT>
 BasicConvexRegion<FT> clip_by(const BasicConvexRegion<FT>& piece, const std::optional<std::vector<BasicLine<FT>>>& lines);
 
+/// @brief One ring of O ∩ D (docs/model.md, area O): footholds with |P − f_LT| ≤ r whose leg stays
+/// in reach from touchdown until the CoM has travelled o_end [m].
+template <class FT>
+struct AreaORing {
+  FT r;
+  FT o_end;
+  BasicConvexRegion<FT> od;
+};
+
 /// The two stance legs other than LT and NLT.
 std::array<LegId, 2> remaining_pair(LegId lt, LegId nlt);
 

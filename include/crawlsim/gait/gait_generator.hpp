@@ -19,6 +19,10 @@ template <class FT>
 struct BasicStepContext;
 template <class FT>
 struct BasicDecisionTrace;
+template <class FT>
+class BasicConvexRegion;
+template <class FT>
+struct AreaORing;
 struct DecisionTrace;
 class Terrain;
 
@@ -45,6 +49,8 @@ struct FootholdDecision {
   double td_min = 0.0, td_d = 0.0, exit_sp = 0.0;  ///< [m]
   int o_vertices = 0, d_vertices = 0, od_vertices = 0;
   std::vector<NltAttempt> attempts;
+  /// Area O's KM_min + TD demand was dropped: no foothold met it (GaitParams::area_o, "soft").
+  bool o_relaxed = false;
 };
 
 /// @brief How often the filtered kernel could not decide (geometry/exact.hpp).
@@ -99,6 +105,21 @@ class GaitGenerator {
   template <class FT>
   FootholdDecision calculate_in(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
                                 BasicDecisionTrace<FT>* trace) const;
+  /// S1 after area D: O ∩ D (area O asking for reach until o_base + TD), then for each NLT in
+  /// preference order A ∩ B ∩ C, the terrain cut and the selection. Fills `d`; true when found.
+  template <class FT>
+  bool search_footholds(const BasicStepContext<FT>& c, double s, const FT& r_d, const FT& o_base,
+                        FootholdDecision& d, BasicDecisionTrace<FT>* trace) const;
+  /// NLT preference (paper Sec. 3.1): [next leg in the wave sequence, lowest KM, …, highest KM].
+  template <class FT>
+  std::vector<LegId> nlt_preference(const BasicStepContext<FT>& c, const std::array<LegId, kLegCount>& seq) const;
+  /// The pieces of A ∩ B ∩ C ∩ O ∩ D for one NLT over its sampled lift instants (with the
+  /// next-lift check and, on straight paths, the side clearance); counts into `a`.
+  template <class FT>
+  std::vector<BasicConvexRegion<FT>> nlt_pieces(const BasicStepContext<FT>& c, double s, LegId nlt,
+                                                const std::array<LegId, kLegCount>& seq,
+                                                const std::vector<AreaORing<FT>>& rings, NltAttempt& a,
+                                                BasicDecisionTrace<FT>* trace) const;
   /// Runs `fn` with the filtered kernel, or with the exact one when asked to or when the
   /// filtered one cannot decide (counted in stats_).
   template <class Fn>

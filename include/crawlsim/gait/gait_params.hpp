@@ -27,6 +27,10 @@ std::optional<KernelKind> parse_kernel(const std::string& name);
 
 /// Which transfer distance area O adds to KM_min (docs/model.md, area O).
 enum class AreaOTransfer { Largest, Minimal };
+/// Area O as a hard condition (`Strict`: no foothold meets KM_min + TD → T10) or a soft one
+/// (`Soft`: then S1 searches again with area O asking only for reach during the transfer, so
+/// that a leg whose whole reach cannot beat KM_min + TD still steps; docs/model.md, area O).
+enum class AreaOMode { Soft, Strict };
 
 /// @brief Gait-generator settings (docs/configs.md, gait file); every default lives here.
 struct GaitParams {
@@ -57,12 +61,12 @@ struct GaitParams {
   /// approximation may drop anything); slivers made decisions flip on 1e-12 m differences.
   double min_piece_area = 1e-6;
   bool strict_wave_nlt = false;    ///< wave mode: NLT only the next wave leg (T10 otherwise); paper: fall back
-     ///< wave mode: area C also keeps the leg after NLT liftable
   AreaOTransfer area_o_transfer = AreaOTransfer::Largest;
-  double arc_sample_step = 0.02;
+  AreaOMode area_o = AreaOMode::Soft;
+  double arc_sample_step = 0.02;   ///< curved paths: pose sampling step for "in reach over [s1, s2]" [m]
   /// Periodic mode: duty factor β in [3/4, 1); unset: the largest β whose stroke fits the
   /// reachable area's chord along the motion (docs/model.md, "Periodic wave gait").
-  std::optional<double> duty_factor;   ///< curved paths: pose sampling step for "in reach over [s1, s2]" [m]
+  std::optional<double> duty_factor;
 };
 
 }  // namespace crawlsim
