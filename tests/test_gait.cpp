@@ -6,6 +6,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/foothold_areas.hpp"
+#include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -111,8 +112,6 @@ RunResult run(const RobotModel& robot, MotionType type, double speed, GaitMode m
   return test::run_motion(robot, type, speed, mode, crab, radius, duration);
 }
 
-/// Shared fixture: the default robot at the Fig. 14 stance (feet at area centres, CoM 0.1 m
-/// to the rear), t = 0, moving straight forward at 0.3 m/s, deciding for LT = LF.
 /// The default robot at its Fig. 14 stance (feet 0.1 m forward of their area centres, CoM at
 /// the body origin), walking forward at 0.3 m/s, LF about to be transferred.
 struct Fig14Forward {
@@ -410,4 +409,61 @@ TEST_CASE("a 4-fold symmetric robot walks as fast at a crab angle as 90 deg furt
     CHECK(a > 0.0);
     CHECK(max_speed(square, (deg + 90.0) * kPi / 180.0) == Approx(a));
   }
+}
+
+namespace {
+/// The feet just before time t of a recorded run: the start stance, then every touchdown before t.
+std::array<Vec2, kLegCount> feet_before(const RunResult& r, const RobotModel& robot, double t) {
+  std::array<Vec2, kLegCount> feet;
+  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
+  for (const auto& e : r.events()) {
+    if (e.at("t").get<double>() >= t) break;
+    if (e.at("event") != "touchdown") continue;
+    const auto leg = parse_leg(e.at("leg").get<std::string>());
+    feet[static_cast<std::size_t>(index(*leg))] = Vec2(e["at"][0].get<double>(), e["at"][1].get<double>());
+  }
+  return feet;
+}
+}  // namespace
+
+TEST_CASE("a soft area O steps where the strict one has no foothold, and only there", "[gait][run][area-o]") {
+  // Random gait, normal left turn r = 1 m at 0.1 m/s: the outer legs (RF, RR) can reach at most
+  // about 0.3 m of CoM path, while area O asks for KM_min + TD over the other legs.
+  const RobotModel robot = default_robot().model;
+  MotionSpec m;
+  m.type = MotionType::Turn;
+  m.speed = 0.1;
+  m.radius = 1.0;
+  GaitParams soft;
+  soft.mode = GaitMode::Random;
+  GaitParams strict = soft;
+  strict.area_o = AreaOMode::Strict;
+  const RunResult walked = Simulator(robot, m, soft).run();
+  CHECK(walked.success);
+  CHECK(check_timeline(walked.timeline_csv, robot, walked.end_time).rows == 2500);
+  check_transfers(walked, robot);
+  CHECK_FALSE(Simulator(robot, m, strict).run().success);
+
+  const auto motion = make_motion(m, robot.com_B);
+  const GaitGenerator soft_gen(robot, *motion, soft), strict_gen(robot, *motion, strict);
+  int relaxed = 0, checked = 0;
+  for (const auto& e : walked.events()) {
+    if (e.at("event") != "decision" || !e.at("found").get<bool>()) continue;
+    const double t = e.at("t").get<double>();
+    const LegId lt = *parse_leg(e.at("LT").get<std::string>());
+    const bool was_relaxed = e.at("area_o") == "relaxed";
+    relaxed += was_relaxed;
+    if (checked >= 12 || (!was_relaxed && checked % 2 == 1)) continue;
+    ++checked;
+    INFO("decision at t = " << t << " for " << leg_name(lt));
+    const auto feet = feet_before(walked, robot, t);
+    const FootholdDecision again = soft_gen.calculate(t, lt, feet);
+    REQUIRE(again.found);
+    CHECK(again.o_relaxed == was_relaxed);
+    CHECK(again.foothold_W.x() == e["P"][0].get<double>());
+    CHECK(again.foothold_W.y() == e["P"][1].get<double>());
+    CHECK(strict_gen.calculate(t, lt, feet).found == !was_relaxed);
+  }
+  CHECK(relaxed > 0);
+  CHECK(checked == 12);
 }
