@@ -80,6 +80,12 @@ class SignalHold {
 }  // namespace
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  for (const auto& [path, contents] : files) {
+    std::error_code ec;
+    const auto st = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) && !std::filesystem::is_directory(st))
+      throw IoError("cannot write " + path + ": it exists and is not a regular file");
+  }
   const SignalHold hold;
   std::vector<std::string> temps;
   try {

@@ -86,5 +86,11 @@ case_ 2 "the periodic gait has no foothold search" explain --state "$tmp/in/ok.j
 long=$(printf 't%.0s' $(seq 256))
 case_ 2 "File name too long" terrain --density 0.1 --out "OUT/a/b/$long.json"
 case_ 2 "File name too long" simulate --duration 1 --out "OUT/a/$long/run"
+# an output path that is a FIFO (or device, or a link to one) is refused, and stays what it was
+mkfifo "$tmp/in/pipe"
+count=$((count + 1))
+err=$(timeout 60 "$bin" terrain --density 0.1 --out "$tmp/in/pipe" 2>&1 >/dev/null); rc=$?
+[ "$rc" -eq 2 ] && [ -p "$tmp/in/pipe" ] || { echo "FAIL [terrain --out FIFO]: exit $rc, $err"; fails=$((fails + 1)); }
+case "$err" in *"is not a regular file"*) ;; *) echo "FAIL [terrain --out FIFO]: message '$err'"; fails=$((fails + 1));; esac
 echo "$count hostile command lines checked, $fails problems"
 [ "$fails" -eq 0 ]
