@@ -584,7 +584,7 @@ double quantile(std::vector<double> values, double p) {
 }
 
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, double vmax,
+                             const std::vector<RunRecord>& records, std::optional<double> vmax,
                              const std::vector<std::optional<double>>& vmax_alpha) {
   const bool many = spec.starts.count > 1 || (spec.terrain.generated() && spec.terrain.seeds > 1);
   std::string out = cell_header(spec) +
@@ -599,7 +599,7 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
     std::vector<double> bests;
     for (const auto& [k, list] : starts) bests.push_back(curve_of(list).best);
     const StartCurve c = curve_of(starts.begin()->second);
-    std::string ratio = fmt(c.best / vmax), alpha_col;
+    std::string ratio = vmax ? fmt(c.best / *vmax) : std::string(), alpha_col;
     if (!vmax_alpha.empty()) {
       const auto& va = vmax_alpha[key.param_index];
       ratio = va ? fmt(c.best / *va) : std::string();
@@ -607,7 +607,7 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
     }
     out += cell_columns(spec, key) + "," + fmt(c.best) + "," + fmt(c.contiguous) + "," +
            (c.any_fail ? fmt(c.first_fail) : std::string()) + "," + csv_text(c.first_reason) + "," + ratio + "," +
-           fmt(vmax) + alpha_col + actuator_columns(c.fastest);
+           (vmax ? fmt(*vmax) : std::string()) + alpha_col + actuator_columns(c.fastest);
     if (many) {
       out += "," + std::to_string(bests.size());
       for (double p : {0.0, 0.25, 0.5, 0.75, 1.0}) out += "," + fmt(quantile(bests, p));

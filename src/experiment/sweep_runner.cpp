@@ -78,7 +78,7 @@ nlohmann::json spec_document(const SweepSpec& spec, int k, int n) {
 void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vector<RunRecord>& records,
                    const RobotModel& robot, const std::vector<StartStance>& stances, const nlohmann::json& provenance) {
   const auto runs = enumerate_runs(spec);
-  const double vmax = sweep_vmax(robot);
+  const std::optional<double> vmax = sweep_vmax(robot);
   std::vector<std::pair<std::string, std::string>> files{{dir + "/runs.csv", runs_csv(spec, runs, records)}};
   std::vector<std::optional<double>> vmax_alpha;
   if (spec.motion == MotionType::Crab)
@@ -88,7 +88,7 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
   files.emplace_back(dir + "/starts.csv", starts_csv(stances));
   nlohmann::json sweep{{"crawlsim_version", std::string(version())},
                        {"inputs", spec.to_json()},
-                       {"vmax_eq4", vmax},
+                       {"vmax_eq4", vmax ? nlohmann::json(*vmax) : nlohmann::json(nullptr)},
                        {"runs", records.size()},
                        {"successes", std::count_if(records.begin(), records.end(), [](const RunRecord& r) { return r.success; })}};
   if (spec.starts.count > 1) {
@@ -103,7 +103,10 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
 
 }  // namespace
 
-double sweep_vmax(const RobotModel& robot) { return compute_vmax(vmax_inputs_from_robot(robot, "")).vmax; }
+std::optional<double> sweep_vmax(const RobotModel& robot) {
+  const VmaxResult r = compute_vmax(vmax_inputs_from_robot(robot, ""));
+  return r.violation.empty() ? std::optional<double>(r.vmax) : std::nullopt;
+}
 
 std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint, int* unreadable) {
   std::vector<RunRecord> out;

@@ -54,6 +54,8 @@ void check_writable(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(status)) throw IoError("cannot write " + path + ": it is a directory");
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw IoError("cannot write " + path + ": it exists and is not a regular file");
   if (ec && ec != std::errc::no_such_file_or_directory) throw IoError("cannot write " + path + ": " + ec.message());
 }
 
@@ -80,12 +82,7 @@ class SignalHold {
 }  // namespace
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
-  for (const auto& [path, contents] : files) {
-    std::error_code ec;
-    const auto st = std::filesystem::status(path, ec);
-    if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) && !std::filesystem::is_directory(st))
-      throw IoError("cannot write " + path + ": it exists and is not a regular file");
-  }
+  for (const auto& [path, contents] : files) check_writable(path);
   const SignalHold hold;
   std::vector<std::string> temps;
   try {

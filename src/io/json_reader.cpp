@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/json_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <array>
 #include <fstream>
@@ -290,21 +296,30 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
 }
 
 std::string read_input_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path, "", "is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, "", "cannot open file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxInputBytes)
-    throw ConfigError(path, "", "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
+  const std::string too_large = "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ConfigError(path, "", std::string("cannot open file: ") + std::strerror(errno));
+  const struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw ConfigError(path, "", "is a directory, expected a file");
+  if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) throw ConfigError(path, "", "is not a regular file or a pipe");
+  if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > kMaxInputBytes)
+    throw ConfigError(path, "", too_large);
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // a pipe without a writer reads as empty
   std::string data;
   std::array<char, 1 << 16> buf{};
-  while (in.read(buf.data(), buf.size()) || in.gcount() > 0) {
-    data.append(buf.data(), static_cast<std::size_t>(in.gcount()));
-    if (data.size() > kMaxInputBytes)
-      throw ConfigError(path, "", "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
+    if (n == 0) break;
+    data.append(buf.data(), static_cast<std::size_t>(n));
+    if (data.size() > kMaxInputBytes) throw ConfigError(path, "", too_large);
   }
-  if (in.bad()) throw ConfigError(path, "", "cannot read file");
   return data;
 }
 

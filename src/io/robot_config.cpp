@@ -65,6 +65,9 @@ std::vector<Vec2> read_polygon(const JsonNode& area) {
   if (!poly.is_simple()) verts.fail("polygon is self-intersecting (not simple)");
   if (poly.area() == 0) verts.fail("polygon has zero area");
   if (!poly.is_convex()) verts.fail("reachable area must be convex (the foothold search relies on it)");
+  if (const double a = std::abs(CGAL::to_double(poly.area())); a < limits::kMinAreaSize)
+    verts.fail("polygon area " + format_double(a, "%.3g") + " m² is below " + format_double(limits::kMinAreaSize, "%g") +
+               " m² (nearly collinear vertices?)");
   return pts;
 }
 

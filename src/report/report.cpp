@@ -213,7 +213,7 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
     r.max_contiguous = csv.number_in(i, c_cont, 0.0, limits::kMaxSpeed);
     if (r.max_contiguous > r.max_success) csv.fail(i, c_cont, "exceeds max_success_speed_mps (" + csv.text(i, c_max) + ")");
     r.first_failure_reason = csv.text(i, c_reason);
-    r.vmax = csv.number_in(i, c_vmax, 0.0, kMaxReportVmax);
+    r.vmax = csv.number_in_or_empty(i, c_vmax, 0.0, kMaxReportVmax).value_or(0.0);
     if (c_alpha)
       r.vmax_alpha = csv.number_in_or_empty(i, *c_alpha, 0.0, kMaxReportVmax);
     for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
@@ -375,7 +375,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   svg.end_group();
   svg.begin_group("vmax");
   if (curve.empty()) {
-    svg.circle(cx, cy, R * vmax / vscale, SvgWriter::kTheory, "none", 1.5, "6,4");
+    if (vmax > 0) svg.circle(cx, cy, R * vmax / vscale, SvgWriter::kTheory, "none", 1.5, "6,4");
   } else {
     std::vector<std::pair<double, double>> seg;
     auto flush = [&] {
@@ -448,8 +448,10 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   draw_axes(svg, area, axis_step(rmax, 0.5), axis_step(vtop, 0.25), "turn radius of the CoM path [m]", "max. stable speed [m/s]",
             [](double v) { return f2(v); });
   svg.begin_group("vmax");
-  svg.line(x0, Y(vmax), x0 + pw, Y(vmax), SvgWriter::kTheory, 1.5, "6,4");
-  svg.text(x0 + pw - 4, Y(vmax) - 6, "eq. (4) V_max (straight motion) " + f2(vmax) + " m/s", 10, "end", SvgWriter::kTheory);
+  if (vmax > 0) {
+    svg.line(x0, Y(vmax), x0 + pw, Y(vmax), SvgWriter::kTheory, 1.5, "6,4");
+    svg.text(x0 + pw - 4, Y(vmax) - 6, "eq. (4) V_max (straight motion) " + f2(vmax) + " m/s", 10, "end", SvgWriter::kTheory);
+  }
   svg.end_group();
   if (mark_paper_turns) {
     svg.begin_group("paper");
@@ -744,15 +746,17 @@ std::string write_report(const std::string& dir) {
         "speed below which every grid speed succeeded).\n\n";
   md += "| quantity | paper | crawlsim |\n|---|---|---|\n";
   md += "| theoretical V_max, eq. (5) (l_step 0.51, t_step 0.14, a 0.08) | 1 m/s | " + f2(vmax_paper) + " m/s |\n";
-  md += "| V_max from the robot geometry, eqs. (2)+(4) | — | " + f2(vmax_geom) + " m/s |\n";
+  md += "| V_max from the robot geometry, eqs. (2)+(4) | — | " +
+        (vmax_geom > 0 ? f2(vmax_geom) + " m/s" : std::string("does not apply to this robot (`crawlsim vmax` says why)")) + " |\n";
+  const auto of_vmax = [&](double v) { return vmax_geom > 0 ? " (" + f2(100 * v / vmax_geom) + " % of V_max)" : std::string(); };
   if (panels.count("crab")) {
     const auto& c = panels["crab"];
     double at = 0.0;
     const double wmax = best(c, "wave", &at);
     md += "| wave gait, straight forward (crab angle 0) | 0.4 m/s (40 %) | " + at_angle(c, "wave", 0) + " |\n";
     md += "| wave gait, crab angle π/4 | 0.75 m/s (75 %) | " + at_angle(c, "wave", 45) + " |\n";
-    md += "| wave gait, best crab angle | 0.75 m/s at π/4 | " + f2(wmax) + " m/s at " + f2(at * 180 / kPi) + "° (" +
-          f2(100 * wmax / vmax_geom) + " % of V_max) |\n";
+    md += "| wave gait, best crab angle | 0.75 m/s at π/4 | " + f2(wmax) + " m/s at " + f2(at * 180 / kPi) + "°" +
+          of_vmax(wmax) + " |\n";
     md += "| random gait, straight motion | poor | forward " + at_angle(c, "random", 0) + ", best " + f2(best(c, "random", nullptr)) + " m/s |\n";
     bool periodic = false;
     for (const auto& r : c) periodic = periodic || r.gait == "periodic";
@@ -760,8 +764,8 @@ std::string write_report(const std::string& dir) {
       double v0 = 0.0;
       for (const auto& r : c)
         if (r.gait == "periodic" && std::abs(r.param) < 1e-9) v0 = r.max_success;
-      md += "| periodic wave gait (McGhee–Frank baseline), forward | — | periodic wave gait reaches " + f2(v0) + " m/s forward (" +
-            f2(100 * v0 / vmax_geom) + " % of V_max)" +
+      md += "| periodic wave gait (McGhee–Frank baseline), forward | — | periodic wave gait reaches " + f2(v0) + " m/s forward" +
+            of_vmax(v0) +
             (periodic_top > 0 ? "; its β = 3/4 limit with the CoM centred is " + f2(periodic_top) + " m/s" : std::string()) + " |\n";
     }
     pending[dir + "/fig13a.svg"] = polar_speed_figure(c, vmax_geom, curve);

@@ -71,7 +71,7 @@ mkdir -p "$tmp/rep/crab"
 printf 'motion,gait,crab_angle_rad,crab_angle_deg,direction,max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,ratio_to_vmax,vmax_eq4_mps\n' \
   > "$tmp/rep/crab/max_velocity.csv"
 case_ 2 "no rows after the header" report "$tmp/rep"
-case_ 2 "larger than 512 MiB" vmax --robot /dev/zero
+case_ 2 "is not a regular file or a pipe" vmax --robot /dev/zero
 case_ 2 "--mass must be between" actuators --mass 1e7 --out OUT
 case_ 2 "nothing to resume (no reproduce-options.json" reproduce --out OUT --resume
 case_ 2 "--radius applies to turns" simulate --motion crab --radius 3 --out OUT
@@ -86,6 +86,11 @@ case_ 2 "the periodic gait has no foothold search" explain --state "$tmp/in/ok.j
 long=$(printf 't%.0s' $(seq 256))
 case_ 2 "File name too long" terrain --density 0.1 --out "OUT/a/b/$long.json"
 case_ 2 "File name too long" simulate --duration 1 --out "OUT/a/$long/run"
+# an input that is a FIFO nobody writes to reads as empty (no hang); a pipe with a writer is read
+mkfifo "$tmp/in/robot-fifo.json"
+case_ 2 "robot-fifo.json: malformed JSON" vmax --robot "$tmp/in/robot-fifo.json"
+count=$((count + 1))
+"$bin" vmax --robot <(cat "$src/configs/robots/dresscher2014.json") >/dev/null || { echo "FAIL [vmax --robot <(cat ...)]"; fails=$((fails + 1)); }
 # an output path that is a FIFO (or device, or a link to one) is refused, and stays what it was
 mkfifo "$tmp/in/pipe"
 count=$((count + 1))

@@ -156,11 +156,13 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
 /// then (crab sweeps) V_max(α), then the actuator peaks of the fastest successful run (empty
 /// without a body mass). `vmax_alpha` holds V_max(α) per crab angle of spec.params (empty for
 /// turns; nullopt where the theory does not apply); the ratio is taken to it for crab sweeps.
+/// `vmax` (eq. 4) is nullopt when the robot breaks the theory's assumptions: its column and the
+/// turn ratio are then empty.
 /// With starts (spec.starts.count > 1) these columns describe start 0 and six more follow: the
 /// number of starts and the min, quartiles (linear interpolation, quantile()), median and max over
 /// starts of each start's highest successful speed.
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, double vmax,
+                             const std::vector<RunRecord>& records, std::optional<double> vmax,
                              const std::vector<std::optional<double>>& vmax_alpha = {});
 /// success_rate.csv: per gait, parameter, direction and grid speed, the number of starts run, of
 /// those that succeeded, and their ratio.

@@ -55,6 +55,6 @@ void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_d
 std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint, int* unreadable = nullptr);
 
 /// The eq. (4) bound used for ratios: V = (l_step + d)/(7 t_step) from the robot geometry.
-double sweep_vmax(const RobotModel& robot);
+std::optional<double> sweep_vmax(const RobotModel& robot);
 
 }  // namespace crawlsim

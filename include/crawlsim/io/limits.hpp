@@ -35,6 +35,7 @@ inline constexpr double kMaxControlPeriod = 1.0;
 inline constexpr double kMaxSamples = 1e6;           ///< duration / sample period (timeline rows)
 inline constexpr double kMaxTicks = 1e7;             ///< duration / control period
 inline constexpr int kMaxAreaVertices = 64;          ///< vertices of a reachable area
+inline constexpr double kMinAreaSize = 1e-6;         ///< area of a reachable-area polygon [m²]
 inline constexpr int kMaxArcSegments = 60;           ///< three-dof arc_segments (<= 63 vertices)
 inline constexpr int kMaxDiskVertices = 64;
 inline constexpr int kMaxLiftSamples = 64;

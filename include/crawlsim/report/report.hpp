@@ -15,7 +15,7 @@ struct MaxVelocityRow {
   double param = 0.0;  ///< crab angle [rad] or radius [m]
   double max_success = 0.0, max_contiguous = 0.0;
   std::string first_failure_reason;
-  double vmax = 0.0;
+  double vmax = 0.0;  ///< eq. (4) [m/s]; 0 where the theory does not apply (empty cell)
   std::optional<double> vmax_alpha;  ///< crab sweeps: V_max(α) when the theory applies
   /// Actuator peaks of the curve's fastest successful run (NaN when not computed): peak normal
   /// force [N], friction coefficient needed, peak |τ| hip yaw, hip pitch, knee [N·m], peak |q̇|
