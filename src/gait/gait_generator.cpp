@@ -360,13 +360,13 @@ std::vector<BasicConvexRegion<FT>> GaitGenerator::nlt_pieces(const BasicStepCont
       Region base = abc_piece(c, nlt, lift, lookahead, static_cast<const Region*>(nullptr), params_.disk_vertices,
                               params_.arc_sample_step, trace ? &pt : nullptr, trace ? &trace->window : nullptr, o_span);
       if (next_lift && !base.empty()) {
-        if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, lift.s, params_.next_lift_fraction, nlt_line);
+        if (!wedges) wedges = next_lift_wedges(c, nlt, nlt2, lift.s, params_.next_lift_fraction_or_default(), nlt_line);
         base = clip_by(base, *wedges);
       }
       return base;
     };
     if (trace && next_lift)
-      pt.next_lift = clip_next_lift(c, nlt, nlt2, lift.s, trace->window, params_.next_lift_fraction, nlt_line);
+      pt.next_lift = clip_next_lift(c, nlt, nlt2, lift.s, trace->window, params_.next_lift_fraction_or_default(), nlt_line);
     const Region base = frame.straight() ? Region() : abc(nullptr);
     for (const AreaORing<FT>& ring : rings) {
       Region p;

@@ -70,11 +70,11 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"area_o", g.area_o == AreaOMode::Soft ? "soft" : "strict"},
           {"o_rings", g.o_rings},
           {"next_lift_check", g.next_lift_check},
-          {"next_lift_fraction", g.next_lift_fraction},
           {"strict_wave_nlt", g.strict_wave_nlt},
           {"min_piece_area", g.min_piece_area},
           {"arc_sample_step", g.arc_sample_step}};
   if (g.duty_factor) j["duty_factor"] = *g.duty_factor;
+  if (g.next_lift_fraction) j["next_lift_fraction"] = *g.next_lift_fraction;
   return j;
 }
 

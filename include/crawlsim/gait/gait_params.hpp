@@ -55,8 +55,11 @@ struct GaitParams {
   int o_rings = 4;                 ///< O ∩ D as rings |P − f| ≤ r_i, each with its own TD bound
   bool next_lift_check = true;
   /// Where in its window [s_L + TD_min, latest] the leg after NLT must be liftable: 1 = at the
-  /// latest instant (lets the gait fall behind), 0.5 = midway (docs/model.md).
-  double next_lift_fraction = 0.5;
+  /// latest instant (lets the gait fall behind), 0.5 = midway (docs/model.md). Unset: the mode's
+  /// default, next_lift_fraction_or_default().
+  std::optional<double> next_lift_fraction;
+  /// 0.2 in wave mode (tight turns: docs/model.md, "C, second part"), 0.5 otherwise.
+  double next_lift_fraction_or_default() const { return next_lift_fraction.value_or(mode == GaitMode::Wave ? 0.2 : 0.5); }
   /// Pieces of the foothold area smaller than this are dropped [m²] (sound: an inner
   /// approximation may drop anything); slivers made decisions flip on 1e-12 m differences.
   double min_piece_area = 1e-6;
