@@ -351,13 +351,19 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
     StartStance stance;
     stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
     const JsonNode feet = start.at("feet_B");
-    for (LegId l : kAllLegs) stance.feet_B[static_cast<std::size_t>(index(l))] = feet.vec2(std::string(leg_name(l)));
+    for (LegId l : kAllLegs) {
+      const JsonNode f = feet.at(std::string(leg_name(l)));
+      Vec2& foot = stance.feet_B[static_cast<std::size_t>(index(l))];
+      foot = f.as_vec2();
+      if (!in.robot.model.leg(l).area.contains_B(foot)) f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area");
+    }
     in.robot.model = with_stance(in.robot.model, stance);
   }
   in.feet_W = in.robot.model.initial_feet_B(in.motion.crab_angle);
   const std::string events_path = dir + "/events.jsonl";
   int count = 0;
   bool found = false;
+  std::string found_where;
   std::array<Vec2, kLegCount> feet = in.feet_W;
   for (const JsonLine& l : load_jsonl_file(events_path)) {
     const JsonNode e(l.value, l.where(events_path), "");
@@ -372,6 +378,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
         in.lt = event_leg(e, "LT");
         in.feet_W = feet;
         found = true;
+        found_where = l.where(events_path);
         if (decision) break;
       }
       if (time && t > *time + 1e-12) break;
@@ -381,6 +388,12 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
     throw UsageError(dir + "/events.jsonl has no " +
                      (decision ? "decision number " + std::to_string(*decision) + " (it has " + std::to_string(count) + ")"
                                : "decision at or before t = " + f3(*time) + " s"));
+  const auto profile = make_motion(in.motion, in.robot.model.com_B);
+  const Pose2 pose = profile->body_pose(profile->path_length(in.t));
+  for (LegId l : kAllLegs)
+    if (!in.robot.model.leg(l).area.contains_B(pose.to_body(in.feet_W[static_cast<std::size_t>(index(l))])))
+      throw ConfigError(found_where, "", "the feet rebuilt from the run put " + std::string(leg_name(l)) +
+                                             " outside its reachable area at this decision (an edited run folder?)");
   in.source = "from " + dir + (decision ? ", decision " + std::to_string(*decision) : ", t <= " + f3(*time) + " s");
   return in;
 }

@@ -91,6 +91,26 @@ mkfifo "$tmp/in/robot-fifo.json"
 case_ 2 "robot-fifo.json: malformed JSON" vmax --robot "$tmp/in/robot-fifo.json"
 count=$((count + 1))
 "$bin" vmax --robot <(cat "$src/configs/robots/dresscher2014.json") >/dev/null || { echo "FAIL [vmax --robot <(cat ...)]"; fails=$((fails + 1)); }
+# explain --run rebuilds the stance from the run's files: a foot edited out of reach is refused
+cp -r "$R" "$tmp/in/edited-start"
+python3 - "$tmp/in/edited-start/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["config"]["start"] = {"kind": "random", "feet_B": {"LF": [1.7e308, 1.7e308], "RF": [0.6, -0.55], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}
+json.dump(s, open(sys.argv[1], "w"))
+PY
+case_ 2 "feet_B/LF: the foot is outside LF's reachable area" explain --run "$tmp/in/edited-start" --decision 1 --out OUT
+cp -r "$R" "$tmp/in/edited-touchdown"
+python3 - "$tmp/in/edited-touchdown/events.jsonl" <<'PY'
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+for e in lines:
+    if e["event"] == "touchdown":
+        e["at"] = [99999, -99999]
+        break
+open(sys.argv[1], "w").write("".join(json.dumps(e) + "\n" for e in lines))
+PY
+case_ 2 "outside its reachable area at this decision" explain --run "$tmp/in/edited-touchdown" --decision 3 --out OUT
 # an output path that is a FIFO (or device, or a link to one) is refused, and stays what it was
 mkfifo "$tmp/in/pipe"
 count=$((count + 1))
