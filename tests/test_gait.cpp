@@ -107,6 +107,15 @@ void check_transfers(const RunResult& r, const RobotModel& robot) {
   }
 }
 
+/// A normal left turn of `radius` [m] at `speed` [m/s], 25 s.
+MotionSpec left_turn(double radius, double speed) {
+  MotionSpec m;
+  m.type = MotionType::Turn;
+  m.radius = radius;
+  m.speed = speed;
+  return m;
+}
+
 RunResult run(const RobotModel& robot, MotionType type, double speed, GaitMode mode, double crab = 0.0,
               double radius = 2.0, double duration = 25.0) {
   return test::run_motion(robot, type, speed, mode, crab, radius, duration);
@@ -295,10 +304,7 @@ TEST_CASE_METHOD(Fig14Forward, "every piece of A ∩ B ∩ C passes a direct che
 TEST_CASE("on a circular path KM matches a brute-force march and area_over is an inner approximation", "[gait][areas]") {
   // Default robot in a normal left turn of radius 1 m (yaw rate 1 rad/m), decision at s0 = 0.3 m.
   const RobotModel robot = default_robot().model;
-  MotionSpec m;
-  m.type = MotionType::Turn;
-  m.radius = 1.0;
-  m.speed = 0.1;
+  const MotionSpec m = left_turn(1.0, 0.1);
   const auto motion = make_motion(m, robot.com_B);
   const double s0 = 0.3;
   const PathFrame frame(robot, *motion, s0);
@@ -430,10 +436,7 @@ TEST_CASE("a soft area O steps where the strict one has no foothold, and only th
   // Random gait, normal left turn r = 1 m at 0.1 m/s: the outer legs (RF, RR) can reach at most
   // about 0.3 m of CoM path, while area O asks for KM_min + TD over the other legs.
   const RobotModel robot = default_robot().model;
-  MotionSpec m;
-  m.type = MotionType::Turn;
-  m.speed = 0.1;
-  m.radius = 1.0;
+  const MotionSpec m = left_turn(1.0, 0.1);
   GaitParams soft;
   soft.mode = GaitMode::Random;
   GaitParams strict = soft;
