@@ -28,6 +28,45 @@ namespace crawlsim {
 namespace {
 
 constexpr double kMaxReportVmax = 1e6;
+constexpr double kMaxReportSeconds = 1e9;     ///< wall times in provenance.json [s]
+constexpr std::size_t kMaxReportText = 4096;  ///< longer texts from input files are cut
+
+std::string one_line(std::string text) {
+  if (text.size() > kMaxReportText) {
+    std::size_t cut = kMaxReportText;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    text = text.substr(0, cut) + "…";
+  }
+  for (char& ch : text)
+    if (ch == '\n' || ch == '\r' || ch == '\t') ch = ' ';
+  return text;
+}
+
+/// `text` as one Markdown code span that no backtick, line break or (in a table cell) pipe inside
+/// it can end early.
+std::string md_code(const std::string& raw, bool in_table = false) {
+  std::string text = one_line(raw);
+  std::size_t run = 0, longest = 0;
+  for (char ch : text) longest = std::max(longest, run = ch == '`' ? run + 1 : 0);
+  if (in_table) {
+    std::string escaped;
+    for (char ch : text) escaped += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    text = escaped;
+  }
+  const std::string fence(longest + 1, '`');
+  const bool pad = !text.empty() && (text.front() == '`' || text.back() == '`');
+  return fence + (pad ? " " : "") + text + (pad ? " " : "") + fence;
+}
+
+/// `text` as plain Markdown text on one line: punctuation that would start markup is escaped.
+std::string md_text(const std::string& raw) {
+  std::string out;
+  for (char ch : one_line(raw)) {
+    if (std::string("\\`*_[]<>|#!").find(ch) != std::string::npos) out += '\\';
+    out += ch;
+  }
+  return out;
+}
 
 /// Grid spacing of a speed or radius axis: `base` up to 10 lines, coarser beyond.
 double axis_step(double top, double base) { return base * std::max(1.0, std::ceil(top / (10.0 * base))); }
@@ -533,8 +572,8 @@ std::string robot_section(const std::string& dir, std::map<std::string, std::str
 std::string cell(const JsonNode& n, const char* key) {
   if (!n.has(key)) return "—";
   const auto& v = n.at(key).raw();
-  if (v.is_string()) return "`" + v.get<std::string>() + "`";
-  if (v.is_number()) return format_double(v.get<double>(), "%.1f");
+  if (v.is_string()) return md_code(n.string(key), true);
+  if (v.is_number()) return format_double(n.number_in(key, 0.0, kMaxReportSeconds), "%.1f");
   return "—";
 }
 
@@ -573,7 +612,7 @@ std::string provenance_section(const std::string& dir) {
     }
   }
   if (rows.empty()) return "";
-  return "## Provenance\n\ncrawlsim " + (version.empty() ? std::string("(version not recorded)") : "`" + version + "`") +
+  return "## Provenance\n\ncrawlsim " + (version.empty() ? std::string("(version not recorded)") : md_code(version)) +
          ". This section is the only part of the report that differs between executions of the same sweeps.\n\n"
          "| sweep | command | wall time [s] | kernel | decisions |\n|---|---|---|---|---|\n" + rows + "\n";
 }
@@ -691,7 +730,7 @@ std::string write_report(const std::string& dir) {
     if (j.contains("robot_file")) {
       const std::string name = root.has("robot_name") ? root.string("robot_name") : std::string("robot");
       const std::string description = root.has("robot_description") ? root.string("robot_description") : std::string();
-      robot_line = "Robot: `" + name + "` from `" + root.string("robot_file") + "`" + (description.empty() ? "" : " — " + description);
+      robot_line = "Robot: " + md_code(name) + " from " + md_code(root.string("robot_file")) + (description.empty() ? "" : " — " + md_text(description));
     }
     if (j.contains("crab_angle_curve")) {
       const JsonNode pts = root.at("crab_angle_curve");
@@ -729,8 +768,8 @@ std::string write_report(const std::string& dir) {
     const auto j = load_json_file(dir + "/crab/sweep.json");
     const JsonNode r = JsonNode(j, dir + "/crab/sweep.json", "").at("inputs").at("robot");
     const std::string description = r.has("description") ? r.string("description") : std::string();
-    robot_line = "Robot: `" + (r.has("name") ? r.string("name") : std::string("robot")) + "`" +
-                 (description.empty() ? "" : " — " + description);
+    robot_line = "Robot: " + md_code(r.has("name") ? r.string("name") : std::string("robot")) +
+                 (description.empty() ? "" : " — " + md_text(description));
   }
   if (!robot_line.empty() && robot_line.back() != '.') robot_line += ".";
   md += (robot_line.empty() ? std::string("Robot: as given in each sweep's sweep.json.") : robot_line) + "\n\n";

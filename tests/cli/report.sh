@@ -52,14 +52,17 @@ PY
 )
 grep -qxF "$expected" "$tmp/r/report.md" || { echo "FAIL: the report's turn line is not: $expected"; grep "normal turns" "$tmp/r/report.md"; fails=$((fails + 1)); }
 grep -q "0.4 m/s" "$tmp/r/report.md" || { echo "FAIL: report lacks the paper's 0.4 m/s"; fails=$((fails + 1)); }
-# a robot that breaks eq. (4)'s assumptions (d > l): no V_max, no percentages, empty V_max cells
+# a robot that breaks eq. (4)'s assumptions (d > l): no V_max, no percentages, empty V_max cells;
+# the output folder's name has a pipe, which must not split the provenance table's command cell
 sq="$(dirname "$0")/../../configs/robots/square-diagonal.json"
-"$bin" reproduce --robot "$sq" --out "$tmp/sq" --angles 0:90deg:90deg --radii 1:1:1 --speeds 0.1:0.1:0.1 --duration 1 --quiet \
+"$bin" reproduce --robot "$sq" --out "$tmp/s|q" --angles 0:90deg:90deg --radii 1:1:1 --speeds 0.1:0.1:0.1 --duration 1 --quiet \
   >/dev/null || { echo "FAIL: reproduce on square-diagonal.json"; fails=$((fails + 1)); }
-grep -q "eqs. (2)+(4) | — | does not apply to this robot" "$tmp/sq/report.md" || { echo "FAIL: the report prints a V_max for square-diagonal"; fails=$((fails + 1)); }
-! grep -q "inf %\|% of V_max" "$tmp/sq/report.md" || { echo "FAIL: the report gives percentages of a V_max that does not apply"; fails=$((fails + 1)); }
-vcol=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "vmax_eq4_mps") print i }' "$tmp/sq/crab/max_velocity.csv")
-[ -n "$vcol" ] && [ -z "$(awk -F, -v c="$vcol" 'NR > 1 { printf "%s", $c }' "$tmp/sq/crab/max_velocity.csv")" ] \
+grep -q "eqs. (2)+(4) | — | does not apply to this robot" "$tmp/s|q/report.md" || { echo "FAIL: the report prints a V_max for square-diagonal"; fails=$((fails + 1)); }
+! grep -q "inf %\|% of V_max" "$tmp/s|q/report.md" || { echo "FAIL: the report gives percentages of a V_max that does not apply"; fails=$((fails + 1)); }
+vcol=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "vmax_eq4_mps") print i }' "$tmp/s|q/crab/max_velocity.csv")
+[ -n "$vcol" ] && [ -z "$(awk -F, -v c="$vcol" 'NR > 1 { printf "%s", $c }' "$tmp/s|q/crab/max_velocity.csv")" ] \
   || { echo "FAIL: max_velocity.csv gives vmax_eq4_mps for square-diagonal"; fails=$((fails + 1)); }
+grep -q "<td><code>crawlsim reproduce --robot [^<]* --out $tmp/s|q --angles" "$tmp/s|q/report.html" \
+  || { echo "FAIL: a pipe in the command line splits the provenance table"; fails=$((fails + 1)); }
 echo "report: $fails problems"
 [ "$fails" -eq 0 ]
