@@ -2,6 +2,7 @@
 #include "crawlsim/io/line_files.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
@@ -70,7 +71,10 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& file) {
     if (cells.size() != t.header_.size())
       throw ConfigError(where, "", "expected " + std::to_string(t.header_.size()) + " cells as in the header, found " +
                                        std::to_string(cells.size()));
-    t.rows_.push_back(std::move(cells));
+    for (const std::string& cell : cells) {
+      t.cells_ += cell;
+      t.ends_.push_back(static_cast<std::uint32_t>(t.cells_.size()));
+    }
     t.lines_.push_back(n);
   }
   if (t.header_.empty()) throw ConfigError(file, "", "empty file (expected a CSV header line)");
@@ -87,14 +91,19 @@ std::size_t CsvTable::column(const std::string& name) const {
   return static_cast<std::size_t>(it - header_.begin());
 }
 
-const std::string& CsvTable::text(std::size_t row, std::size_t col) const { return rows_.at(row).at(col); }
+std::string CsvTable::text(std::size_t row, std::size_t col) const {
+  if (row >= rows() || col >= header_.size()) throw std::out_of_range("CsvTable::text");
+  const std::size_t k = row * header_.size() + col;
+  const std::size_t begin = k == 0 ? 0 : ends_[k - 1];
+  return cells_.substr(begin, ends_[k] - begin);
+}
 
 void CsvTable::fail(std::size_t row, std::size_t col, const std::string& problem) const {
   throw ConfigError(file_ + ":" + std::to_string(lines_.at(row)), "column " + header_.at(col), problem);
 }
 
 double CsvTable::number(std::size_t row, std::size_t col) const {
-  const std::string& cell = text(row, col);
+  const std::string cell = text(row, col);
   const auto v = parse_number(cell);
   if (!v) fail(row, col, "expected a finite number, found \"" + cell + "\"");
   return *v;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,11 +18,11 @@ class CsvTable {
   static CsvTable load(const std::string& path);
   static CsvTable parse(const std::string& text, const std::string& file);
 
-  std::size_t rows() const { return rows_.size(); }
+  std::size_t rows() const { return lines_.size(); }
   bool has_column(const std::string& name) const;
   /// Index of a header column (ConfigError naming line 1 when missing).
   std::size_t column(const std::string& name) const;
-  const std::string& text(std::size_t row, std::size_t col) const;
+  std::string text(std::size_t row, std::size_t col) const;
   /// A finite number (ConfigError otherwise).
   double number(std::size_t row, std::size_t col) const;
   /// A number within [lo, hi] (ConfigError "must be between lo and hi[ unit], found …" otherwise).
@@ -36,8 +37,9 @@ class CsvTable {
  private:
   std::string file_;
   std::vector<std::string> header_;
-  std::vector<std::vector<std::string>> rows_;
-  std::vector<std::size_t> lines_;
+  std::string cells_;                ///< every row's cells, one after the other (a few bytes per cell)
+  std::vector<std::uint32_t> ends_;  ///< end of each cell in cells_, row by row
+  std::vector<std::size_t> lines_;   ///< file line of each row
 };
 
 /// @brief One line of a JSON Lines file: its 1-based line number and the parsed value.
