@@ -19,10 +19,10 @@ int cmd_simulate(const std::vector<std::string>& args) {
       ("quiet,q", "print nothing on success");
   const auto vm = parse_options("simulate", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim simulate [--robot R.json] --motion crab|turn|crab-turn|M.json [--gait wave|random|periodic|G.json]\n"
+    print_help("crawlsim simulate [--robot R.json] [--motion crab|turn|crab-turn|M.json] [--gait wave|random|periodic|G.json]\n"
                "                         [--speed v] [--crab-angle a] [--radius m] [--direction left|right]\n"
-               "                         [--duration s] [--sample-period s] [--kernel filtered|exact]\n"
-               "                         [--start K [--seed S] [--perturb E]] --out DIR",
+               "                         [--duration s] [--sample-period s] [--kernel filtered|exact] [--terrain T.json]\n"
+               "                         [--start K [--seed S] [--perturb E | --start-margin M]] [--svg] [-q] --out DIR",
                desc,
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --speed 0.6 --out runs/crab45   # fails (exit 1)\n"
@@ -55,7 +55,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_type_name(motion.type) << " at " << motion.speed
               << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";
     if (!r.success) std::cout << " — " << r.failure_reason << (r.failure_leg ? " (" + std::string(leg_name(*r.failure_leg)) + ")" : "");
-    std::cout << "\nwrote " << vm["out"].as<std::string>() << "/{timeline.csv,events.jsonl,summary.json}\n";
+    std::cout << "\nwrote " << vm["out"].as<std::string>() << "/{timeline.csv,events.jsonl,summary.json"
+              << (vm.count("svg") ? ",run.svg,gait.svg" : "") << "}\n";
     if (r.actuators && r.actuators->envelope().limit_excursions > 0)
       std::cerr << "crawlsim: warning: " << r.actuators->envelope().limit_excursions
                 << " joint-limit excursions of the feet (joint_limit events in events.jsonl)\n";

@@ -24,7 +24,7 @@ void print_usage() {
                "  simulate   one run of the gait generator: timeline, events, summary\n"
                "  sweep      maximum stable speed per crab angle / turn radius (Fig. 13)\n"
                "  merge      join sweep shards into the files of an unsharded sweep\n"
-               "  reproduce  the paper's Fig. 13 and eq. (5) on the default robot, into a report folder\n"
+               "  reproduce  the paper's Fig. 13 and eq. (5) (default robot, or --robot R.json), into a report folder\n"
                "  explain    draw one foothold decision: areas O, D, A, B, C and the chosen foothold\n"
                "  draw       draw a simulate folder: run.svg (top view) and gait.svg (gait diagram)\n"
                "  report     render report.html / report.md with SVG figures from sweep results\n"

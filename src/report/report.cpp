@@ -699,6 +699,7 @@ std::string files_section(const std::string& dir, const std::map<std::string, st
 
 std::string write_report(const std::string& dir) {
   namespace fs = std::filesystem;
+  if (std::error_code ec; !fs::is_directory(dir, ec)) throw UsageError(dir + ": no such folder (expected the folder of a reproduction or sweeps)");
   std::map<std::string, std::vector<MaxVelocityRow>> panels;
   for (const std::string m : {"crab", "turn", "crab-turn"})
     if (fs::exists(dir + "/" + m + "/max_velocity.csv")) panels[m] = read_max_velocity(dir + "/" + m + "/max_velocity.csv", m);
