@@ -54,7 +54,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
   return g;
 }
 
-GaitParams load_gait_file(const std::string& path) { return parse_gait(load_json_file(path), path); }
+GaitParams load_gait_file(const std::string& path) { return parse_gait(load_json_file(path, kMaxConfigBytes), path); }
 
 nlohmann::json gait_to_json(const GaitParams& g) {
   nlohmann::json j = {{"mode", gait_mode_name(g.mode)},

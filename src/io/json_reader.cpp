@@ -295,8 +295,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
   syntax_error(text, file, builder.syntax_position_, builder.syntax_message_);
 }
 
-std::string read_input_file(const std::string& path) {
-  const std::string too_large = "file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB";
+std::string read_input_file(const std::string& path, std::size_t max_bytes) {
+  const std::string too_large = "file is larger than " + std::to_string(max_bytes >> 20) + " MiB";
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw ConfigError(path, "", std::string("cannot open file: ") + std::strerror(errno));
   const struct Closer {
@@ -307,7 +307,7 @@ std::string read_input_file(const std::string& path) {
   if (::fstat(fd, &st) != 0) throw ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw ConfigError(path, "", "is a directory, expected a file");
   if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) throw ConfigError(path, "", "is not a regular file or a pipe");
-  if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > kMaxInputBytes)
+  if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > max_bytes)
     throw ConfigError(path, "", too_large);
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // a pipe without a writer reads as empty
   std::string data;
@@ -318,11 +318,13 @@ std::string read_input_file(const std::string& path) {
     if (n < 0) throw ConfigError(path, "", std::string("cannot read file: ") + std::strerror(errno));
     if (n == 0) break;
     data.append(buf.data(), static_cast<std::size_t>(n));
-    if (data.size() > kMaxInputBytes) throw ConfigError(path, "", too_large);
+    if (data.size() > max_bytes) throw ConfigError(path, "", too_large);
   }
   return data;
 }
 
-nlohmann::json load_json_file(const std::string& path) { return parse_json_text(read_input_file(path), path); }
+nlohmann::json load_json_file(const std::string& path, std::size_t max_bytes) {
+  return parse_json_text(read_input_file(path, max_bytes), path);
+}
 
 }  // namespace crawlsim

@@ -28,7 +28,7 @@ MotionSpec parse_motion(const nlohmann::json& doc, const std::string& file) {
   return m;
 }
 
-MotionSpec load_motion_file(const std::string& path) { return parse_motion(load_json_file(path), path); }
+MotionSpec load_motion_file(const std::string& path) { return parse_motion(load_json_file(path, kMaxConfigBytes), path); }
 
 nlohmann::json motion_to_json(const MotionSpec& m) {
   nlohmann::json j;

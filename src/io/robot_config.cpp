@@ -244,7 +244,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   return cfg;
 }
 
-RobotConfig load_robot_file(const std::string& path) { return parse_robot(load_json_file(path), path); }
+RobotConfig load_robot_file(const std::string& path) { return parse_robot(load_json_file(path, kMaxConfigBytes), path); }
 
 RobotConfig default_robot() {
   return parse_robot(parse_json_text(embedded_default_robot_json(), "<embedded dresscher2014>"),

@@ -305,7 +305,7 @@ LegId event_leg(const JsonNode& e, const std::string& key) {
 
 ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
                                       const GaitParams& gait) {
-  const nlohmann::json doc = load_json_file(path);
+  const nlohmann::json doc = load_json_file(path, kMaxConfigBytes);
   const JsonNode root(doc, path, "");
   root.allow_only({"t", "lt", "feet"});
   ExplainInput in;

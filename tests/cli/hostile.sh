@@ -86,6 +86,9 @@ case_ 2 "the periodic gait has no foothold search" explain --state "$tmp/in/ok.j
 long=$(printf 't%.0s' $(seq 256))
 case_ 2 "File name too long" terrain --density 0.1 --out "OUT/a/b/$long.json"
 case_ 2 "File name too long" simulate --duration 1 --out "OUT/a/$long/run"
+# a robot file far larger than any robot (parsed JSON takes ~30 times its text) is refused unread
+python3 -c 'import sys; open(sys.argv[1], "w").write("{\"zzz\": [" + ",".join(["{}"] * 2200000) + "]}")' "$tmp/in/huge-robot.json"
+case_ 2 "huge-robot.json: file is larger than 4 MiB" vmax --robot "$tmp/in/huge-robot.json"
 # an input that is a FIFO nobody writes to reads as empty (no hang); a pipe with a writer is read
 mkfifo "$tmp/in/robot-fifo.json"
 case_ 2 "robot-fifo.json: malformed JSON" vmax --robot "$tmp/in/robot-fifo.json"

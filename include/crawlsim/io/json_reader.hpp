@@ -70,13 +70,16 @@ class JsonNode {
 inline constexpr std::size_t kMaxJsonDepth = 64;
 /// Largest file crawlsim reads [bytes] (configs, specs, events.jsonl, CSVs).
 inline constexpr std::size_t kMaxInputBytes = std::size_t{512} << 20;
+/// Largest robot, motion, gait or state file [bytes]: they hold a few kB, and parsed JSON takes
+/// about 30 times its text.
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{4} << 20;
 
 /// @brief Parses a JSON document. ConfigError on a syntax error (line and column), a duplicate
 /// object key (its JSON pointer) or nesting deeper than kMaxJsonDepth.
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
-/// Reads a whole file (ConfigError: missing, a directory, unreadable or larger than kMaxInputBytes).
-std::string read_input_file(const std::string& path);
-/// Reads and parses a JSON file.
-nlohmann::json load_json_file(const std::string& path);
+/// Reads a whole file (ConfigError: missing, a directory, unreadable or larger than `max_bytes`).
+std::string read_input_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
+/// Reads and parses a JSON file of at most `max_bytes`.
+nlohmann::json load_json_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
 }  // namespace crawlsim
