@@ -127,20 +127,16 @@ std::optional<double> CsvTable::number_in_or_empty(std::size_t row, std::size_t 
   return number_in(row, col, lo, hi, unit);
 }
 
-std::vector<JsonLine> load_jsonl_file(const std::string& path) { return parse_jsonl(read_input_file(path), path); }
-
-std::vector<JsonLine> parse_jsonl(const std::string& text, const std::string& path) {
+void for_each_jsonl(const std::string& text, const std::string& path, const std::function<bool(const JsonLine&)>& visit) {
   std::istringstream in(text);
-  std::vector<JsonLine> out;
   std::string line;
   std::size_t n = 0;
   while (std::getline(in, line)) {
     ++n;
     line = strip_cr(line);
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    out.push_back({n, parse_json_text(line, path + ":" + std::to_string(n))});
+    if (!visit(JsonLine{n, parse_json_text(line, path + ":" + std::to_string(n))})) return;
   }
-  return out;
 }
 
 }  // namespace crawlsim

@@ -365,10 +365,12 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   bool found = false;
   std::string found_where;
   std::array<Vec2, kLegCount> feet = in.feet_W;
-  for (const JsonLine& l : load_jsonl_file(events_path)) {
+  bool done = false;  // every line is still read, so that a malformed one is reported
+  for_each_jsonl(read_input_file(events_path), events_path, [&](const JsonLine& l) {
     const JsonNode e(l.value, l.where(events_path), "");
     const std::string kind = e.string("event");
     const double t = e.number_in("t", 0.0, limits::kMaxDuration);
+    if (done) return true;
     if (kind == "touchdown") {
       feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
     } else if (kind == "decision") {
@@ -379,11 +381,12 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
         in.feet_W = feet;
         found = true;
         found_where = l.where(events_path);
-        if (decision) break;
+        done = decision.has_value();
       }
-      if (time && t > *time + 1e-12) break;
+      done = done || (time && t > *time + 1e-12);
     }
-  }
+    return true;
+  });
   if (!found)
     throw UsageError(dir + "/events.jsonl has no " +
                      (decision ? "decision number " + std::to_string(*decision) + " (it has " + std::to_string(count) + ")"

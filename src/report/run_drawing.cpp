@@ -105,7 +105,7 @@ LegId event_leg(const JsonNode& e) {
 
 std::vector<RunEvent> read_events(const std::string& text, const std::string& path) {
   std::vector<RunEvent> out;
-  for (const JsonLine& l : parse_jsonl(text, path)) {
+  for_each_jsonl(text, path, [&](const JsonLine& l) {
     const JsonNode e(l.value, l.where(path), "");
     RunEvent ev;
     ev.kind = e.string("event");
@@ -118,7 +118,8 @@ std::vector<RunEvent> read_events(const std::string& text, const std::string& pa
       ev.touchdown_t = e.number_in("touchdown_t", 0.0, limits::kMaxDuration);
     }
     out.push_back(ev);
-  }
+    return true;
+  });
   return out;
 }
 

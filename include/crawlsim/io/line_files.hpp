@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,9 +51,9 @@ struct JsonLine {
   std::string where(const std::string& file) const { return file + ":" + std::to_string(line); }
 };
 
-/// Reads a JSON Lines file (blank lines skipped); a malformed line is a ConfigError naming `file:line`.
-std::vector<JsonLine> load_jsonl_file(const std::string& path);
-/// The same for the text of one, `file` naming it in messages.
-std::vector<JsonLine> parse_jsonl(const std::string& text, const std::string& file);
+/// Parses the lines of a JSON Lines text one at a time (blank lines skipped) and hands each to
+/// `visit` until it returns false, so that only one parsed line is held at a time; a malformed
+/// line is a ConfigError naming `file:line`.
+void for_each_jsonl(const std::string& text, const std::string& file, const std::function<bool(const JsonLine&)>& visit);
 
 }  // namespace crawlsim
