@@ -109,6 +109,7 @@ std::optional<double> sweep_vmax(const RobotModel& robot) {
 }
 
 std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint, int* unreadable) {
+  require_regular_or_absent(path);
   std::vector<RunRecord> out;
   std::ifstream in(path);
   std::string line;
@@ -240,6 +241,7 @@ std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec
   const std::vector<StartStance> stances = sweep_stances(spec, robot.model, terrains);
   const std::string ckpt_path = opt.out_dir + "/checkpoint.jsonl";
   StopSignals signals;
+  require_regular_or_absent(ckpt_path);
   const int lock = claim_folder(opt, spec_document(spec, opt.shard_k, opt.shard_n));
   const auto runs = enumerate_runs(spec);
   std::vector<long> mine;

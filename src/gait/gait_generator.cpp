@@ -285,6 +285,7 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
   if (search_footholds(c, s, c.foot_travel(td_d), c.km_min_upper, d, trace) || params_.area_o != AreaOMode::Soft)
     return d;
   d.o_relaxed = true;
+  d.reason.clear();
   d.o_vertices = d.od_vertices = 0;
   d.attempts.clear();
   if (trace) trace->clear_search();
@@ -445,7 +446,7 @@ bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, co
   }
   d.reason = forbidden_only > 0 && forbidden_only == static_cast<int>(d.attempts.size())
                  ? "no foothold on allowed ground: every NLT's A ∩ B ∩ C ∩ O ∩ D lies in forbidden zones"
-                 : "no NLT admits a foothold (A ∩ B ∩ C empty for every NLT)";
+                 : "no NLT admits a foothold (A ∩ B ∩ C ∩ O ∩ D empty for every NLT)";
   return false;
 }
 

@@ -323,6 +323,12 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes) {
   return data;
 }
 
+void require_regular_or_absent(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;
+  if (!S_ISREG(st.st_mode)) throw ConfigError(path, "", "is not a regular file");
+}
+
 nlohmann::json load_json_file(const std::string& path, std::size_t max_bytes) {
   return parse_json_text(read_input_file(path, max_bytes), path);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/run_drawing.hpp"
 
+#include <filesystem>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -342,7 +343,10 @@ void draw_run(const std::string& dir) {
 }
 
 void remove_run_drawings(const std::string& dir) {
-  for (const char* name : {"/run.svg", "/gait.svg"}) std::remove((dir + name).c_str());
+  for (const char* name : {"/run.svg", "/gait.svg"}) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(std::filesystem::symlink_status(dir + name, ec))) std::remove((dir + name).c_str());
+  }
 }
 
 }  // namespace crawlsim

@@ -120,5 +120,10 @@ count=$((count + 1))
 err=$(timeout 60 "$bin" terrain --density 0.1 --out "$tmp/in/pipe" 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 2 ] && [ -p "$tmp/in/pipe" ] || { echo "FAIL [terrain --out FIFO]: exit $rc, $err"; fails=$((fails + 1)); }
 case "$err" in *"is not a regular file"*) ;; *) echo "FAIL [terrain --out FIFO]: message '$err'"; fails=$((fails + 1));; esac
+# a sweep folder whose checkpoint is a FIFO: refused at once (it blocked in open), nothing written
+mkdir -p "$tmp/in/fifo-sweep" && mkfifo "$tmp/in/fifo-sweep/checkpoint.jsonl"
+count=$((count + 1))
+err=$(timeout 60 "$bin" sweep --motion crab --angles 0 --speeds 0.1 --gait wave --duration 1 --jobs 1 -q --out "$tmp/in/fifo-sweep" 2>&1); rc=$?
+[ "$rc" -eq 2 ] && [ "$(ls "$tmp/in/fifo-sweep")" = "checkpoint.jsonl" ] || { echo "FAIL [sweep, FIFO checkpoint]: exit $rc, $err, left $(ls "$tmp/in/fifo-sweep")"; fails=$((fails + 1)); }
 echo "$count hostile command lines checked, $fails problems"
 [ "$fails" -eq 0 ]

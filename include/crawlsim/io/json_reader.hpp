@@ -79,6 +79,9 @@ inline constexpr std::size_t kMaxConfigBytes = std::size_t{4} << 20;
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
 /// Reads a whole file (ConfigError: missing, a directory, unreadable or larger than `max_bytes`).
 std::string read_input_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
+/// ConfigError when `path` exists and is not a regular file (a FIFO, device or folder where
+/// crawlsim keeps a file of its own, such as a sweep's checkpoint.jsonl).
+void require_regular_or_absent(const std::string& path);
 /// Reads and parses a JSON file of at most `max_bytes`.
 nlohmann::json load_json_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
