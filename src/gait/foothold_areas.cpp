@@ -50,8 +50,8 @@ BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const std::array<Vec
 }
 
 template <class FT>
-BasicConvexRegion<FT> area_O(const BasicStepContext<FT>& c, const FT& td) {
-  return c.frame->area_over(c.lt, c.td_min, c.km_min_upper + td);
+BasicConvexRegion<FT> area_O(const BasicStepContext<FT>& c, const FT& td, bool relaxed) {
+  return c.frame->area_over(c.lt, c.td_min, area_O_end(c, td, relaxed));
 }
 
 std::array<LegId, 2> remaining_pair(LegId lt, LegId nlt) {
@@ -204,7 +204,7 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
   template struct BasicStepContext<FT>;                                                                          \
   template BasicConvexRegion<FT> area_D(const BasicStepContext<FT>&, const std::array<Vec2, kLegCount>&, int, FT&, \
                                         FT&);                                                                    \
-  template BasicConvexRegion<FT> area_O(const BasicStepContext<FT>&, const FT&);                                 \
+  template BasicConvexRegion<FT> area_O(const BasicStepContext<FT>&, const FT&, bool);                                 \
   template std::vector<LiftInstant<FT>> lift_instants(const BasicStepContext<FT>&, LegId, int);                  \
   template BasicConvexRegion<FT> abc_piece(const BasicStepContext<FT>&, LegId, const LiftInstant<FT>&, int,      \
                                            const BasicConvexRegion<FT>*, int, double, BasicPieceTrace<FT>*,      \

@@ -282,37 +282,37 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
     d.reason = "D empty: the CoM leaves SP(S) or a stance leg its reach within TD_min";
     return d;
   }
-  if (search_footholds(c, s, c.foot_travel(td_d), c.km_min_upper, d, trace) || params_.area_o != AreaOMode::Soft)
+  if (search_footholds(c, s, c.foot_travel(td_d), d, trace) || params_.area_o != AreaOMode::Soft)
     return d;
   d.o_relaxed = true;
   d.reason.clear();
   d.o_vertices = d.od_vertices = 0;
   d.attempts.clear();
   if (trace) trace->clear_search();
-  search_footholds(c, s, c.foot_travel(td_d), FT(0), d, trace);
+  search_footholds(c, s, c.foot_travel(td_d), d, trace);
   return d;
 }
 
 namespace {
 /// O ∩ D as `rings` rings |P − f_LT| ≤ r_i (r_i up to r_d), each ring's area O asking for reach
-/// until o_base + TD(r_i) (docs/model.md, area O); smallest ring first.
+/// until area_O_end(TD(r_i)), relaxed when d.o_relaxed (docs/model.md, area O); smallest ring first.
 template <class FT>
 std::vector<AreaORing<FT>> od_rings(const BasicStepContext<FT>& c, const GaitParams& params, const FT& r_d,
-                                const FT& o_base, FootholdDecision& d, BasicDecisionTrace<FT>* trace) {
+                                    FootholdDecision& d, BasicDecisionTrace<FT>* trace) {
   const bool largest = params.area_o_transfer == AreaOTransfer::Largest;
   const int rings = largest ? params.o_rings : 1;
   std::vector<AreaORing<FT>> out;
   for (int i = rings; i >= 1; --i) {
     const FT r = r_d * FT(i) / FT(rings);
     const FT td = largest ? (r + c.two_clearance) / c.foot_per_td : c.td_min;
-    const BasicConvexRegion<FT> O = c.frame->area_over(c.lt, c.td_min, o_base + td);
+    const BasicConvexRegion<FT> O = area_O(c, td, d.o_relaxed);
     if (trace) trace->O_rings.push_back(O);
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
     auto piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, params.disk_vertices);
     if (piece.empty() || piece.measure() < FT(params.min_piece_area)) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
-    out.push_back({r, o_base + td, std::move(piece)});
+    out.push_back({r, area_O_end(c, td, d.o_relaxed), std::move(piece)});
   }
   std::reverse(out.begin(), out.end());
   if (trace)
@@ -395,10 +395,10 @@ std::vector<BasicConvexRegion<FT>> GaitGenerator::nlt_pieces(const BasicStepCont
 }
 
 template <class FT>
-bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, const FT& r_d, const FT& o_base,
-                                     FootholdDecision& d, BasicDecisionTrace<FT>* trace) const {
+bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, const FT& r_d, FootholdDecision& d,
+                                     BasicDecisionTrace<FT>* trace) const {
   using Region = BasicConvexRegion<FT>;
-  const std::vector<AreaORing<FT>> rings = od_rings(c, params_, r_d, o_base, d, trace);
+  const std::vector<AreaORing<FT>> rings = od_rings(c, params_, r_d, d, trace);
   if (rings.empty()) {
     d.reason = d.o_relaxed ? "O ∩ D empty: no foothold within D stays in reach for its own transfer"
                            : "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";

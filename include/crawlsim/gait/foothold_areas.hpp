@@ -38,9 +38,15 @@ struct BasicStepContext {
 template <class FT>
 BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const std::array<Vec2, kLegCount>& feet_W, int disk_vertices,
                              FT& td_d, FT& exit_sp);
-/// Area O: P in LT's reach from touchdown (σ ≥ TD_min) until KM_min + td (td = TD_D by default).
+/// Where area O's span ends: KM_min + td, or only td when `relaxed` (the soft area O's second
+/// search, docs/model.md "O is soft").
 template <class FT>
-BasicConvexRegion<FT> area_O(const BasicStepContext<FT>& c, const FT& td);
+FT area_O_end(const BasicStepContext<FT>& c, const FT& td, bool relaxed = false) {
+  return relaxed ? td : c.km_min_upper + td;
+}
+/// Area O: P in LT's reach from touchdown (σ ≥ TD_min) until area_O_end (td = TD_D by default).
+template <class FT>
+BasicConvexRegion<FT> area_O(const BasicStepContext<FT>& c, const FT& td, bool relaxed = false);
 /// @brief A sampled lift instant s_L of NLT and LT's largest foot travel by then,
 /// (v_f / v)·(s_L − TD_min) — exactly zero at the first sample, s_L = TD_min.
 template <class FT>

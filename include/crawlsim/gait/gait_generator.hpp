@@ -105,11 +105,11 @@ class GaitGenerator {
   template <class FT>
   FootholdDecision calculate_in(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
                                 BasicDecisionTrace<FT>* trace) const;
-  /// S1 after area D: O ∩ D (area O asking for reach until o_base + TD), then for each NLT in
-  /// preference order A ∩ B ∩ C, the terrain cut and the selection. Fills `d`; true when found.
+  /// S1 after area D: O ∩ D (area O relaxed when d.o_relaxed), then for each NLT in preference
+  /// order A ∩ B ∩ C, the terrain cut and the selection. Fills `d`; true when found.
   template <class FT>
-  bool search_footholds(const BasicStepContext<FT>& c, double s, const FT& r_d, const FT& o_base,
-                        FootholdDecision& d, BasicDecisionTrace<FT>* trace) const;
+  bool search_footholds(const BasicStepContext<FT>& c, double s, const FT& r_d, FootholdDecision& d,
+                        BasicDecisionTrace<FT>* trace) const;
   /// NLT preference (paper Sec. 3.1): [next leg in the wave sequence, lowest KM, …, highest KM].
   template <class FT>
   std::vector<LegId> nlt_preference(const BasicStepContext<FT>& c, const std::array<LegId, kLegCount>& seq) const;
