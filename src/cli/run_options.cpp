@@ -11,8 +11,7 @@ namespace crawlsim::cli {
 
 nlohmann::json RunInputs::config() const {
   nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
-                   {"gait", gait_to_json(gait)}, {"sample_period", options.sample_period}};
-  if (gait.mode != GaitMode::Periodic) j["gait"]["next_lift_fraction"] = gait.next_lift_fraction_or_default();
+                   {"gait", gait_to_json(gait, true)}, {"sample_period", options.sample_period}};
   const auto feet = robot.model.initial_feet_B(motion.crab_angle);
   for (LegId leg : kAllLegs) {
     const Vec2& f = feet[static_cast<std::size_t>(index(leg))];

@@ -56,7 +56,7 @@ GaitParams parse_gait(const nlohmann::json& doc, const std::string& file) {
 
 GaitParams load_gait_file(const std::string& path) { return parse_gait(load_json_file(path, kMaxConfigBytes), path); }
 
-nlohmann::json gait_to_json(const GaitParams& g) {
+nlohmann::json gait_to_json(const GaitParams& g, bool resolved) {
   nlohmann::json j = {{"mode", gait_mode_name(g.mode)},
           {"control_period", g.control_period},
           {"tie_break", tie_break_name(g.tie_break)},
@@ -74,7 +74,8 @@ nlohmann::json gait_to_json(const GaitParams& g) {
           {"min_piece_area", g.min_piece_area},
           {"arc_sample_step", g.arc_sample_step}};
   if (g.duty_factor) j["duty_factor"] = *g.duty_factor;
-  if (g.next_lift_fraction) j["next_lift_fraction"] = *g.next_lift_fraction;
+  if (g.next_lift_fraction || (resolved && g.mode != GaitMode::Periodic))
+    j["next_lift_fraction"] = g.next_lift_fraction_or_default();
   return j;
 }
 

@@ -290,8 +290,7 @@ nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out) {
   for (const NltAttempt& a : d.attempts)
     tried.push_back({{"NLT", std::string(leg_name(a.nlt))}, {"pieces", a.pieces}, {"rejected", a.rejected}});
   j["NLT_tried"] = tried;
-  j["config"] = {{"motion", motion_to_json(in.motion)}, {"gait", gait_to_json(in.gait)}, {"robot_file", in.robot.file}};
-  j["config"]["gait"]["next_lift_fraction"] = in.gait.next_lift_fraction_or_default();
+  j["config"] = {{"motion", motion_to_json(in.motion)}, {"gait", gait_to_json(in.gait, true)}, {"robot_file", in.robot.file}};
   return j;
 }
 
