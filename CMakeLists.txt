@@ -67,6 +67,14 @@ add_library(crawlsim_core STATIC
   src/statics/leg_joints.cpp
   src/statics/actuator_sampler.cpp
   src/statics/actuator_peaks.cpp
+  src/sim/failure.cpp
+  src/sim/sim_state.cpp
+  src/sim/stability_monitor.cpp
+  src/sim/free_gait_policy.cpp
+  src/sim/periodic_gait_policy.cpp
+  src/sim/run_events.cpp
+  src/sim/timeline_record.cpp
+  src/sim/recorders.cpp
   src/sim/simulator.cpp
   src/sim/run_writer.cpp
   src/io/config_error.cpp

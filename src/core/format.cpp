@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/core/format.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +27,12 @@ std::string format_shortest(double v) {
     if (whole > digits) std::snprintf(buf, sizeof buf, "%.*g", whole, v);
   }
   return buf;
+}
+
+void append_g17(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  out.append(buf, res.ptr);
 }
 
 }  // namespace crawlsim

@@ -400,6 +400,7 @@ bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, co
   using Region = BasicConvexRegion<FT>;
   const std::vector<AreaORing<FT>> rings = od_rings(c, params_, r_d, d, trace);
   if (rings.empty()) {
+    d.blocked_by_terrain = false;
     d.reason = d.o_relaxed ? "O ∩ D empty: no foothold within D stays in reach for its own transfer"
                            : "O ∩ D empty: no foothold within D stays in reach until KM_min + TD(P)";
     return false;
@@ -444,7 +445,8 @@ bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, co
     }
     d.attempts.push_back(a);
   }
-  d.reason = forbidden_only > 0 && forbidden_only == static_cast<int>(d.attempts.size())
+  d.blocked_by_terrain = forbidden_only > 0 && forbidden_only == static_cast<int>(d.attempts.size());
+  d.reason = d.blocked_by_terrain
                  ? "no foothold on allowed ground: every NLT's A ∩ B ∩ C ∩ O ∩ D lies in forbidden zones"
                  : "no NLT admits a foothold (A ∩ B ∩ C ∩ O ∩ D empty for every NLT)";
   return false;

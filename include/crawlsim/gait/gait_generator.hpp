@@ -51,6 +51,8 @@ struct FootholdDecision {
   std::vector<NltAttempt> attempts;
   /// Area O's KM_min + TD demand was dropped: no foothold met it (GaitParams::area_o, "soft").
   bool o_relaxed = false;
+  /// No foothold only because every NLT's A ∩ B ∩ C ∩ O ∩ D lay on forbidden ground.
+  bool blocked_by_terrain = false;
 };
 
 /// @brief How often the filtered kernel could not decide (geometry/exact.hpp).

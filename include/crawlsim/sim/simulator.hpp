@@ -9,8 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/gait/gait_generator.hpp"
-#include "crawlsim/terrain/terrain.hpp"
+#include "crawlsim/sim/failure.hpp"
+#include "crawlsim/sim/gait_policy.hpp"
+#include "crawlsim/sim/run_events.hpp"
+#include "crawlsim/sim/sim_state.hpp"
+#include "crawlsim/sim/stability_monitor.hpp"
 #include "crawlsim/statics/actuator_peaks.hpp"
+#include "crawlsim/statics/actuator_sampler.hpp"
+#include "crawlsim/terrain/terrain.hpp"
 
 namespace crawlsim {
 
@@ -33,7 +39,8 @@ struct SimOptions {
 struct RunResult {
   bool success = false;
   double end_time = 0.0;            ///< [s]
-  std::string failure_reason;       ///< "stance foot left its reachable area", "CoM left the support pattern", ...
+  std::string failure_reason;       ///< Failure::reason(): "stance foot left its reachable area", ...
+  std::optional<FailureKind> failure_kind;  ///< set when the run failed
   std::optional<LegId> failure_leg;
   double distance = 0.0;            ///< CoM path length [m]
   int transfers = 0;
@@ -55,30 +62,46 @@ struct RunResult {
 };
 
 /// @brief The simulator of paper Sec. 5 / Fig. 11: the body follows its motion exactly, feet
-/// move on the Fig. 3 profile in (|P − f0| + 2h)/v_f, the gait generator runs every control
-/// period. A run fails at the instant (bisection to 1e-12 s) a stance foot leaves its reachable
-/// area or the CoM leaves the support pattern, tested with exact predicates.
+/// move on the Fig. 3 profile in (|P − f0| + 2h)/v_f, the gait policy acts every control
+/// period (or when its schedule says). A run fails at the instant (bisection to
+/// kFailureTimeResolution) a stance foot leaves its reachable area or the CoM leaves the
+/// support pattern, tested with exact predicates (StabilityMonitor).
+///
+/// The model (robot, motion, gait settings) is the Simulator's; what changes is a SimState.
+/// As MuJoCo's mj_step1/mj_step2, a step is split where a controller will act: plan() lets
+/// the gait decide at the state's instant, advance() moves the state to the next event (a
+/// control tick, a scheduled lift, a touchdown, a failure or the end), sampling observers on
+/// the way. run() is start() and step() until the state is finished; a Simulator can run
+/// any number of times, with identical results.
 class Simulator {
  public:
   Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options = {});
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
   RunResult run();
+  /// A fresh state at t = 0 (and fresh gait state and records); finished when the gait
+  /// cannot start or the start stance is unstable.
+  SimState start();
+  /// One step: plan(), then advance() unless the plan ended the run.
+  void step(SimState& state);
+  /// The gait acts at state.t (S0/S1 of the free gaits, the periodic gait's scheduled lift).
+  void plan(SimState& state);
+  /// Checks the stance at state.t, then moves the state to the next event.
+  void advance(SimState& state);
+  /// The result of the run that start() began (after the state is finished).
+  RunResult take_result();
 
  private:
-  struct Violation {
-    std::string reason;
-    std::optional<LegId> leg;
-  };
-  std::optional<Violation> violation(double t) const;
-  double margin(double t) const;
-  double longitudinal_margin(double t) const;
-  std::vector<Vec2> stance_feet() const;  ///< positions of the feet in contact
-  std::array<Vec2, kLegCount> feet_at(double t) const;
-  void sample(double t, RunResult& out) const;
-  /// Appends one event line; UsageError once events.jsonl would exceed what crawlsim reads back.
-  void record(RunResult& out, const nlohmann::json& event) const;
-  /// UsageError when a recorded file of `bytes` would exceed what crawlsim reads back (draw, explain).
-  static void check_readable(std::size_t bytes, const char* file, const char* remedy);
-  std::array<FootInput, kLegCount> foot_inputs(double t) const;
+  struct Run;
+  void lift(SimState& s, const LiftCommand& cmd);
+  void land(SimState& s);
+  void sample_until(const SimState& s, double t_end);
+  void fail(SimState& s, double t, Failure f);
+  void succeed(SimState& s);
+  void emit(const RunEvent& e);
+  std::array<FootInput, kLegCount> foot_inputs(const SimState& s, double t) const;
 
   const RobotModel& robot_;
   MotionSpec spec_;
@@ -86,15 +109,9 @@ class Simulator {
   SimOptions options_;
   std::unique_ptr<MotionProfile> motion_;
   std::shared_ptr<const KernelAreas> areas_;
-  std::array<Vec2, kLegCount> feet_W_{};
-  std::array<bool, kLegCount> contact_{};
-  struct Transfer {
-    LegId leg;
-    Vec2 from_W, to_W;
-    double t_lift, t_touchdown;
-  };
-  std::optional<Transfer> transfer_;
+  StabilityMonitor monitor_;
   std::unique_ptr<ActuatorSampler> actuators_;
+  std::unique_ptr<Run> run_;
 };
 
 }  // namespace crawlsim

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+namespace crawlsim {
+
+/// @file
+/// @brief Named tolerances of the simulation loop, in one place (docs/model.md says where each
+/// one acts). Geometry decisions do not use tolerances: they are exact (geometry/exact.hpp).
+
+/// A run's failure instant is bisected to this width [s] (paper Sec. 5: the instant a stance
+/// foot leaves its reach or the CoM its support pattern).
+inline constexpr double kFailureTimeResolution = 1e-12;
+/// At most this many bisection halvings (60 halve any interval of a 1-h run below 1e-12 s).
+inline constexpr int kFailureBisectionSteps = 60;
+/// Timeline samples due within this of an interval's end [s] are taken in it (sample instants
+/// are k·period, rounded).
+inline constexpr double kSampleTimeSlack = 1e-12;
+/// The periodic gait's touchdown and next lift coincide in exact arithmetic; a touchdown this
+/// close after the next scheduled lift [s] comes first.
+inline constexpr double kPeriodicScheduleSlack = 1e-9;
+
+}  // namespace crawlsim

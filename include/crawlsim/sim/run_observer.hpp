@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "crawlsim/sim/run_events.hpp"
+#include "crawlsim/sim/sim_state.hpp"
+
+namespace crawlsim {
+
+struct ActuatorSample;
+
+/// @brief The state at one sample instant (every SimOptions::sample_period), as observers see
+/// it: the state machine's state and, when the run computes them, the statics layer's forces
+/// and joints.
+struct RunSample {
+  double t = 0.0;  ///< [s]
+  const SimState& state;
+  const ActuatorSample* actuators = nullptr;
+};
+
+/// @brief Something that records a run as it goes (timeline, events, actuator peaks): it
+/// receives typed samples and events from the simulation loop and owns what it writes.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_sample(const RunSample&) {}
+  virtual void on_event(const RunEvent&) {}
+};
+
+}  // namespace crawlsim

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/free_gait_policy.hpp"
+
+#include <algorithm>
+
+#include "crawlsim/sim/periodic_gait_policy.hpp"
+
+namespace crawlsim {
+
+FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
+                               KernelKind kernel, const Terrain* terrain)
+    : generator_(robot, motion, params, kernel, terrain), control_period_(params.control_period) {}
+
+GaitAction FreeGaitPolicy::act(const SimState& state) {
+  GaitAction a;
+  if (!state.tick_due || state.transfer) return a;
+  a.decisions = generator_.tick(state.t, state.feet_W);
+  if (!a.decisions.empty() && a.decisions.back().found)
+    a.lift = LiftCommand{a.decisions.back().lt, a.decisions.back().foothold_W};
+  return a;
+}
+
+Wakeup FreeGaitPolicy::next_wakeup(const SimState& state, double horizon) const {
+  return Wakeup{std::min(tick_instant(state.tick, control_period_), horizon), std::nullopt};
+}
+
+std::unique_ptr<GaitPolicy> make_gait_policy(const RobotModel& robot, const MotionProfile& motion,
+                                             const GaitParams& params, KernelKind kernel, const Terrain* terrain) {
+  if (params.mode == GaitMode::Periodic) return std::make_unique<PeriodicGaitPolicy>(robot, motion, params, terrain);
+  return std::make_unique<FreeGaitPolicy>(robot, motion, params, kernel, terrain);
+}
+
+}  // namespace crawlsim

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/recorders.hpp"
+
+#include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/sim/timeline_record.hpp"
+#include "crawlsim/statics/actuator_sampler.hpp"
+
+namespace crawlsim {
+
+void check_readable(std::size_t bytes, const char* file, const char* remedy) {
+  if (bytes > kMaxInputBytes)
+    throw UsageError(std::string("the run's ") + file + " would exceed the " + std::to_string(kMaxInputBytes >> 20) +
+                     " MiB crawlsim reads back (draw, explain): " + remedy);
+}
+
+void EventLog::on_event(const RunEvent& event) {
+  lines_.push_back(event_line(event));
+  bytes_ += lines_.back().size() + 1;
+  check_readable(bytes_, "events.jsonl", "shorten the run or lengthen the control period");
+}
+
+TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionProfile& motion,
+                                   const StabilityMonitor& monitor, std::shared_ptr<const KernelAreas> areas,
+                                   double arc_sample_step, const ActuatorSampler* actuators)
+    : robot_(robot), motion_(motion), monitor_(monitor), areas_(std::move(areas)), arc_sample_step_(arc_sample_step),
+      actuators_(actuators) {
+  csv_ = timeline_header();
+  if (actuators_) csv_ += actuators_->csv_header();
+  csv_ += '\n';
+}
+
+void TimelineRecorder::on_sample(const RunSample& sample) {
+  const SimState& st = sample.state;
+  const double s = motion_.path_length(sample.t);
+  TimelineRow row;
+  row.t = sample.t;
+  if (st.transfer) row.transfer_leg = st.transfer->leg;
+  row.com_W = motion_.com_W(s);
+  row.yaw = motion_.yaw(s);
+  row.feet_W = st.feet_at(sample.t, robot_.transfer.clearance, robot_.transfer.foot_speed);
+  row.contact = st.contact;
+  row.stability_margin = monitor_.margin(st, sample.t);
+  const BasicPathFrame<filtered::FT> frame(robot_, motion_, s, arc_sample_step_, &areas_->filtered_areas);
+  for (LegId leg : kAllLegs)
+    if (st.in_contact(leg)) row.km[static_cast<std::size_t>(index(leg))] = frame.km_double(leg, st.foot_W(leg));
+  append_timeline_row(csv_, row);
+  if (actuators_ && sample.actuators) csv_ += actuators_->csv_fields(*sample.actuators);
+  csv_ += '\n';
+  check_readable(csv_.size(), "timeline.csv", "sample less often (--sample-period) or shorten the run");
+}
+
+ActuatorRecorder::ActuatorRecorder(ActuatorPeaks peaks, std::function<void(const RunEvent&)> emit)
+    : peaks_(std::move(peaks)), emit_(std::move(emit)) {}
+
+void ActuatorRecorder::on_sample(const RunSample& sample) {
+  if (!sample.actuators) return;
+  for (nlohmann::json& e : peaks_.add(*sample.actuators)) emit_(OtherEvent{std::move(e)});
+}
+
+}  // namespace crawlsim

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/stability_monitor.hpp"
+
+#include "crawlsim/core/tolerances.hpp"
+#include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/terrain/terrain.hpp"
+
+namespace crawlsim {
+
+StabilityMonitor::StabilityMonitor(const RobotModel& robot, const MotionProfile& motion, const Terrain* terrain)
+    : robot_(robot), motion_(motion), terrain_(terrain) {}
+
+std::optional<Failure> StabilityMonitor::violation(const SimState& st, double t) const {
+  const double s = motion_.path_length(t);
+  const Pose2 pose = motion_.body_pose(s);
+  std::vector<Vec2> stance;
+  for (LegId leg : kAllLegs) {
+    if (!st.in_contact(leg)) continue;
+    stance.push_back(st.foot_W(leg));
+    if (!robot_.leg(leg).area.contains_B(pose.to_body(st.foot_W(leg))))
+      return Failure{FailureKind::StanceOutOfReach, leg, {}, false};
+  }
+  if (!supports(stance, motion_.com_W(s), robot_.safety_margin))
+    return Failure{FailureKind::ComOutsideSupport, std::nullopt, {}, false};
+  return std::nullopt;
+}
+
+double StabilityMonitor::first_violation(const SimState& s, double t0, double t1) const {
+  double lo = t0, hi = t1;
+  for (int k = 0; k < kFailureBisectionSteps && hi - lo > kFailureTimeResolution; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (violation(s, mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+double StabilityMonitor::margin(const SimState& s, double t) const {
+  return support_margin(s.stance_feet_W(), motion_.com_W(motion_.path_length(t))) - robot_.safety_margin;
+}
+
+double StabilityMonitor::longitudinal_margin(const SimState& s, double t) const {
+  const double path = motion_.path_length(t);
+  return longitudinal_stability_margin(s.stance_feet_W(), motion_.com_W(path), motion_.tangent_W(path));
+}
+
+bool StabilityMonitor::forbidden(const Vec2& p_W) const { return terrain_ && terrain_->forbidden(p_W); }
+
+std::optional<Failure> StabilityMonitor::landing(const Transfer& tr, double t, FailureKind forbidden_kind) const {
+  const Pose2 pose = motion_.body_pose(motion_.path_length(t));
+  if (!robot_.leg(tr.leg).area.contains_B(pose.to_body(tr.to_W)))
+    return Failure{FailureKind::LandedOutOfReach, tr.leg, {}, false};
+  if (forbidden(tr.to_W)) return Failure{forbidden_kind, tr.leg, {}, false};
+  return std::nullopt;
+}
+
+}  // namespace crawlsim
