@@ -40,10 +40,10 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const RunInputs in = read_run_inputs(vm, "crawlsim simulate");
   const MotionSpec& motion = in.motion;
   Simulator sim(in.robot.model, motion, in.gait, in.options);
-  const RunResult r = sim.run();
+  RunResult r = sim.run();
   const nlohmann::json config = in.config();
   const std::string out = vm["out"].as<std::string>();
-  auto files = run_files(out, r, config);
+  auto files = take_run_files(out, r, config);
   if (vm.count("svg")) {
     const RunTexts texts{files[0].second, files[1].second, files[2].second};
     for (auto& drawing : run_drawings(out, texts)) files.push_back(std::move(drawing));

@@ -32,7 +32,7 @@ std::string format_shortest(double v) {
 void append_g17(std::string& out, double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  out.append(buf, res.ptr);
+  out.append(buf, static_cast<std::size_t>(res.ptr - buf));
 }
 
 }  // namespace crawlsim

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/sim/recorders.hpp"
 
+#include <algorithm>
+
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/json_reader.hpp"
@@ -23,12 +25,16 @@ void EventLog::on_event(const RunEvent& event) {
 
 TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionProfile& motion,
                                    const StabilityMonitor& monitor, std::shared_ptr<const KernelAreas> areas,
-                                   double arc_sample_step, const ActuatorSampler* actuators)
+                                   double arc_sample_step, const ActuatorSampler* actuators,
+                                   std::size_t expected_rows)
     : robot_(robot), motion_(motion), monitor_(monitor), areas_(std::move(areas)), arc_sample_step_(arc_sample_step),
       actuators_(actuators) {
   csv_ = timeline_header();
   if (actuators_) csv_ += actuators_->csv_header();
   csv_ += '\n';
+  constexpr std::size_t kBytesPerCell = 24;
+  const auto cells = static_cast<std::size_t>(std::count(csv_.begin(), csv_.end(), ',')) + 1;
+  csv_.reserve(std::min<std::size_t>(kMaxInputBytes, csv_.size() + expected_rows * cells * kBytesPerCell));
 }
 
 void TimelineRecorder::on_sample(const RunSample& sample) {

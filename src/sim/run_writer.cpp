@@ -42,6 +42,19 @@ std::vector<std::pair<std::string, std::string>> run_files(const std::string& di
           {dir + "/summary.json", run_summary(r, config).dump(2) + "\n"}};
 }
 
+std::vector<std::pair<std::string, std::string>> take_run_files(const std::string& dir, RunResult& r,
+                                                                const nlohmann::json& config) {
+  std::string events;
+  events.reserve(r.event_bytes);
+  for (const std::string& line : r.event_lines) events.append(line).push_back('\n');
+  std::vector<std::pair<std::string, std::string>> files;
+  files.emplace_back(dir + "/timeline.csv", std::move(r.timeline_csv));
+  files.emplace_back(dir + "/events.jsonl", std::move(events));
+  files.emplace_back(dir + "/summary.json", run_summary(r, config).dump(2) + "\n");
+  r.event_lines.clear();
+  return files;
+}
+
 void write_run(const std::string& dir, const RunResult& r, const nlohmann::json& config) {
   ensure_directory(dir);
   write_files_atomic(run_files(dir, r, config));

@@ -61,8 +61,9 @@ SimState Simulator::start() {
     r.observers.push_back(r.actuators.get());
   }
   if (options_.record) {
+    const double rows = spec_.duration / options_.sample_period + 2.0;
     r.timeline = std::make_unique<TimelineRecorder>(robot_, *motion_, monitor_, areas_, gait_.arc_sample_step,
-                                                    actuators_.get());
+                                                    actuators_.get(), static_cast<std::size_t>(rows));
     r.events = std::make_unique<EventLog>();
     r.observers.push_back(r.timeline.get());
     r.observers.push_back(r.events.get());

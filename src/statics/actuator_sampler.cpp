@@ -7,7 +7,11 @@
 namespace crawlsim {
 
 namespace {
-std::string num(double v) { return format_double(v, "%.17g"); }
+std::string num(double v) {
+  std::string s;
+  append_g17(s, v);
+  return s;
+}
 }  // namespace
 
 ActuatorSampler::ActuatorSampler(const RobotModel& robot, const MotionProfile& motion) : robot_(robot), motion_(motion) {

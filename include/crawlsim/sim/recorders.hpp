@@ -33,11 +33,13 @@ class EventLog final : public RunObserver {
 };
 
 /// @brief timeline.csv as it grows: a TimelineRow per sample (with the KMs of paper Sec. 3.1
-/// along the path ahead), then the statics layer's columns when the run computes them.
+/// along the path ahead), then the statics layer's columns when the run computes them. Its
+/// buffer is reserved for `expected_rows` (address space only: pages are touched as it fills).
 class TimelineRecorder final : public RunObserver {
  public:
   TimelineRecorder(const RobotModel& robot, const MotionProfile& motion, const StabilityMonitor& monitor,
-                   std::shared_ptr<const KernelAreas> areas, double arc_sample_step, const ActuatorSampler* actuators);
+                   std::shared_ptr<const KernelAreas> areas, double arc_sample_step, const ActuatorSampler* actuators,
+                   std::size_t expected_rows);
   void on_sample(const RunSample& sample) override;
   std::string take_csv() { return std::move(csv_); }
 
