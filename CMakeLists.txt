@@ -44,6 +44,7 @@ configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ver
 add_library(crawlsim_core STATIC
   src/core/leg_id.cpp
   src/core/angle.cpp
+  src/core/direction.cpp
   src/core/counter_random.cpp
   src/core/format.cpp
   src/geometry/exact.cpp
@@ -54,6 +55,7 @@ add_library(crawlsim_core STATIC
   src/robot/reachable_area.cpp
   src/robot/three_dof_leg.cpp
   src/robot/robot_model.cpp
+  src/robot/crawl_sequence.cpp
   src/motion/motion_profile.cpp
   src/gait/gait_params.cpp
   src/gait/path_frame.cpp
@@ -76,13 +78,13 @@ add_library(crawlsim_core STATIC
   src/sim/timeline_record.cpp
   src/sim/recorders.cpp
   src/sim/simulator.cpp
-  src/sim/run_writer.cpp
-  src/io/config_error.cpp
+  src/core/errors.cpp
   src/io/json_reader.cpp
   src/io/robot_config.cpp
   src/io/motion_config.cpp
   src/io/gait_config.cpp
   src/io/atomic_file.cpp
+  src/io/run_writer.cpp
   src/io/limits.cpp
   src/io/line_files.cpp
   src/theory/vmax.cpp

@@ -6,7 +6,7 @@
 #include <exception>
 #include <string>
 
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 
 namespace crawlsim::fuzz {
 

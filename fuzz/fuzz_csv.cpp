@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // max_velocity.csv and success_rate.csv through the report's readers, and any CSV through the generic table.
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/report.hpp"
 #include "fuzz_common.hpp"

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/motion_config.hpp"

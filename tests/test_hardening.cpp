@@ -10,7 +10,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/experiment/sweep.hpp"
 #include "crawlsim/geometry/exact.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"

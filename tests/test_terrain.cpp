@@ -5,7 +5,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/io/terrain_config.hpp"
 #include "crawlsim/sim/simulator.hpp"

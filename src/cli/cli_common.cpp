@@ -8,7 +8,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"

@@ -8,7 +8,7 @@
 
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/gait/gait_params.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 

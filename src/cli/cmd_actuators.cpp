@@ -3,11 +3,11 @@
 #include <iostream>
 
 #include "crawlsim/core/format.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/report/actuator_table.hpp"
 #include "crawlsim/report/run_drawing.hpp"
-#include "crawlsim/sim/run_writer.hpp"
+#include "crawlsim/io/run_writer.hpp"
 #include "run_options.hpp"
 
 namespace crawlsim::cli {

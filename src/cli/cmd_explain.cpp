@@ -3,7 +3,7 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"

@@ -3,9 +3,9 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/report/run_drawing.hpp"
-#include "crawlsim/sim/run_writer.hpp"
+#include "crawlsim/io/run_writer.hpp"
 #include "run_options.hpp"
 
 namespace crawlsim::cli {

@@ -16,7 +16,7 @@
 #include "crawlsim/experiment/sweep_runner.hpp"
 #include "crawlsim/gait/periodic_gait.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"

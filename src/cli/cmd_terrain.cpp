@@ -8,7 +8,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/terrain_config.hpp"
 #include "crawlsim/report/terrain_drawing.hpp"

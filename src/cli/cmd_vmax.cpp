@@ -3,7 +3,7 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/core/format.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/theory/directional_vmax.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/theory/vmax.hpp"

@@ -11,7 +11,7 @@
 #include "crawlsim/core/version.hpp"
 #include "crawlsim/experiment/sweep_runner.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "run_options.hpp"
 
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"

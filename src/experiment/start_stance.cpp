@@ -9,7 +9,7 @@
 #include "crawlsim/core/counter_random.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 
 namespace crawlsim {
 

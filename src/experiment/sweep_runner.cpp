@@ -23,7 +23,7 @@
 
 #include "crawlsim/core/version.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/theory/directional_vmax.hpp"

@@ -18,12 +18,6 @@
 
 namespace crawlsim {
 
-int crab_sector(double angle) {
-  const double quarter = angle / (0.5 * kPi) + 0.5;
-  const long k = static_cast<long>(std::floor(quarter + 1e-9));
-  return static_cast<int>(((k % 4) + 4) % 4);
-}
-
 namespace {
 /// One leg to rank: its KM [m], a tie rank (lower first), its id, and its foot's distance from
 /// the CoM path [m] (larger first; 0 where it does not count).
@@ -84,17 +78,6 @@ std::vector<BasicConvexRegion<FT>> keep_side(const BasicStepContext<FT>& c, cons
   return out.empty() ? pieces : out;
 }
 }  // namespace
-
-double sequence_angle(const RobotModel& robot, double angle) {
-  const auto c = [&](LegId leg) { return robot.leg(leg).area.centroid_B(); };
-  const double lx = 0.5 * ((c(LegId::LF) - c(LegId::LR)).x() + (c(LegId::RF) - c(LegId::RR)).x());
-  const double ly = 0.5 * ((c(LegId::LF) - c(LegId::RF)).y() + (c(LegId::LR) - c(LegId::RR)).y());
-  if (!(lx > 0.0) || !(ly > 0.0) || lx == ly) return angle;
-  const Vec2 u = unit_direction(angle);
-  return std::atan2(lx * u.y(), ly * u.x());
-}
-
-int crawl_sector(const RobotModel& robot, double angle) { return crab_sector(sequence_angle(robot, angle)); }
 
 GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
                              KernelKind kernel, const Terrain* terrain)

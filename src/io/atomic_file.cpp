@@ -13,7 +13,7 @@
 #include <fstream>
 #include <mutex>
 
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 
 namespace crawlsim {
 

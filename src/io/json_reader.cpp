@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/limits.hpp"
 
 namespace crawlsim {

@@ -2,7 +2,7 @@
 #include "crawlsim/io/limits.hpp"
 
 #include "crawlsim/core/format.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
 
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/json_reader.hpp"
 

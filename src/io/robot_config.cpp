@@ -9,7 +9,7 @@
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/motion/motion_profile.hpp"

@@ -5,7 +5,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 

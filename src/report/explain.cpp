@@ -14,7 +14,7 @@
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"

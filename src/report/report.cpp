@@ -12,7 +12,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/atomic_file.hpp"
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"

@@ -2,7 +2,7 @@
 #include "crawlsim/robot/robot_model.hpp"
 
 #include "crawlsim/geometry/support_pattern.hpp"
-#include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/core/direction.hpp"
 
 #include <algorithm>
 #include <cmath>

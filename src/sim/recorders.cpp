@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "crawlsim/gait/path_frame.hpp"
-#include "crawlsim/io/config_error.hpp"
-#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/file_bounds.hpp"
 #include "crawlsim/sim/timeline_record.hpp"
 #include "crawlsim/statics/actuator_sampler.hpp"
 

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "crawlsim/core/angle.hpp"
-#include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/robot/crawl_sequence.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/robot_model.hpp"

@@ -19,4 +19,8 @@ inline constexpr double kSampleTimeSlack = 1e-12;
 /// close after the next scheduled lift [s] comes first.
 inline constexpr double kPeriodicScheduleSlack = 1e-9;
 
+/// A crab angle within this of a sector border [quarter turns] belongs to the sector
+/// counter-clockwise of it (docs/model.md, "Wave sequence").
+inline constexpr double kSectorBorder = 1e-9;
+
 }  // namespace crawlsim

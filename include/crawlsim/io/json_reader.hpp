@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/core/file_bounds.hpp"
 #include "crawlsim/core/leg_id.hpp"
 
 namespace crawlsim {
@@ -68,11 +69,6 @@ class JsonNode {
 
 /// Deepest nesting of arrays and objects accepted in a JSON document (configs need 4).
 inline constexpr std::size_t kMaxJsonDepth = 64;
-/// Largest file crawlsim reads [bytes] (configs, specs, events.jsonl, CSVs).
-inline constexpr std::size_t kMaxInputBytes = std::size_t{512} << 20;
-/// Largest robot, motion, gait or state file [bytes]: they hold a few kB, and parsed JSON takes
-/// about 30 times its text.
-inline constexpr std::size_t kMaxConfigBytes = std::size_t{4} << 20;
 
 /// @brief Parses a JSON document. ConfigError on a syntax error (line and column), a duplicate
 /// object key (its JSON pointer) or nesting deeper than kMaxJsonDepth.

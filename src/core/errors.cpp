@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/core/errors.hpp"
 
 #include <filesystem>
 

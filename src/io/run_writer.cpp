@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "crawlsim/sim/run_writer.hpp"
+#include "crawlsim/io/run_writer.hpp"
 
 #include <cmath>
 
