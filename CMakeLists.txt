@@ -41,17 +41,28 @@ configure_file(src/io/embedded_robot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generate
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS configs/robots/dresscher2014.json)
 configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp @ONLY)
 
+# The exact geometry (CGAL's kernels): its public headers include CGAL, so it links CGAL
+# publicly; the core library's other headers keep CGAL out (docs/architecture.md).
+add_library(crawlsim_geometry STATIC
+  src/geometry/exact.cpp
+  src/geometry/convex_region.cpp
+  src/geometry/inscribed_disk.cpp
+  src/geometry/support_pattern.cpp
+  src/geometry/polygon_measure.cpp
+)
+target_include_directories(crawlsim_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(crawlsim_geometry PUBLIC CGAL::CGAL Eigen3::Eigen)
+target_compile_options(crawlsim_geometry PRIVATE -Wall -Wextra)
+# Sweeps parallelise with processes, never share CGAL objects between threads: CGAL's
+# thread-safe lazy evaluation (std::call_once per exact evaluation) costs ~30 % of a run.
+target_compile_definitions(crawlsim_geometry PUBLIC CGAL_HAS_NO_THREADS)
+
 add_library(crawlsim_core STATIC
   src/core/leg_id.cpp
   src/core/angle.cpp
   src/core/direction.cpp
   src/core/counter_random.cpp
   src/core/format.cpp
-  src/geometry/exact.cpp
-  src/geometry/convex_region.cpp
-  src/geometry/inscribed_disk.cpp
-  src/geometry/support_pattern.cpp
-  src/geometry/polygon_measure.cpp
   src/robot/reachable_area.cpp
   src/robot/three_dof_leg.cpp
   src/robot/robot_model.cpp
@@ -107,12 +118,9 @@ add_library(crawlsim_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp
 )
 target_include_directories(crawlsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(crawlsim_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                    PRIVATE CGAL::CGAL PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS})
+target_link_libraries(crawlsim_core PUBLIC crawlsim_geometry Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+                                    PRIVATE PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS})
 target_compile_options(crawlsim_core PRIVATE -Wall -Wextra)
-# Sweeps parallelise with processes, never share CGAL objects between threads: CGAL's
-# thread-safe lazy evaluation (std::call_once per exact evaluation) costs ~30 % of a run.
-target_compile_definitions(crawlsim_core PUBLIC CGAL_HAS_NO_THREADS)
 
 add_executable(crawlsim
   src/cli/main.cpp

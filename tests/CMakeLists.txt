@@ -17,7 +17,6 @@ add_executable(crawlsim_tests
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
 target_compile_definitions(crawlsim_tests PRIVATE CRAWLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(crawlsim_tests PRIVATE CGAL::CGAL)
 
 add_test(NAME cli.bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:crawlsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 set(CRAWLSIM_HOSTILE_FLAGS "")
