@@ -73,6 +73,7 @@ add_library(crawlsim_core STATIC
   src/gait/foothold_areas.cpp
   src/gait/foothold_selector.cpp
   src/gait/gait_generator.cpp
+  src/gait/gait_s0.cpp
   src/gait/periodic_gait.cpp
   src/statics/body_wrench.cpp
   src/statics/force_distribution.cpp

@@ -35,6 +35,7 @@ add_test(NAME cli.kernels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernels.s
 add_test(NAME cli.starts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/starts.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.terrain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/terrain.sh $<TARGET_FILE:crawlsim>)
 add_test(NAME cli.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sizes.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.omni COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/omni.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})

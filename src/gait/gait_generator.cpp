@@ -9,6 +9,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/gait/foothold_selector.hpp"
+#include "gait_internal.hpp"
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/terrain/forbidden_cut.hpp"
 #include "crawlsim/geometry/inscribed_disk.hpp"
@@ -19,44 +20,6 @@
 namespace crawlsim {
 
 namespace {
-/// One leg to rank: its KM [m], a tie rank (lower first), its id, and its foot's distance from
-/// the CoM path [m] (larger first; 0 where it does not count).
-template <class FT>
-struct Ranked {
-  FT km;
-  int tie_rank;
-  int id;
-  double lateral = 0.0;
-};
-
-/// By rising KM; KMs within `tolerance` [m] of the lowest remaining one count as equal and go by
-/// the lowest tie_rank, then the largest lateral distance (distances within `tolerance` count as
-/// equal), then the lowest id. Returns the ids in order.
-template <class FT>
-std::vector<int> rank_with_tolerance(std::vector<Ranked<FT>> items, double tolerance) {
-  std::vector<int> out;
-  const FT tol(tolerance);
-  while (!items.empty()) {
-    FT lowest = items.front().km;
-    for (const Ranked<FT>& it : items) lowest = min_of(lowest, it.km);
-    std::vector<std::size_t> tied;
-    for (std::size_t i = 0; i < items.size(); ++i)
-      if (!(items[i].km > lowest + tol)) tied.push_back(i);
-    int rank = items[tied.front()].tie_rank;
-    for (std::size_t i : tied) rank = std::min(rank, items[i].tie_rank);
-    double widest = 0.0;
-    for (std::size_t i : tied)
-      if (items[i].tie_rank == rank) widest = std::max(widest, items[i].lateral);
-    std::size_t best = items.size();
-    for (std::size_t i : tied)
-      if (items[i].tie_rank == rank && items[i].lateral >= widest - tolerance &&
-          (best == items.size() || items[i].id < items[best].id))
-        best = i;
-    out.push_back(items[best].id);
-    items.erase(items.begin() + static_cast<std::ptrdiff_t>(best));
-  }
-  return out;
-}
 /// The nominal and estimate lines lie this much [m] beyond the side-clearance cut, so that a
 /// nominal foothold is never on the cut's edge (where containment cannot be decided in doubles).
 constexpr double kLineInside = 1e-4;
@@ -88,97 +51,6 @@ GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motio
       terrain_(terrain && !terrain->empty() ? terrain : nullptr),
       areas_(std::make_shared<KernelAreas>(robot)) {}
 
-template <class Fn>
-auto GaitGenerator::with_kernel(bool exact_only, Fn fn) const {
-  ++stats_.decisions;
-  if (exact_only || kernel_ == KernelKind::Exact) return fn(static_cast<const exact::FT*>(nullptr));
-  try {
-    return fn(static_cast<const filtered::FT*>(nullptr));
-  } catch (const UncertainDecision&) {
-    ++stats_.fallbacks;
-    return fn(static_cast<const exact::FT*>(nullptr));
-  }
-}
-
-std::array<LegId, kLegCount> GaitGenerator::wave_sequence(double s) const {
-  static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
-  const auto k = static_cast<std::size_t>(crawl_sector(robot_, motion_.crab_angle_B(s)));
-  const LegId front_left = ccw[k], rear_left = ccw[(k + 1) % 4], rear_right = ccw[(k + 2) % 4],
-              front_right = ccw[(k + 3) % 4];
-  return {front_left, rear_right, front_right, rear_left};
-}
-
-bool GaitGenerator::can_lift(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const {
-  std::vector<Vec2> others;
-  for (LegId leg : kAllLegs)
-    if (leg != lt) others.push_back(feet_W[static_cast<std::size_t>(index(leg))]);
-  return supports(others, motion_.com_W(motion_.path_length(t)), robot_.safety_margin);
-}
-
-std::array<bool, kLegCount> GaitGenerator::liftable(double t, const std::array<Vec2, kLegCount>& feet_W) const {
-  std::array<bool, kLegCount> out{};
-  for (LegId leg : kAllLegs) out[static_cast<std::size_t>(index(leg))] = can_lift(t, leg, feet_W);
-  return out;
-}
-
-std::vector<LegId> GaitGenerator::leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
-                                                 const std::array<bool, kLegCount>& lift_ok) const {
-  return with_kernel(false, [&](const auto* ft) {
-    using FT = std::remove_cv_t<std::remove_pointer_t<decltype(ft)>>;
-    return leg_preference_in<FT>(s, feet_W, lift_ok);
-  });
-}
-
-template <class FT>
-std::vector<LegId> GaitGenerator::leg_preference_in(double s, const std::array<Vec2, kLegCount>& feet_W,
-                                                    const std::array<bool, kLegCount>& lift_ok) const {
-  const BasicPathFrame<FT> frame(robot_, motion_, s, params_.arc_sample_step, areas_->of<FT>());
-  const auto seq = wave_sequence(s);
-  std::vector<Ranked<FT>> ranked;
-  const auto ok = [&](LegId leg) { return lift_ok[static_cast<std::size_t>(index(leg))]; };
-  const Vec2 o = motion_.com_W(s), u = motion_.tangent_W(s);
-  const int first = priority_ ? static_cast<int>(std::find(seq.begin(), seq.end(), *priority_) - seq.begin()) : 0;
-  for (int k = 0; k < kLegCount; ++k) {
-    const LegId leg = seq[static_cast<std::size_t>((first + k) % kLegCount)];
-    const LegId next = seq[static_cast<std::size_t>((first + k + 1) % kLegCount)];
-    const int tie_rank = (ok(leg) ? 0 : 2) + (ok(next) ? 0 : 1);
-    const Vec2& f = feet_W[static_cast<std::size_t>(index(leg))];
-    const double lateral = std::abs(u.x() * (f.y() - o.y()) - u.y() * (f.x() - o.x()));
-    ranked.push_back({frame.km(leg, point_of<FT>(f)), tie_rank, k, lateral});
-  }
-  std::vector<LegId> order;
-  if (priority_) order.push_back(*priority_);
-  for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {
-    const LegId leg = seq[static_cast<std::size_t>((first + k) % kLegCount)];
-    if (std::find(order.begin(), order.end(), leg) == order.end()) order.push_back(leg);
-  }
-  return order;
-}
-
-std::vector<FootholdDecision> GaitGenerator::tick(double t, const std::array<Vec2, kLegCount>& feet_W) {
-  const double s = motion_.path_length(t);
-  std::vector<FootholdDecision> out;
-  if (params_.mode == GaitMode::Wave && priority_) {
-    if (can_lift(t, *priority_, feet_W)) {
-      out.push_back(calculate(t, *priority_, feet_W));
-      if (out.back().found) priority_ = out.back().nlt;
-    }
-    return out;
-  }
-  const auto lift_ok = liftable(t, feet_W);
-  const std::vector<LegId> order = leg_preference(s, feet_W, lift_ok);
-  const std::size_t tries = params_.mode == GaitMode::Wave ? 1 : order.size();
-  for (std::size_t i = 0; i < tries; ++i) {
-    const LegId lt = order[i];
-    if (!lift_ok[static_cast<std::size_t>(index(lt))]) continue;
-    out.push_back(calculate(t, lt, feet_W));
-    if (out.back().found) {
-      priority_ = out.back().nlt;
-      break;
-    }
-  }
-  return out;
-}
 
 int GaitGenerator::crawl_side(LegId leg, double s) const {
   const auto seq = wave_sequence(s);
