@@ -68,6 +68,9 @@ add_library(crawlsim_core STATIC
   src/robot/robot_model.cpp
   src/robot/crawl_sequence.cpp
   src/motion/motion_profile.cpp
+  src/motion/body_state.cpp
+  src/motion/motion_source.cpp
+  src/motion/arc_prediction.cpp
   src/gait/gait_params.cpp
   src/gait/path_frame.cpp
   src/gait/foothold_areas.cpp

@@ -13,6 +13,7 @@ add_executable(crawlsim_tests
   test_certified.cpp
   test_starts.cpp
   test_terrain.cpp
+  test_sim_loop.cpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)

@@ -24,7 +24,7 @@ struct Simulator::Run {
 
 Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
     : robot_(robot), spec_(motion), gait_(gait), options_(std::move(options)),
-      motion_(make_motion(motion, robot.com_B)), areas_(std::make_shared<KernelAreas>(robot)),
+      source_(motion, robot.com_B, robot.body.com_height_m), motion_(&source_.path_ahead()), areas_(std::make_shared<KernelAreas>(robot)),
       monitor_(robot, *motion_, options_.terrain.get()) {
   const bool forces = robot.body.mass_kg.has_value();
   if (options_.actuators && (forces || (options_.record && robot.has_three_dof_legs())))
@@ -69,6 +69,7 @@ SimState Simulator::start() {
     r.observers.push_back(r.events.get());
   }
   SimState s;
+  s.body = source_.advance_to(0.0);
   const auto feet_B = robot_.initial_feet_B(motion_->crab_angle_B(0.0));
   for (std::size_t i = 0; i < kLegCount; ++i) {
     s.feet_W[i] = feet_B[i];
@@ -135,6 +136,7 @@ void Simulator::advance(SimState& s) {
   sample_until(s, t_end - kSampleTimeSlack);
   r.out.min_longitudinal_margin = std::min(r.out.min_longitudinal_margin, monitor_.longitudinal_margin(s, t_end));
   s.t = t_end;
+  s.body = source_.advance_to(s.t);
   if (touchdown) {
     land(s);
     if (s.finished) return;

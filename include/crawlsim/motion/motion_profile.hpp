@@ -57,7 +57,8 @@ class MotionProfile {
   virtual double crab_angle_B(double s) const = 0;
 
   Pose2 body_pose(double s) const;
-  double path_length(double t) const { return spec_.speed * t; }
+  /// CoM path length at time t [s]: speed·t (constant speed from the start).
+  virtual double path_length(double t) const { return spec_.speed * t; }
 
  protected:
   MotionSpec spec_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/motion/body_state.hpp"
 
 namespace crawlsim {
 
@@ -28,6 +29,7 @@ inline double tick_instant(long completed, double control_period) {
 /// their contacts, the transfer under way, and the gait's pending actions.
 struct SimState {
   double t = 0.0;                  ///< [s]
+  BodyState body;                  ///< the moving mass at t (from the motion source)
   long tick = 0;                   ///< control ticks completed (free gaits: t_tick = (tick + 1)·T_c)
   bool tick_due = true;            ///< the gait's state machine runs at this instant
   std::array<Vec2, kLegCount> feet_W{};      ///< feet in contact where they stand; a lifted foot where it left

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/motion/motion_source.hpp"
 #include "crawlsim/sim/failure.hpp"
 #include "crawlsim/sim/gait_policy.hpp"
 #include "crawlsim/sim/run_events.hpp"
@@ -107,7 +108,8 @@ class Simulator {
   MotionSpec spec_;
   GaitParams gait_;
   SimOptions options_;
-  std::unique_ptr<MotionProfile> motion_;
+  PrescribedMotion source_;
+  const MotionProfile* motion_;  ///< the source's path ahead (its profile: the future is known)
   std::shared_ptr<const KernelAreas> areas_;
   StabilityMonitor monitor_;
   std::unique_ptr<ActuatorSampler> actuators_;

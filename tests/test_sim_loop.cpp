@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "crawlsim/core/angle.hpp"
+#include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/motion/arc_prediction.hpp"
+#include "crawlsim/motion/motion_source.hpp"
+#include "crawlsim/sim/free_gait_policy.hpp"
+#include "crawlsim/sim/periodic_gait_policy.hpp"
+#include "crawlsim/sim/simulator.hpp"
+
+using namespace crawlsim;
+
+namespace {
+
+MotionSpec motion(MotionType type, double speed, double duration, double radius = 2.0, double crab_angle = 0.0) {
+  MotionSpec m;
+  m.type = type;
+  m.speed = speed;
+  m.duration = duration;
+  m.radius = radius;
+  m.crab_angle = crab_angle;
+  return m;
+}
+
+GaitParams gait(GaitMode mode) {
+  GaitParams g;
+  g.mode = mode;
+  return g;
+}
+
+void require_same(const RunResult& a, const RunResult& b) {
+  CHECK(a.success == b.success);
+  CHECK(a.end_time == b.end_time);
+  CHECK(a.transfers == b.transfers);
+  CHECK(a.sequence == b.sequence);
+  CHECK(a.timeline_csv == b.timeline_csv);
+  CHECK(a.event_lines == b.event_lines);
+  CHECK(a.min_margin == b.min_margin);
+}
+
+double angle_gap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * kPi)); }
+
+}  // namespace
+
+TEST_CASE("a Simulator runs twice in one process with identical results", "[sim][loop]") {
+  const RobotModel robot = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/three-dof-leg.json").model;
+  for (GaitMode mode : {GaitMode::Wave, GaitMode::Random, GaitMode::Periodic}) {
+    Simulator sim(robot, motion(MotionType::Crab, 0.2, 4.0), gait(mode));
+    const RunResult first = sim.run();
+    const RunResult second = sim.run();
+    REQUIRE(first.success);  // the comparison is about a run that walks, not one that stops at once
+    // 0.8 m of CoM path is longer than any leg's 0.51-m stroke: every leg steps at least once.
+    CHECK(first.transfers >= kLegCount);
+    require_same(first, second);
+    REQUIRE(first.actuators.has_value());
+    CHECK(first.actuators->to_json() == second.actuators->to_json());
+  }
+}
+
+TEST_CASE("run() is start() then plan() and advance() until the state is finished", "[sim][loop]") {
+  const RobotModel robot = default_robot().model;
+  const MotionSpec m = motion(MotionType::Turn, 0.1, 6.0, 1.5);
+  Simulator sim(robot, m, gait(GaitMode::Wave));
+  const RunResult whole = sim.run();
+  SimState s = sim.start();
+  double last_t = -1.0;
+  int steps = 0;
+  while (!s.finished) {
+    sim.plan(s);
+    // The control gap: the state is consistent before the body moves on.
+    CHECK(s.t >= last_t);
+    if (s.transfer) CHECK_FALSE(s.in_contact(s.transfer->leg));
+    int airborne = 0;
+    for (LegId leg : kAllLegs) airborne += s.in_contact(leg) ? 0 : 1;
+    CHECK(airborne <= 1);
+    const BodyState b = PrescribedMotion(m, robot.com_B, robot.body.com_height_m).advance_to(s.t);
+    CHECK(s.body.com_W == b.com_W);
+    last_t = s.t;
+    if (!s.finished) sim.advance(s);
+    ++steps;
+  }
+  const RunResult stepped = sim.take_result();
+  REQUIRE(whole.success);
+  CHECK(steps > whole.transfers);
+  require_same(whole, stepped);
+}
+
+TEST_CASE("the free and the periodic gaits are both gait policies of the loop", "[sim][policy]") {
+  const RobotModel robot = default_robot().model;
+  const auto profile = make_motion(motion(MotionType::Crab, 0.1, 5.0), robot.com_B);
+  const auto wave = make_gait_policy(robot, *profile, gait(GaitMode::Wave), KernelKind::Filtered, nullptr);
+  const auto random = make_gait_policy(robot, *profile, gait(GaitMode::Random), KernelKind::Filtered, nullptr);
+  const auto periodic = make_gait_policy(robot, *profile, gait(GaitMode::Periodic), KernelKind::Filtered, nullptr);
+  CHECK(dynamic_cast<const FreeGaitPolicy*>(wave.get()) != nullptr);
+  CHECK(dynamic_cast<const FreeGaitPolicy*>(random.get()) != nullptr);
+  CHECK(dynamic_cast<const PeriodicGaitPolicy*>(periodic.get()) != nullptr);
+  // The periodic gait's schedule, not the control clock, wakes it: its first lift is a phase
+  // of its period, not a multiple of the 5-ms control period.
+  SimState s;
+  for (std::size_t i = 0; i < kLegCount; ++i) s.contact[i] = true;
+  REQUIRE_FALSE(periodic->start(s).has_value());
+  const Wakeup w = periodic->next_wakeup(s, 5.0);
+  REQUIRE(w.leg.has_value());
+  CHECK(w.t > 0.0);
+  CHECK(w.t < 5.0);
+  const Wakeup tick = wave->next_wakeup(s, 5.0);
+  CHECK(tick.t == gait(GaitMode::Wave).control_period);
+  CHECK_FALSE(tick.leg.has_value());
+}
+
+TEST_CASE("a failed run carries its kind, and its reason is the kind's message", "[sim][failure]") {
+  const RobotModel robot = default_robot().model;
+  const RunResult fast = Simulator(robot, motion(MotionType::Crab, 1.0, 5.0), gait(GaitMode::Wave)).run();
+  REQUIRE_FALSE(fast.success);
+  REQUIRE(fast.failure_kind.has_value());
+  CHECK(fast.failure_reason == failure_message(*fast.failure_kind));
+  const RunResult periodic = Simulator(robot, motion(MotionType::Crab, 5.0, 5.0), gait(GaitMode::Periodic)).run();
+  REQUIRE_FALSE(periodic.success);
+  CHECK(periodic.failure_kind == FailureKind::PeriodicInfeasible);
+  CHECK(periodic.end_time == 0.0);
+  CHECK(periodic.failure_reason.find("no period") != std::string::npos);
+  const RunResult walks = Simulator(robot, motion(MotionType::Crab, 0.1, 3.0), gait(GaitMode::Wave)).run();
+  CHECK(walks.success);
+  CHECK_FALSE(walks.failure_kind.has_value());
+}
+
+TEST_CASE("the path predicted from the body state at any instant of a Fig. 12 motion is its future", "[motion][prediction]") {
+  const RobotModel robot = default_robot().model;
+  const MotionSpec specs[] = {motion(MotionType::Crab, 0.3, 25.0, 2.0, 0.6),
+                              motion(MotionType::Turn, 0.2, 25.0, 1.5),
+                              [] { MotionSpec m = motion(MotionType::Turn, 0.2, 25.0, 0.75); m.direction = -1; return m; }(),
+                              motion(MotionType::CrabTurn, 0.1, 25.0, 2.0, 0.3)};
+  for (const MotionSpec& spec : specs) {
+    const auto profile = make_motion(spec, robot.com_B);
+    for (double t0 : {0.0, 3.7, 12.25}) {
+      const double s0 = profile->path_length(t0);
+      const ArcPrediction ahead(body_state(*profile, t0, robot.body.com_height_m), t0, s0, robot.com_B);
+      CHECK(ahead.straight() == profile->straight());
+      CHECK(ahead.path_length(t0 + 1.0) == Approx(profile->path_length(t0 + 1.0)).margin(1e-12));
+      for (double sigma = 0.0; sigma <= 2.0; sigma += 0.125) {
+        const double s = s0 + sigma;
+        CHECK((ahead.com_W(s) - profile->com_W(s)).norm() < 1e-9);
+        CHECK((ahead.tangent_W(s) - profile->tangent_W(s)).norm() < 1e-9);
+        CHECK(angle_gap(ahead.yaw(s), profile->yaw(s)) < 1e-9);
+        CHECK(angle_gap(ahead.crab_angle_B(s), profile->crab_angle_B(s)) < 1e-9);
+        CHECK((ahead.body_pose(s).origin_W - profile->body_pose(s).origin_W).norm() < 1e-9);
+      }
+      // The gait's kinematic margins seen from the prediction are those seen from the profile.
+      const BasicPathFrame<exact::FT> from_profile(robot, *profile, s0);
+      const BasicPathFrame<exact::FT> from_state(robot, ahead, s0);
+      const Pose2 pose = profile->body_pose(s0);
+      for (LegId leg : kAllLegs) {
+        const Vec2 foot = pose.to_world(robot.leg(leg).area.centroid_B());
+        CHECK(from_state.km_double(leg, foot) == Approx(from_profile.km_double(leg, foot)).margin(1e-6));
+      }
+    }
+  }
+}
