@@ -4,6 +4,7 @@
 # report's actuator requirements table.
 set -u
 bin=$1; src=$2; fails=0
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 check() { if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 robot=$src/configs/robots/three-dof-leg.json
@@ -36,6 +37,6 @@ single=$("$bin" actuators --robot "$robot" --speed "$vbest" --duration 3 --forma
 check "max_velocity.csv carries the fastest run's peak knee torque ($knee vs $single)" '[ -n "$knee" ] && [ "$knee" = "$single" ]'
 mkdir -p "$tmp/rep" && cp -r "$tmp/sw" "$tmp/rep/crab"
 check "report has an actuator requirements table" '"$bin" report "$tmp/rep" >/dev/null && grep -q "## Actuator requirements — crab" "$tmp/rep/report.md" && grep -q "<h2>Actuator requirements" "$tmp/rep/report.html"'
-check "no temporary files left" '[ -z "$(find "$tmp" -name "*.tmp.*")" ]'
+check_no_temporaries "$tmp"
 echo "actuators: $fails problems"
 [ "$fails" -eq 0 ]

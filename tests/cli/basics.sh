@@ -3,6 +3,7 @@
 # CLI behaviour a user relies on: --version, --help per subcommand, exit codes, vmax values.
 set -u
 bin=$1; src=$2; fails=0
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 check() { if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails + 1)); fi; }
 check "--version" '"$bin" --version | grep -q "^crawlsim [0-9]"'
 for c in vmax simulate; do check "$c --help has examples" '"$bin" $c --help | grep -q "examples:"'; done
@@ -19,7 +20,7 @@ check "simulate writes three files" '"$bin" simulate --speed 0.3 --duration 2 --
 check "simulate is byte-identical on rerun" '"$bin" simulate --speed 0.3 --duration 2 --out "$tmp/b" -q && cmp -s "$tmp/a/timeline.csv" "$tmp/b/timeline.csv" && cmp -s "$tmp/a/events.jsonl" "$tmp/b/events.jsonl" && cmp -s "$tmp/a/summary.json" "$tmp/b/summary.json"'
 check "failed run exits 1" '"$bin" simulate --speed 1.5 --duration 2 --out "$tmp/c" -q; [ $? -eq 1 ]'
 check "sweep --gait both runs the wave and random gaits only" '"$bin" sweep --motion crab --angles 0 --speeds 0.1 --duration 1 --gait both --quiet --out "$tmp/both" && [ "$(cut -d, -f3 "$tmp/both/runs.csv" | tail -n +2 | tr "\n" " ")" = "wave random " ]'
-check "no temporary files left" '[ -z "$(find "$tmp" -name "*.tmp.*")" ]'
+check_no_temporaries "$tmp"
 rm -rf "$tmp"
 echo "cli basics: $fails problems"
 [ "$fails" -eq 0 ]
