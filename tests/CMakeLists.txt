@@ -13,6 +13,8 @@ add_executable(crawlsim_tests
   test_certified.cpp
   test_starts.cpp
   test_terrain.cpp
+  sim_fixture.hpp
+  timeline_table.hpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <string_view>
+
 #include "crawlsim/sim/simulator.hpp"
+#include "timeline_table.hpp"
 
 namespace crawlsim::test {
 
@@ -19,5 +22,17 @@ inline RunResult run_motion(const RobotModel& robot, MotionType type, double spe
   g.mode = mode;
   return Simulator(robot, m, g, std::move(options)).run();
 }
+
+/// The kinds of run failure the tests name. Today a kind is the failure message the simulator
+/// writes; with a FailureKind in src/sim these become its values and `failed_with` compares
+/// the run's kind, so no test compares a message itself.
+namespace failure {
+inline constexpr std::string_view kFootInForbiddenZone = "foot landed in a forbidden zone";
+inline constexpr std::string_view kPeriodicFootholdForbidden = "periodic gait: scheduled foothold in a forbidden zone";
+inline constexpr std::string_view kStanceFootOutOfReach = "stance foot left its reachable area";
+}  // namespace failure
+
+/// True when the run failed, and for the failure kind `kind` (a `failure::` constant).
+inline bool failed_with(const RunResult& r, std::string_view kind) { return !r.success && r.failure_reason == kind; }
 
 }  // namespace crawlsim::test

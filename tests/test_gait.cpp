@@ -470,3 +470,57 @@ TEST_CASE("a soft area O steps where the strict one has no foothold, and only th
   CHECK(relaxed > 0);
   CHECK(checked == 12);
 }
+
+TEST_CASE("the runs of the whole-run invariants walk their whole 6 s, stepping every leg, read by column name; "
+          "the periodic gait's turn fails", "[gait][run]") {
+  const RobotModel robot = default_robot().model;
+  const double duration = 6.0, pi = 3.14159265358979323846;
+  struct Walk {
+    MotionType type;
+    double speed;
+    GaitMode mode;
+    double crab, radius;
+    bool walks = true;
+  };
+  const std::vector<Walk> walks{
+      {MotionType::Crab, 0.5, GaitMode::Wave, 0.0, 2.0},       {MotionType::Crab, 0.1, GaitMode::Random, 0.0, 2.0},
+      {MotionType::Crab, 0.2, GaitMode::Wave, pi / 2, 2.0},    {MotionType::Crab, 0.1, GaitMode::Wave, pi, 2.0},
+      {MotionType::Turn, 0.1, GaitMode::Wave, 0.0, 1.0},       {MotionType::Turn, 0.1, GaitMode::Random, 0.0, 2.0},
+      {MotionType::CrabTurn, 0.1, GaitMode::Wave, 0.0, 2.0},   {MotionType::CrabTurn, 0.1, GaitMode::Random, 0.0, 1.0},
+      {MotionType::Crab, 0.1, GaitMode::Periodic, 0.0, 2.0},   {MotionType::Crab, 0.2, GaitMode::Periodic, pi, 2.0},
+      {MotionType::Turn, 0.1, GaitMode::Periodic, 0.0, 2.0, false}};
+  for (const Walk& w : walks) {
+    const RunResult r = run(robot, w.type, w.speed, w.mode, w.crab, w.radius, duration);
+    INFO(motion_type_name(w.type) << " " << gait_mode_name(w.mode) << " at " << w.speed << " m/s, crab " << w.crab);
+    if (!w.walks) {
+      // docs/model.md: the periodic gait's footholds are planned for a straight path, so on a
+      // turn its stance feet drift out of reach before its first transfer.
+      CHECK(test::failed_with(r, test::failure::kStanceFootOutOfReach));
+      CHECK(r.transfers == 0);
+      continue;
+    }
+    CHECK(r.success);
+    CHECK(r.end_time == Approx(duration));
+    CHECK(r.distance == Approx(w.speed * duration));
+    // Every leg steps at least once: an area's extent is at most 0.51 m and the body travels
+    // 0.6 m or more, while each foot starts inside its area.
+    CHECK(r.transfers >= kLegCount);
+    if (w.type == MotionType::Crab) {
+      // A straight crab: a foot moves through its area at the body speed, so between two of its
+      // transfers the body travels at most the area's extent along the motion.
+      const Vec2 u(std::cos(w.crab), std::sin(w.crab));
+      double extent = 0.0;
+      for (LegId leg : kAllLegs) extent = std::max(extent, robot.leg(leg).area.extent_along(u));
+      CHECK(r.transfers >= kLegCount * static_cast<int>(std::floor(w.speed * duration / extent)));
+    }
+    const test::TimelineTable tl = test::TimelineTable::parse(r.timeline_csv);
+    REQUIRE(tl.rows.size() > 0);
+    const SimOptions defaults;
+    CHECK(tl.at(tl.rows.size() - 1, "t") >= duration - 1.5 * defaults.sample_period);
+    for (std::size_t row = 0; row < tl.rows.size(); ++row) {
+      int contact = 0;
+      for (LegId leg : kAllLegs) contact += tl.at(row, std::string(leg_name(leg)) + "_contact") == 1.0;
+      CHECK(contact >= 3);
+    }
+  }
+}

@@ -15,6 +15,7 @@
 #include "crawlsim/sim/simulator.hpp"
 #include "crawlsim/statics/force_distribution.hpp"
 #include "crawlsim/statics/step_profile.hpp"
+#include "timeline_table.hpp"
 
 using namespace crawlsim;
 
@@ -23,36 +24,7 @@ namespace {
 const std::string kSource = CRAWLSIM_SOURCE_DIR;
 constexpr double g0 = 9.80665;  // standard gravity [m/s²]
 
-struct Table {
-  std::map<std::string, std::size_t> col;
-  std::vector<std::vector<std::string>> rows;
-  bool has(const std::string& name) const { return col.count(name) > 0; }
-  double at(std::size_t r, const std::string& name) const { return std::stod(rows[r][col.at(name)]); }
-  bool empty(std::size_t r, const std::string& name) const { return rows[r][col.at(name)].empty(); }
-};
-
-Table parse(const std::string& csv) {
-  Table t;
-  std::istringstream in(csv);
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::string c;
-    std::stringstream ss(l);
-    while (std::getline(ss, c, ',')) f.push_back(c);
-    if (!l.empty() && l.back() == ',') f.emplace_back();
-    return f;
-  };
-  std::getline(in, line);
-  const auto head = split(line);
-  for (std::size_t i = 0; i < head.size(); ++i) t.col[head[i]] = i;
-  while (std::getline(in, line)) {
-    auto f = split(line);
-    f.resize(head.size());
-    t.rows.push_back(f);
-  }
-  return t;
-}
+using Table = test::TimelineTable;
 
 RobotConfig three_dof_robot() { return load_robot_file(kSource + "/configs/robots/three-dof-leg.json"); }
 
@@ -75,7 +47,7 @@ Run simulate(const RobotModel& robot, const MotionSpec& m, double sample_period 
   options.sample_period = sample_period;
   Simulator sim(robot, m, GaitParams{}, options);
   Run r{sim.run(), {}};
-  r.table = parse(r.result.timeline_csv);
+  r.table = Table::parse(r.result.timeline_csv);
   return r;
 }
 

@@ -67,7 +67,7 @@ TEST_CASE("no touchdown of the free gaits is ever on forbidden ground, nor close
           const auto terrain = cells(density, seed, robot);
           const RunResult r = run_on(robot, terrain, m.type, 0.15, mode, m.crab_angle, m.radius);
           INFO(motion_type_name(m.type) << " " << gait_mode_name(mode) << " density " << density << " seed " << seed);
-          CHECK(r.failure_reason != "foot landed in a forbidden zone");
+          CHECK_FALSE(test::failed_with(r, test::failure::kFootInForbiddenZone));
           runs_walking += r.success;
           for (const auto& e : r.events())
             if (e.at("event") == "touchdown") {
@@ -111,8 +111,7 @@ TEST_CASE("the periodic gait fails where its schedule puts a foot on forbidden g
   const RobotModel robot = default_robot().model;
   const auto terrain = cells(0.3, 4, robot);
   const RunResult periodic = run_on(robot, terrain, MotionType::Crab, 0.2, GaitMode::Periodic);
-  CHECK_FALSE(periodic.success);
-  CHECK(periodic.failure_reason == "periodic gait: scheduled foothold in a forbidden zone");
+  CHECK(test::failed_with(periodic, test::failure::kPeriodicFootholdForbidden));
   const RunResult wave = run_on(robot, terrain, MotionType::Crab, 0.2, GaitMode::Wave);
   CHECK(wave.success);
 }
