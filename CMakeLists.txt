@@ -52,6 +52,7 @@ add_library(crawlsim_core STATIC
   src/geometry/support_pattern.cpp
   src/geometry/polygon_measure.cpp
   src/robot/reachable_area.cpp
+  src/robot/leg_kinematics.cpp
   src/robot/three_dof_leg.cpp
   src/robot/robot_model.cpp
   src/motion/motion_profile.cpp

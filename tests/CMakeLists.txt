@@ -13,6 +13,7 @@ add_executable(crawlsim_tests
   test_certified.cpp
   test_starts.cpp
   test_terrain.cpp
+  test_leg_kinematics.cpp
   sim_fixture.hpp
   timeline_table.hpp
 )

@@ -69,7 +69,8 @@ int cmd_actuators(const std::vector<std::string>& args) {
                               " at " + format_double(in.motion.speed, "%.2f") + " m/s, " + gait_mode_name(in.gait.mode) +
                               " gait: " + (r.success ? "success" : "failure") + " after " +
                               format_double(r.end_time, "%.2f") + " s";
-    std::cout << actuator_table(a, title, format == "markdown" ? TableFormat::Markdown : TableFormat::Text);
+    std::cout << actuator_table(a, title, format == "markdown" ? TableFormat::Markdown : TableFormat::Text,
+                                in.robot.model.joint_names());
     if (!r.success)
       std::cout << "the run failed at t = " << r.end_time << " s: " << r.failure_reason
                 << (r.failure_leg ? " (" + std::string(leg_name(*r.failure_leg)) + ")" : "") << "\n";

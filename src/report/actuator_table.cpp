@@ -1,15 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/actuator_table.hpp"
 
-#include <array>
-
 #include "crawlsim/core/format.hpp"
 
 namespace crawlsim {
 
 namespace {
-
-constexpr std::array<const char*, 3> kJoints{"hip_yaw", "hip_pitch", "knee"};
 
 std::string value(const nlohmann::json& peak, const char* fmt) {
   if (!peak.is_object()) return "-";
@@ -33,7 +29,8 @@ struct Row {
 
 }  // namespace
 
-std::string actuator_table(const nlohmann::json& a, const std::string& title, TableFormat format) {
+std::string actuator_table(const nlohmann::json& a, const std::string& title, TableFormat format,
+                           const std::vector<std::string>& joint_names) {
   const bool md = format == TableFormat::Markdown;
   const bool forces = a.contains("mass_kg");
   std::string out = md ? "#### " + title + "\n\n" : title + "\n";
@@ -46,12 +43,14 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
   if (a.contains("joints")) {
     std::vector<Row> rows;
     for (const auto& [leg, joints] : a["legs"].items())
-      for (const char* jn : kJoints) {
+      for (const std::string& jn : joint_names) {
+        if (!joints.contains(jn)) continue;
         const auto& j = joints.at(jn);
         rows.push_back({leg, jn, forces ? value(j.at("peak_abs_torque_Nm"), "%.2f") : "-",
                         value(j.at("peak_abs_speed_rad_s"), "%.2f"), forces ? value(j.at("peak_abs_power_W"), "%.1f") : "-"});
       }
-    for (const char* jn : kJoints) {
+    for (const std::string& jn : joint_names) {
+      if (!a["joints"].contains(jn)) continue;
       const auto& j = a["joints"].at(jn);
       rows.push_back({"all", jn, forces ? value(j.at("peak_abs_torque_Nm"), "%.2f") : "-",
                       value(j.at("peak_abs_speed_rad_s"), "%.2f"), forces ? value(j.at("peak_abs_power_W"), "%.1f") : "-"});
@@ -67,7 +66,8 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
                pad(r.power, 19, true) + "\n";
     }
     out += md ? "\n" : "";
-    for (const char* jn : kJoints) {
+    for (const std::string& jn : joint_names) {
+      if (!a["joints"].contains(jn)) continue;
       const auto& j = a["joints"].at(jn);
       const std::string at_torque = forces ? where(j["peak_abs_torque_Nm"]) : "";
       const std::string at_speed = where(j["peak_abs_speed_rad_s"]);
@@ -109,8 +109,8 @@ std::string actuator_table(const nlohmann::json& a, const std::string& title, Ta
              " excursions (" + std::to_string(l["samples_outside"].get<long>()) + " samples); first at t = " +
              format_double(f["t"].get<double>(), "%.2f") + " s: " + f["leg"].get<std::string>() + " " +
              f["joint"].get<std::string>() + " (" + f["phase"].get<std::string>() + ")\n";
-      for (const char* jn : kJoints) {
-        const auto& w = l["largest_excess_rad"][jn];
+      for (const std::string& jn : joint_names) {
+        const auto& w = l["largest_excess_rad"].value(jn, nlohmann::json());
         if (w.is_object())
           out += std::string(md ? "  - " : "    ") + jn + " beyond its limits by up to " + value(w, "%.3f") + " rad " + where(w) + "\n";
       }

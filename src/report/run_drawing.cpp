@@ -19,6 +19,7 @@
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"
+#include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/report/terrain_drawing.hpp"
 #include "crawlsim/core/format.hpp"
@@ -34,12 +35,13 @@ struct Sample {
   std::array<double, kLegCount> km;
   std::array<Vec2, kLegCount> feet;
   std::array<double, kLegCount> fz;                  ///< NaN when the run has no forces
-  std::array<std::array<double, 3>, kLegCount> tau;  ///< NaN when absent
+  std::array<std::vector<double>, kLegCount> tau;    ///< per joint; NaN when absent
 };
 
 struct Timeline {
   std::vector<Sample> samples;
   bool forces = false, torques = false;
+  std::size_t joints = 0;  ///< the most <leg>_tau<k> columns of a leg
 };
 
 std::string f2(double v) { return format_double(std::abs(v) < 0.005 ? 0.0 : v, "%.2f"); }
@@ -54,7 +56,7 @@ Timeline read_timeline(const std::string& text, const std::string& path) {
   };
   std::array<std::size_t, kLegCount> c_fx{}, c_fy{}, c_km{};
   std::array<std::optional<std::size_t>, kLegCount> c_fz;
-  std::array<std::array<std::optional<std::size_t>, 3>, kLegCount> c_tau;
+  std::array<std::vector<std::size_t>, kLegCount> c_tau;
   Timeline out;
   for (LegId l : kAllLegs) {
     const std::string n(leg_name(l));
@@ -64,11 +66,10 @@ Timeline read_timeline(const std::string& text, const std::string& path) {
     c_km[k] = csv.column("KM_" + n);
     c_fz[k] = optional_column(n + "_fz");
     out.forces = out.forces || c_fz[k].has_value();
-    for (std::size_t j = 0; j < 3; ++j) {
-      c_tau[k][j] = optional_column(n + "_tau" + std::to_string(j + 1));
-      out.torques = out.torques || c_tau[k][j].has_value();
-    }
+    while (const auto c = optional_column(n + "_tau" + std::to_string(c_tau[k].size() + 1))) c_tau[k].push_back(*c);
+    out.joints = std::max(out.joints, c_tau[k].size());
   }
+  out.torques = out.joints > 0;
   const double w = limits::kMaxWorldCoordinate, big = 1e12;
   const auto value = [&](std::size_t r, std::optional<std::size_t> c, double bound, const char* unit) {
     return c ? csv.number_in_or_empty(r, *c, -bound, bound, unit).value_or(std::nan("")) : std::nan("");
@@ -80,7 +81,8 @@ Timeline read_timeline(const std::string& text, const std::string& path) {
       s.feet[k] = Vec2(csv.number_in(r, c_fx[k], -w, w, "m"), csv.number_in(r, c_fy[k], -w, w, "m"));
       s.km[k] = value(r, c_km[k], w, "m");
       s.fz[k] = value(r, c_fz[k], big, "N");
-      for (std::size_t j = 0; j < 3; ++j) s.tau[k][j] = value(r, c_tau[k][j], big, "N m");
+      s.tau[k].assign(out.joints, std::nan(""));
+      for (std::size_t j = 0; j < c_tau[k].size(); ++j) s.tau[k][j] = value(r, c_tau[k][j], big, "N m");
     }
     if (!out.samples.empty() && s.t < out.samples.back().t)
       csv.fail(r, c_t, "times must not decrease (the row before has " + csv.text(r - 1, c_t) + ")");
@@ -131,7 +133,17 @@ struct RunSummary {
   std::string failure_reason, failure_leg, motion_type, gait_mode;
   double speed = 0.0;
   std::shared_ptr<const Terrain> terrain;  ///< config.terrain, when the run had one
+  nlohmann::json robot;                    ///< config.robot, when present
 };
+
+std::vector<std::string> robot_joint_names(const nlohmann::json& robot, const std::string& path) {
+  if (robot.is_null()) return {};
+  try {
+    return parse_robot(robot, path + "#/config/robot").model.joint_names();
+  } catch (const ConfigError&) {
+    return {};
+  }
+}
 
 RunSummary read_summary(const std::string& text, const std::string& path, double last_sample_t) {
   const nlohmann::json doc = parse_json_text(text, path);
@@ -151,6 +163,7 @@ RunSummary read_summary(const std::string& text, const std::string& path, double
   s.gait_mode = config.at("gait").string_or("mode", "");
   if (config.has("terrain"))
     s.terrain = std::make_shared<const Terrain>(parse_terrain(config.at("terrain").raw(), path + "#/config/terrain").terrain);
+  if (config.has("robot")) s.robot = config.at("robot").raw();
   return s;
 }
 
@@ -251,7 +264,7 @@ std::vector<std::pair<std::string, std::string>> run_drawings(const std::string&
   // --- gait.svg: gait diagram, margin and KM; with a body mass the normal forces and, for
   // three-dof legs, the joint torques
   const double W = 900, x0 = 70, pw = 780;
-  const double panels_bottom = 500 + (timeline.forces ? 150 : 0) + (timeline.torques ? 3 * 130 : 0);
+  const double panels_bottom = 500 + (timeline.forces ? 150 : 0) + 130.0 * static_cast<double>(timeline.joints);
   auto T = [&](double t) { return x0 + pw * t / std::max(t_end, 1e-9); };
   SvgWriter g(W, panels_bottom + 60, "crawlsim run: gait diagram");
   g.begin_group("scale");
@@ -312,13 +325,18 @@ std::vector<std::pair<std::string, std::string>> run_drawings(const std::string&
     plot("normal-forces", y, 120, "f_z [N]", true, [](const Sample& s, int k) { return s.fz[static_cast<std::size_t>(k)]; });
     y += 150;
   }
-  if (timeline.torques)
-    for (std::size_t j = 0; j < 3; ++j) {
-      static const std::array<const char*, 3> id{"torque-hip-yaw", "torque-hip-pitch", "torque-knee"};
-      static const std::array<const char*, 3> label{"hip yaw τ1 [N·m]", "hip pitch τ2 [N·m]", "knee τ3 [N·m]"};
-      plot(id[j], y, 100, label[j], true, [j](const Sample& s, int k) { return s.tau[static_cast<std::size_t>(k)][j]; });
-      y += 130;
-    }
+  const std::vector<std::string> joint_names =
+      timeline.joints > 0 ? robot_joint_names(summary.robot, dir + "/summary.json") : std::vector<std::string>{};
+  for (std::size_t j = 0; j < timeline.joints; ++j) {
+    const std::string number = std::to_string(j + 1);
+    const std::string name = j < joint_names.size() ? joint_names[j] : "joint " + number;
+    std::string id = "torque-" + name, words = name;
+    std::replace_if(id.begin(), id.end(), [](char c) { return c == '_' || c == ' '; }, '-');
+    std::replace(words.begin(), words.end(), '_', ' ');
+    plot(id, y, 100, words + " τ" + number + " [N·m]", true,
+         [j](const Sample& s, int k) { return s.tau[static_cast<std::size_t>(k)][j]; });
+    y += 130;
+  }
   g.begin_group("time-axis");
   for (int i = 0; i <= 10; ++i) {
     const double t = t_end * i / 10.0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/robot/robot_model.hpp"
 
+#include "crawlsim/core/per_leg.hpp"
+
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 
@@ -16,19 +18,36 @@ double RobotModel::stroke_x() const {
   return s;
 }
 
-bool RobotModel::has_three_dof_legs() const {
-  return std::any_of(legs.begin(), legs.end(), [](const LegModel& l) { return l.three_dof.has_value(); });
+std::shared_ptr<const LegKinematics> LegModel::joint_model() const {
+  if (kinematics) return kinematics;
+  if (three_dof) return std::make_shared<const ThreeDofLeg>(*three_dof);
+  return nullptr;
+}
+
+bool RobotModel::has_leg_kinematics() const {
+  return std::any_of(legs.begin(), legs.end(), [](const LegModel& l) { return l.kinematics || l.three_dof; });
+}
+
+std::vector<std::string> RobotModel::joint_names() const {
+  std::vector<std::string> names;
+  for (const LegModel& l : legs) {
+    const auto model = l.joint_model();
+    if (!model) continue;
+    for (const std::string& n : model->joint_names())
+      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  }
+  return names;
 }
 
 std::array<Vec2, kLegCount> RobotModel::initial_feet_B(double direction_B) const {
-  std::array<Vec2, kLegCount> feet{};
-  for (const LegModel& l : legs) feet[static_cast<std::size_t>(index(l.id))] = l.initial_foot_B;
-  if (!start_com_offset_motion) return feet;
+  PerLeg<Vec2> feet;
+  for (const LegModel& l : legs) feet[l.id] = l.initial_foot_B;
+  if (!start_com_offset_motion) return feet.array();
   const Vec2& o = *start_com_offset_motion;
   const Vec2 d = unit_direction(direction_B);
   const Vec2 turned(d.x() * o.x() - d.y() * o.y(), d.y() * o.x() + d.x() * o.y());
-  for (const LegModel& l : legs) feet[static_cast<std::size_t>(index(l.id))] = l.start_pivot_B - turned;
-  return feet;
+  for (const LegModel& l : legs) feet[l.id] = l.start_pivot_B - turned;
+  return feet.array();
 }
 
 double RobotModel::turned_reach_slack(LegId id, const Vec2& foot_B) const {

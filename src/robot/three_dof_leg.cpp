@@ -10,15 +10,22 @@ namespace crawlsim {
 
 namespace {
 bool within(double v, const Eigen::Vector2d& lim) { return v >= lim.x() && v <= lim.y(); }
+const std::vector<std::string> kThreeDofJoints{"hip_yaw", "hip_pitch", "knee"};
 }  // namespace
 
-Eigen::Vector3d ThreeDofLeg::forward(const Eigen::Vector3d& q) const {
+const std::vector<std::string>& ThreeDofLeg::joint_names() const { return kThreeDofJoints; }
+
+Eigen::Vector2d ThreeDofLeg::limits(int joint) const {
+  return joint == 0 ? p_.hip_yaw_limits : joint == 1 ? p_.hip_pitch_limits : p_.knee_limits;
+}
+
+Eigen::Vector3d ThreeDofLeg::forward(const JointVector& q) const {
   const double r = p_.coxa + p_.femur * std::cos(q[1]) + p_.tibia * std::cos(q[1] + q[2]);
   const double z = -p_.femur * std::sin(q[1]) - p_.tibia * std::sin(q[1] + q[2]);
   return Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(r, 0.0, z);
 }
 
-std::optional<Eigen::Vector3d> ThreeDofLeg::inverse(const Eigen::Vector3d& foot) const {
+std::optional<JointVector> ThreeDofLeg::inverse(const Eigen::Vector3d& foot) const {
   const double yaw = std::atan2(foot.y(), foot.x());
   if (!within(yaw, p_.hip_yaw_limits)) return std::nullopt;
   const double rho = std::hypot(foot.x(), foot.y()) - p_.coxa;
@@ -29,12 +36,12 @@ std::optional<Eigen::Vector3d> ThreeDofLeg::inverse(const Eigen::Vector3d& foot)
   for (double sign : {1.0, -1.0}) {
     const double q3 = sign * std::acos(cos_knee);
     const double q2 = std::atan2(down, rho) - std::atan2(p_.tibia * std::sin(q3), p_.femur + p_.tibia * std::cos(q3));
-    if (within(q2, p_.hip_pitch_limits) && within(q3, p_.knee_limits)) return Eigen::Vector3d(yaw, q2, q3);
+    if (within(q2, p_.hip_pitch_limits) && within(q3, p_.knee_limits)) return JointVector(Eigen::Vector3d(yaw, q2, q3));
   }
   return std::nullopt;
 }
 
-std::optional<Eigen::Vector3d> ThreeDofLeg::inverse_ignoring_limits(const Eigen::Vector3d& foot) const {
+std::optional<JointVector> ThreeDofLeg::inverse_ignoring_limits(const Eigen::Vector3d& foot) const {
   if (auto q = inverse(foot)) return q;
   if (std::hypot(foot.x(), foot.y()) == 0.0) return std::nullopt;
   const double yaw = std::atan2(foot.y(), foot.x());
@@ -44,21 +51,17 @@ std::optional<Eigen::Vector3d> ThreeDofLeg::inverse_ignoring_limits(const Eigen:
   if (cos_knee < -1.0 || cos_knee > 1.0) return std::nullopt;
   const double q3 = std::acos(cos_knee);
   const double q2 = std::atan2(down, rho) - std::atan2(p_.tibia * std::sin(q3), p_.femur + p_.tibia * std::cos(q3));
-  return Eigen::Vector3d(yaw, q2, q3);
+  return JointVector(Eigen::Vector3d(yaw, q2, q3));
 }
 
-std::array<bool, 3> ThreeDofLeg::outside_limits(const Eigen::Vector3d& q) const {
-  return {!within(q[0], p_.hip_yaw_limits), !within(q[1], p_.hip_pitch_limits), !within(q[2], p_.knee_limits)};
-}
-
-Eigen::Matrix3d ThreeDofLeg::jacobian(const Eigen::Vector3d& q) const {
+FootJacobian ThreeDofLeg::jacobian(const JointVector& q) const {
   const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
   const double r = p_.coxa + p_.femur * std::cos(q[1]) + p_.tibia * std::cos(q[1] + q[2]);
   const double dr2 = -p_.femur * std::sin(q[1]) - p_.tibia * std::sin(q[1] + q[2]);
   const double dz2 = -p_.femur * std::cos(q[1]) - p_.tibia * std::cos(q[1] + q[2]);
   const double dr3 = -p_.tibia * std::sin(q[1] + q[2]);
   const double dz3 = -p_.tibia * std::cos(q[1] + q[2]);
-  Eigen::Matrix3d j;
+  FootJacobian j(3, 3);
   j << -r * s1, c1 * dr2, c1 * dr3,
         r * c1, s1 * dr2, s1 * dr3,
         0.0, dz2, dz3;

@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/statics/actuator_peaks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace crawlsim {
-
-namespace {
-constexpr const char* kExcursionNames[4] = {"hip_yaw", "hip_pitch", "knee", "reach"};
-}  // namespace
 
 void Peak::offer(double v, double at, std::optional<LegId> where) {
   if (seen && !(v > value)) return;
@@ -26,13 +23,29 @@ nlohmann::json Peak::to_json() const {
 
 nlohmann::json JointLimitExcursion::to_json() const {
   nlohmann::json j{{"t", t}, {"event", "joint_limit"}, {"leg", std::string(leg_name(leg))},
-                   {"joint", kExcursionNames[joint]}, {"phase", swing ? "swing" : "stance"}};
-  if (joint < 3) j["q"] = q;
+                   {"joint", joint}, {"phase", swing ? "swing" : "stance"}};
+  if (q) j["q"] = *q;
   return j;
 }
 
 ActuatorPeaks::ActuatorPeaks(bool forces, bool joints, double mass_kg, double com_height_m, double sample_period)
     : forces_(forces), joints_(joints), mass_kg_(mass_kg), com_height_m_(com_height_m), sample_period_(sample_period) {}
+
+void ActuatorPeaks::meet_joints(LegJointPeaks& leg, const LegKinematics& model) {
+  leg.seen = true;
+  leg.names = model.joint_names();
+  leg.joints.assign(leg.names.size(), JointPeaks{});
+  leg.outside.assign(leg.names.size() + 1, false);
+  for (const std::string& n : leg.names)
+    if (std::find(joint_names_.begin(), joint_names_.end(), n) == joint_names_.end()) {
+      joint_names_.push_back(n);
+      worst_excess_.emplace_back();
+    }
+}
+
+std::size_t ActuatorPeaks::joint_slot(const std::string& name) const {
+  return static_cast<std::size_t>(std::find(joint_names_.begin(), joint_names_.end(), name) - joint_names_.begin());
+}
 
 std::vector<nlohmann::json> ActuatorPeaks::add(const ActuatorSample& s) {
   std::vector<nlohmann::json> events;
@@ -41,17 +54,16 @@ std::vector<nlohmann::json> ActuatorPeaks::add(const ActuatorSample& s) {
   const double eps = 1e-9 * mass_kg_ * kGravity;
   bool any_outside = false;
   for (LegId leg : kAllLegs) {
-    const auto i = static_cast<std::size_t>(index(leg));
-    const LegSample& l = s.legs[i];
+    const LegSample& l = s.legs[leg];
     if (forces_ && l.contact) {
       const double fn = l.force_W.z();
       normal_force_.offer(fn, s.t, leg);
-      leg_normal_force_[i].offer(fn, s.t, leg);
+      leg_normal_force_[leg].offer(fn, s.t, leg);
       const bool negative = fn < -eps;
       if (negative) {
         const nlohmann::json where{{"t", s.t}, {"leg", std::string(leg_name(leg))}, {"fz", fn}};
         if (negative_samples_++ == 0) first_negative_ = where;
-        if (!negative_[i]) {
+        if (!negative_[leg]) {
           nlohmann::json e = where;
           e["event"] = "negative_normal_force";
           events.push_back(e);
@@ -59,31 +71,41 @@ std::vector<nlohmann::json> ActuatorPeaks::add(const ActuatorSample& s) {
       } else if (fn > eps) {
         const double mu = l.force_W.head<2>().norm() / fn;
         friction_.offer(mu, s.t, leg);
-        leg_friction_[i].offer(mu, s.t, leg);
+        leg_friction_[leg].offer(mu, s.t, leg);
       }
-      negative_[i] = negative;
+      negative_[leg] = negative;
     }
-    if (!l.joints) continue;
-    has_leg_[i] = true;
+    if (!l.joints || !l.kinematics) continue;
+    LegJointPeaks& p = legs_[leg];
+    if (!p.seen) meet_joints(p, *l.kinematics);
     const JointState& j = *l.joints;
-    std::array<bool, 4> out{j.outside_limits[0], j.outside_limits[1], j.outside_limits[2], !j.reachable};
-    if (!j.reachable) out = {false, false, false, true};
-    for (int k = 0; k < 4; ++k) {
-      if (out[static_cast<std::size_t>(k)] && !outside_[i][static_cast<std::size_t>(k)])
-        started.push_back({s.t, leg, k, k < 3 ? j.q[k] : 0.0, !l.contact});
-      outside_[i][static_cast<std::size_t>(k)] = out[static_cast<std::size_t>(k)];
-      any_outside = any_outside || out[static_cast<std::size_t>(k)];
+    const std::size_t n = p.names.size();
+    std::vector<bool> out(n + 1, false);
+    if (j.reachable)
+      for (std::size_t k = 0; k < n; ++k) out[k] = j.outside_limits[k];
+    out[n] = !j.reachable;
+    for (std::size_t k = 0; k <= n; ++k) {
+      if (out[k] && !p.outside[k]) {
+        const auto e = static_cast<Eigen::Index>(k);
+        started.push_back({s.t, leg, k < n ? p.names[k] : std::string(kReachExcursion),
+                           k < n ? std::optional<double>(j.q[e]) : std::nullopt, !l.contact});
+      }
+      p.outside[k] = out[k];
+      any_outside = any_outside || out[k];
     }
     if (!j.reachable) continue;
-    for (std::size_t k = 0; k < 3; ++k)
-      if (j.excess[static_cast<Eigen::Index>(k)] > 0.0) worst_excess_[k].offer(j.excess[static_cast<Eigen::Index>(k)], s.t, leg);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double excess = j.excess[static_cast<Eigen::Index>(k)];
+      if (excess > 0.0) worst_excess_[joint_slot(p.names[k])].offer(excess, s.t, leg);
+    }
     if (!j.speed_valid) ++singular_samples_;
-    for (int k = 0; k < 3; ++k) {
-      JointPeaks& p = legs_[i][static_cast<std::size_t>(k)];
-      if (j.speed_valid) p.speed.offer(std::abs(j.qd[k]), s.t, leg);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto e = static_cast<Eigen::Index>(k);
+      JointPeaks& jp = p.joints[k];
+      if (j.speed_valid) jp.speed.offer(std::abs(j.qd[e]), s.t, leg);
       if (forces_) {
-        p.torque.offer(std::abs(j.tau[k]), s.t, leg);
-        if (j.speed_valid) p.power.offer(std::abs(j.tau[k] * j.qd[k]), s.t, leg);
+        jp.torque.offer(std::abs(j.tau[e]), s.t, leg);
+        if (j.speed_valid) jp.power.offer(std::abs(j.tau[e] * j.qd[e]), s.t, leg);
       }
     }
   }
@@ -99,11 +121,13 @@ ActuatorEnvelope ActuatorPeaks::envelope() const {
   e.joints = joints_;
   e.peak_normal_force_N = normal_force_.value;
   e.max_friction_coefficient = friction_.value;
-  for (std::size_t i = 0; i < kLegCount; ++i)
-    for (std::size_t k = 0; k < 3; ++k) {
-      e.peak_torque_Nm[k] = std::max(e.peak_torque_Nm[k], legs_[i][k].torque.value);
-      e.peak_joint_speed_rad_s = std::max(e.peak_joint_speed_rad_s, legs_[i][k].speed.value);
-      e.peak_power_W = std::max(e.peak_power_W, legs_[i][k].power.value);
+  for (const LegJointPeaks& leg : legs_)
+    for (std::size_t k = 0; k < leg.names.size(); ++k) {
+      const JointPeaks& p = leg.joints[k];
+      const std::size_t slot = joint_slot(leg.names[k]);
+      if (slot < e.peak_torque_Nm.size()) e.peak_torque_Nm[slot] = std::max(e.peak_torque_Nm[slot], p.torque.value);
+      e.peak_joint_speed_rad_s = std::max(e.peak_joint_speed_rad_s, p.speed.value);
+      e.peak_power_W = std::max(e.peak_power_W, p.power.value);
     }
   e.limit_excursions = static_cast<int>(excursions_.size());
   return e;
@@ -122,27 +146,26 @@ nlohmann::json ActuatorPeaks::to_json() const {
     j["negative_normal_force"] = {{"samples", negative_samples_},
                                   {"first", first_negative_ ? *first_negative_ : nlohmann::json(nullptr)}};
     nlohmann::json feet = nlohmann::json::object();
-    for (LegId leg : kAllLegs) {
-      const auto i = static_cast<std::size_t>(index(leg));
-      feet[std::string(leg_name(leg))] = {{"peak_normal_force_N", leg_normal_force_[i].to_json()},
-                                          {"max_friction_coefficient", leg_friction_[i].to_json()}};
-    }
+    for (LegId leg : kAllLegs)
+      feet[std::string(leg_name(leg))] = {{"peak_normal_force_N", leg_normal_force_[leg].to_json()},
+                                          {"max_friction_coefficient", leg_friction_[leg].to_json()}};
     j["feet"] = feet;
   }
   if (!joints_) return j;
   nlohmann::json legs = nlohmann::json::object(), envelope = nlohmann::json::object();
-  for (std::size_t k = 0; k < 3; ++k) {
+  for (const std::string& name : joint_names_) {
     JointPeaks all;
     for (LegId leg : kAllLegs) {
-      const auto i = static_cast<std::size_t>(index(leg));
-      if (!has_leg_[i]) continue;
-      const JointPeaks& p = legs_[i][k];
+      const LegJointPeaks& lp = legs_[leg];
+      const auto at = std::find(lp.names.begin(), lp.names.end(), name);
+      if (at == lp.names.end()) continue;
+      const JointPeaks& p = lp.joints[static_cast<std::size_t>(at - lp.names.begin())];
       nlohmann::json pj{{"peak_abs_speed_rad_s", p.speed.to_json()}};
       if (forces_) {
         pj["peak_abs_torque_Nm"] = p.torque.to_json();
         pj["peak_abs_power_W"] = p.power.to_json();
       }
-      legs[std::string(leg_name(leg))][kJointNames[k]] = pj;
+      legs[std::string(leg_name(leg))][name] = pj;
       if (p.speed.seen) all.speed.offer(p.speed.value, p.speed.t, p.speed.leg);
       if (p.torque.seen) all.torque.offer(p.torque.value, p.torque.t, p.torque.leg);
       if (p.power.seen) all.power.offer(p.power.value, p.power.t, p.power.leg);
@@ -152,13 +175,13 @@ nlohmann::json ActuatorPeaks::to_json() const {
       aj["peak_abs_torque_Nm"] = all.torque.to_json();
       aj["peak_abs_power_W"] = all.power.to_json();
     }
-    envelope[kJointNames[k]] = aj;
+    envelope[name] = aj;
   }
   j["joints"] = envelope;
   j["legs"] = legs;
   j["singular_samples"] = singular_samples_;
   nlohmann::json worst = nlohmann::json::object();
-  for (std::size_t k = 0; k < 3; ++k) worst[kJointNames[k]] = worst_excess_[k].to_json();
+  for (std::size_t k = 0; k < joint_names_.size(); ++k) worst[joint_names_[k]] = worst_excess_[k].to_json();
   j["joint_limits"] = {{"inside", excursions_.empty()},
                        {"excursions", excursions_.size()},
                        {"samples_outside", samples_outside_},

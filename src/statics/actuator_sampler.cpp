@@ -4,6 +4,8 @@
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/statics/force_distribution.hpp"
 
+#include <utility>
+
 namespace crawlsim {
 
 namespace {
@@ -13,11 +15,11 @@ std::string num(double v) { return format_double(v, "%.17g"); }
 ActuatorSampler::ActuatorSampler(const RobotModel& robot, const MotionProfile& motion) : robot_(robot), motion_(motion) {
   for (LegId leg : kAllLegs) {
     const LegModel& m = robot.leg(leg);
-    if (m.three_dof) joints_[static_cast<std::size_t>(index(leg))].emplace(*m.three_dof, m.pivot_B);
+    if (auto model = m.joint_model()) joints_[leg].emplace(std::move(model), m.pivot_B);
   }
 }
 
-ActuatorSample ActuatorSampler::sample(double t, const std::array<FootInput, kLegCount>& feet) const {
+ActuatorSample ActuatorSampler::sample(double t, const PerLeg<FootInput>& feet) const {
   ActuatorSample out;
   out.t = t;
   out.body = body_state(motion_, t, robot_.body.com_height_m);
@@ -27,19 +29,21 @@ ActuatorSample ActuatorSampler::sample(double t, const std::array<FootInput, kLe
       if (f.contact) rel.push_back(f.p_W - out.body.com_W);
     const auto forces = ForceDistribution::distribute(rel, required_wrench(*robot_.body.mass_kg, out.body));
     std::size_t k = 0;
-    for (std::size_t i = 0; i < kLegCount; ++i)
-      if (feet[i].contact) out.legs[i].force_W = forces[k++];
+    for (LegId leg : kAllLegs)
+      if (feet[leg].contact) out.legs[leg].force_W = forces[k++];
   }
   const Vec2 origin_W = motion_.body_pose(motion_.path_length(t)).origin_W;
-  for (std::size_t i = 0; i < kLegCount; ++i) {
-    LegSample& l = out.legs[i];
-    l.contact = feet[i].contact;
-    l.foot_W = feet[i].p_W;
-    if (!joints_[i]) continue;
-    const LegJoints& j = *joints_[i];
-    const Eigen::Vector3d v_rel_W = feet[i].v_W - out.body.body_point_velocity_W(feet[i].p_W);
-    l.joints = j.solve(j.to_leg_frame(feet[i].p_W, origin_W, out.body.yaw), j.rotate_to_leg(v_rel_W, out.body.yaw),
+  for (LegId leg : kAllLegs) {
+    const FootInput& f = feet[leg];
+    LegSample& l = out.legs[leg];
+    l.contact = f.contact;
+    l.foot_W = f.p_W;
+    if (!joints_[leg]) continue;
+    const LegJoints& j = *joints_[leg];
+    const Eigen::Vector3d v_rel_W = f.v_W - out.body.body_point_velocity_W(f.p_W);
+    l.joints = j.solve(j.to_leg_frame(f.p_W, origin_W, out.body.yaw), j.rotate_to_leg(v_rel_W, out.body.yaw),
                        j.rotate_to_leg(l.force_W, out.body.yaw));
+    l.kinematics = &j.leg();
   }
   return out;
 }
@@ -52,10 +56,14 @@ std::string ActuatorSampler::csv_header() const {
       h += "," + n + "_fx," + n + "_fy," + n + "_fz";
     }
   for (LegId leg : kAllLegs) {
-    if (!joints_[static_cast<std::size_t>(index(leg))]) continue;
+    if (!joints_[leg]) continue;
     const std::string n(leg_name(leg));
-    h += "," + n + "_z," + n + "_q1," + n + "_q2," + n + "_q3," + n + "_qd1," + n + "_qd2," + n + "_qd3";
-    if (has_forces()) h += "," + n + "_tau1," + n + "_tau2," + n + "_tau3";
+    const int joints = joints_[leg]->leg().joint_count();
+    h += "," + n + "_z";
+    for (const char* column : {"_q", "_qd", "_tau"}) {
+      if (std::string(column) == "_tau" && !has_forces()) continue;
+      for (int k = 1; k <= joints; ++k) h += "," + n + column + std::to_string(k);
+    }
   }
   return h;
 }
@@ -68,10 +76,11 @@ std::string ActuatorSampler::csv_fields(const ActuatorSample& s) const {
     if (!l.joints) continue;
     const JointState& j = *l.joints;
     row += "," + num(l.foot_W.z());
-    for (int k = 0; k < 3; ++k) row += "," + (j.reachable ? num(j.q[k]) : std::string());
-    for (int k = 0; k < 3; ++k) row += "," + (j.reachable && j.speed_valid ? num(j.qd[k]) : std::string());
+    const Eigen::Index n = j.q.size();
+    for (Eigen::Index k = 0; k < n; ++k) row += "," + (j.reachable ? num(j.q[k]) : std::string());
+    for (Eigen::Index k = 0; k < n; ++k) row += "," + (j.reachable && j.speed_valid ? num(j.qd[k]) : std::string());
     if (has_forces())
-      for (int k = 0; k < 3; ++k) row += "," + (j.reachable ? num(j.tau[k]) : std::string());
+      for (Eigen::Index k = 0; k < n; ++k) row += "," + (j.reachable ? num(j.tau[k]) : std::string());
   }
   return row;
 }

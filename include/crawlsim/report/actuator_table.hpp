@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +14,10 @@ enum class TableFormat { Text, Markdown };
 /// components 1 and 5): per leg and joint the peak |τ| [N·m], |q̇| [rad/s] and |τ·q̇| [W],
 /// the envelope over legs, then the forces (peak normal force, friction coefficient needed,
 /// negative normal forces) and whether the feet stayed inside the joint limits.
-/// `actuators` is the `actuators` object of summary.json; `title` heads the table.
-std::string actuator_table(const nlohmann::json& actuators, const std::string& title, TableFormat format);
+/// `actuators` is the `actuators` object of summary.json; `title` heads the table;
+/// `joint_names` orders the joints (RobotModel::joint_names: the legs' LegKinematics), a leg
+/// showing those it has.
+std::string actuator_table(const nlohmann::json& actuators, const std::string& title, TableFormat format,
+                           const std::vector<std::string>& joint_names);
 
 }  // namespace crawlsim

@@ -2,10 +2,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/robot/leg_kinematics.hpp"
 #include "crawlsim/robot/reachable_area.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
 
@@ -37,6 +40,12 @@ struct LegModel {
   /// The 3-DOF leg of Fig. 2b when the area was derived from one (kept for the joint
   /// kinematics along a run, docs/model.md "Actuator requirements").
   std::optional<ThreeDofLegParams> three_dof;
+  /// A joint model given as such (any LegKinematics); when empty, `joint_model` is the
+  /// ThreeDofLeg of `three_dof`.
+  std::shared_ptr<const LegKinematics> kinematics;
+
+  /// The leg's joint model, if it has one: `kinematics`, else the 3-DOF leg of `three_dof`.
+  std::shared_ptr<const LegKinematics> joint_model() const;
 };
 
 /// @brief The body's mass properties for the statics of Fig. 4 (`body` in the robot config).
@@ -63,7 +72,12 @@ struct RobotModel {
   /// forward motion (plus any perturbation of a start, kept as it is).
   std::optional<Vec2> start_com_offset_motion;
 
-  bool has_three_dof_legs() const;
+  /// True when some leg has a joint model (LegModel::joint_model): joint angles, speeds and
+  /// torques can be computed. has_three_dof_legs is the former name, kept for its callers.
+  bool has_leg_kinematics() const;
+  bool has_three_dof_legs() const { return has_leg_kinematics(); }
+  /// The joint names of the legs' models, each once, in the order of the first leg naming them.
+  std::vector<std::string> joint_names() const;
   /// The feet a run moving along `direction_B` [rad] at the start begins with, in B [m]:
   /// initial_foot_B, turned to that direction for a motion-frame initial condition.
   std::array<Vec2, kLegCount> initial_feet_B(double direction_B) const;

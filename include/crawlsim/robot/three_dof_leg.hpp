@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/robot/leg_kinematics.hpp"
 
 namespace crawlsim {
 
@@ -28,23 +29,27 @@ struct ThreeDofLegParams {
   int arc_segments = 8;  ///< chords approximating the outer arc of the area
 };
 
-/// @brief Leg kinematics and the derivation of a convex polygon lying inside the leg's true
-/// reachable area at walking height (the foothold search needs convex areas, docs/model.md).
-class ThreeDofLeg {
+/// @brief The LegKinematics of the Fig. 2b leg (joints hip_yaw, hip_pitch, knee) and the
+/// derivation of a convex polygon lying inside the leg's true reachable area at walking height
+/// (the foothold search needs convex areas, docs/model.md).
+class ThreeDofLeg final : public LegKinematics {
  public:
   explicit ThreeDofLeg(const ThreeDofLegParams& params) : p_(params) {}
 
+  const std::vector<std::string>& joint_names() const override;
+  Eigen::Vector2d limits(int joint) const override;
+  double pivot_height() const override { return p_.height; }
+  double mount_yaw() const override { return p_.mount_yaw; }
+
   /// Foot position relative to the pivot, leg frame (x along the mount direction), z up.
-  Eigen::Vector3d forward(const Eigen::Vector3d& q) const;
+  Eigen::Vector3d forward(const JointVector& q) const override;
   /// Joint angles reaching `foot_L` (leg frame, relative to the pivot) within the limits.
-  std::optional<Eigen::Vector3d> inverse(const Eigen::Vector3d& foot_L) const;
+  std::optional<JointVector> inverse(const Eigen::Vector3d& foot_L) const override;
   /// Joint angles reaching `foot_L` whatever the joint limits (the knee branch of `inverse`,
   /// q3 ≥ 0 first); nothing if the point is out of the links' reach or on the yaw axis.
-  std::optional<Eigen::Vector3d> inverse_ignoring_limits(const Eigen::Vector3d& foot_L) const;
-  /// Per joint: true when q_i lies outside its limits.
-  std::array<bool, 3> outside_limits(const Eigen::Vector3d& q) const;
+  std::optional<JointVector> inverse_ignoring_limits(const Eigen::Vector3d& foot_L) const override;
   /// J(q) = ∂forward/∂q [m/rad], columns hip yaw, hip pitch, knee.
-  Eigen::Matrix3d jacobian(const Eigen::Vector3d& q) const;
+  FootJacobian jacobian(const JointVector& q) const override;
   /// Radial interval [rho_min, rho_max] (from the yaw axis) reachable at z = −height,
   /// shrunk inward slightly; nothing if no foot position is reachable at that height.
   std::optional<Eigen::Vector2d> radial_interval() const;

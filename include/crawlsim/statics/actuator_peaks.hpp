@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -21,18 +22,23 @@ struct Peak {
   nlohmann::json to_json() const;
 };
 
-/// The start of a joint-limit excursion of one leg: `joint` 0..2 (q1..q3) left its limits,
-/// or 3: the foot is out of the links' reach.
+/// The `joint` of a JointLimitExcursion when the foot is out of the links' reach.
+inline constexpr const char* kReachExcursion = "reach";
+
+/// @brief The start of a joint-limit excursion of one leg: the joint named `joint` left its
+/// limits (at angle `q`), or `joint` is kReachExcursion: the foot is out of the links' reach.
 struct JointLimitExcursion {
   double t = 0.0;
   LegId leg = LegId::LF;
-  int joint = 0;
-  double q = 0.0;
+  std::string joint;
+  std::optional<double> q;
   bool swing = true;
   nlohmann::json to_json() const;  ///< the `joint_limit` event of events.jsonl
 };
 
-/// The few figures a sweep keeps per run: envelopes over legs [N], [-], [N·m], [rad/s], [W].
+/// @brief The few figures a sweep keeps per run: envelopes over legs [N], [-], [N·m], [rad/s],
+/// [W]. peak_torque_Nm holds the first three joints of the robot's joint_names (the sweep's
+/// hip_yaw, hip_pitch and knee columns for three-dof legs), 0 for a joint it lacks.
 struct ActuatorEnvelope {
   bool forces = false, joints = false;
   double peak_normal_force_N = 0.0;
@@ -46,7 +52,7 @@ struct ActuatorEnvelope {
 /// @brief The actuator requirements of one run (Fig. 4's outputs, peaks over its samples):
 /// peak normal force, the largest friction coefficient |f_t|/f_n needed, negative normal
 /// forces, and per leg and joint the peak |τ| [N·m], |q̇| [rad/s] and |τ·q̇| [W]; joint-limit
-/// excursions of the swing (and stance) feet.
+/// excursions of the swing (and stance) feet. Joints are named by each leg's LegKinematics.
 class ActuatorPeaks {
  public:
   ActuatorPeaks(bool forces, bool joints, double mass_kg, double com_height_m, double sample_period);
@@ -64,19 +70,28 @@ class ActuatorPeaks {
   struct JointPeaks {
     Peak torque, speed, power;
   };
+  /// One leg's joints, named by its model when its first joint sample arrives.
+  struct LegJointPeaks {
+    bool seen = false;
+    std::vector<std::string> names;
+    std::vector<JointPeaks> joints;
+    std::vector<bool> outside;  ///< per joint, then the reach
+  };
+  void meet_joints(LegJointPeaks& leg, const LegKinematics& model);
+  std::size_t joint_slot(const std::string& name) const;
+
   bool forces_, joints_;
   double mass_kg_, com_height_m_, sample_period_;
   long samples_ = 0;
   Peak normal_force_, friction_;
   long negative_samples_ = 0;
   std::optional<nlohmann::json> first_negative_;
-  std::array<bool, kLegCount> negative_{};
-  std::array<Peak, kLegCount> leg_normal_force_, leg_friction_;
-  std::array<bool, kLegCount> has_leg_{};
-  std::array<std::array<JointPeaks, 3>, kLegCount> legs_{};
-  std::array<std::array<bool, 4>, kLegCount> outside_{};
+  PerLeg<bool> negative_{};
+  PerLeg<Peak> leg_normal_force_, leg_friction_;
+  PerLeg<LegJointPeaks> legs_;
+  std::vector<std::string> joint_names_;  ///< over legs, in the order met
+  std::vector<Peak> worst_excess_;        ///< per joint of joint_names_, over legs [rad]
   long samples_outside_ = 0;
-  std::array<Peak, 3> worst_excess_;  ///< per joint, over legs [rad]
   long singular_samples_ = 0;
   std::vector<JointLimitExcursion> excursions_;
 };
