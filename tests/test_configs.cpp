@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/gait_config.hpp"
@@ -52,19 +53,19 @@ TEST_CASE("the default robot's initial condition turns with the motion: the CoM 
   for (double deg : {0.0, 45.0, 90.0, 180.0, 233.0, 360.0}) {
     INFO("direction " << deg << " deg");
     const double a = deg * kPi / 180.0;
-    const auto feet = r.initial_feet_B(a);
+    const PerLeg<Vec2> feet = r.initial_feet_B(a);
     Vec2 centroid(0.0, 0.0);
     for (const Vec2& f : feet) centroid += f / 4.0;
     CHECK(r.com_B.x() - centroid.x() == Approx(-0.1 * std::cos(a)).margin(1e-12));
     CHECK(r.com_B.y() - centroid.y() == Approx(-0.1 * std::sin(a)).margin(1e-12));
     for (const LegModel& m : r.legs) {
-      const Vec2& f = feet[static_cast<std::size_t>(index(m.id))];
+      const Vec2& f = feet[m.id];
       CHECK(m.area.contains_B(f));
       CHECK((f - m.area.centroid_B()).norm() == Approx(0.1));
     }
   }
-  const auto forward = r.initial_feet_B(0.0);
-  for (const LegModel& m : r.legs) CHECK(forward[static_cast<std::size_t>(index(m.id))] == m.initial_foot_B);
+  const PerLeg<Vec2> forward = r.initial_feet_B(0.0);
+  for (const LegModel& m : r.legs) CHECK(forward[m.id] == m.initial_foot_B);
 }
 
 TEST_CASE("an initial condition that turns with the motion must keep the CoM supported in every direction",
@@ -85,8 +86,8 @@ TEST_CASE("an initial condition that turns with the motion must keep the CoM sup
 TEST_CASE("a body-frame initial condition does not turn with the motion", "[config][stance]") {
   const RobotModel r = load_robot_file(kSource + "/configs/robots/three-dof-leg.json").model;
   CHECK_FALSE(r.start_com_offset_motion.has_value());
-  const auto feet = r.initial_feet_B(kPi / 2);
-  for (const LegModel& m : r.legs) CHECK(feet[static_cast<std::size_t>(index(m.id))] == m.initial_foot_B);
+  const PerLeg<Vec2> feet = r.initial_feet_B(kPi / 2);
+  for (const LegModel& m : r.legs) CHECK(feet[m.id] == m.initial_foot_B);
 }
 
 TEST_CASE("the rear-CoM robot keeps the earlier reading: CoM 0.1 m behind, feet at the area centres", "[config]") {

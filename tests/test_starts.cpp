@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/experiment/sweep.hpp"
@@ -19,8 +20,9 @@ const std::string kSource = CRAWLSIM_SOURCE_DIR;
 /// own validation then judges the stance).
 nlohmann::json with_explicit_feet(nlohmann::json doc, const StartStance& s) {
   nlohmann::json feet = nlohmann::json::object();
+  const PerLeg<Vec2> stance = s.feet_B;
   for (LegId leg : kAllLegs) {
-    const Vec2& f = s.feet_B[static_cast<std::size_t>(index(leg))];
+    const Vec2& f = stance[leg];
     feet[std::string(leg_name(leg))] = {f.x(), f.y()};
   }
   doc["initial_stance"] = {{"feet", feet}};
@@ -39,7 +41,8 @@ TEST_CASE("start 0 is the robot config's own stance", "[starts]") {
   const RobotModel robot = default_robot().model;
   const StartStance s = start_stance(robot, random_starts(5, 4), 0);
   CHECK(s.kind == "config");
-  for (LegId leg : kAllLegs) CHECK(s.feet_B[static_cast<std::size_t>(index(leg))] == robot.leg(leg).initial_foot_B);
+  const PerLeg<Vec2> feet = s.feet_B;
+  for (LegId leg : kAllLegs) CHECK(feet[leg] == robot.leg(leg).initial_foot_B);
 }
 
 TEST_CASE("a start's stance depends on (seed, start) only, not on which starts were drawn before", "[starts]") {
@@ -88,7 +91,7 @@ TEST_CASE("random feet are uniform in their reachable areas (default robot: ever
   for (int k = 1; k <= n; ++k) {
     const StartStance s = start_stance(robot, random_starts(21, n + 1), k);
     REQUIRE(s.draws == 1);
-    const Vec2& f = s.feet_B[static_cast<std::size_t>(index(LegId::LF))];
+    const Vec2 f = PerLeg<Vec2>(s.feet_B)[LegId::LF];
     sum_x += f.x();
     sum_y += f.y();
     front_half += f.x() > (0.245 + 0.755) / 2;
@@ -105,7 +108,8 @@ TEST_CASE("random stances keep --start-margin from the area boundary", "[starts]
   spec.margin = 0.1;
   for (int k = 1; k < 50; ++k) {
     const StartStance s = start_stance(robot, spec, k);
-    for (LegId leg : kAllLegs) CHECK(robot.leg(leg).area.inner_distance_B(s.feet_B[static_cast<std::size_t>(index(leg))]) >= 0.1);
+    const PerLeg<Vec2> feet = s.feet_B;
+    for (LegId leg : kAllLegs) CHECK(robot.leg(leg).area.inner_distance_B(feet[leg]) >= 0.1);
   }
   spec.margin = 0.2;  // wider than half the 0.30-m area: no stance exists
   CHECK_THROWS_WITH(start_stance(robot, spec, 1), Catch::Contains("no random stance"));
@@ -119,8 +123,9 @@ TEST_CASE("perturbed stances move each foot of the config's stance by at most E"
   for (int k = 1; k < 30; ++k) {
     const StartStance s = start_stance(robot, spec, k);
     CHECK(s.kind == "perturbed");
+    const PerLeg<Vec2> feet = s.feet_B;
     for (LegId leg : kAllLegs) {
-      const double moved = (s.feet_B[static_cast<std::size_t>(index(leg))] - robot.leg(leg).initial_foot_B).norm();
+      const double moved = (feet[leg] - robot.leg(leg).initial_foot_B).norm();
       CHECK(moved <= 1e-3 * (1 + 1e-12));
       largest = std::max(largest, moved);
     }
@@ -140,8 +145,8 @@ TEST_CASE("perturbed stances of a stance that turns with the motion stay in reac
     const RobotModel r = with_stance(robot, start_stance(robot, spec, k));
     REQUIRE(r.start_com_offset_motion.has_value());
     for (int deg = 0; deg < 360; deg += 5) {
-      const auto feet = r.initial_feet_B(deg * kPi / 180.0);
-      for (LegId leg : kAllLegs) CHECK(r.leg(leg).area.contains_B(feet[static_cast<std::size_t>(index(leg))]));
+      const PerLeg<Vec2> feet = r.initial_feet_B(deg * kPi / 180.0);
+      for (LegId leg : kAllLegs) CHECK(r.leg(leg).area.contains_B(feet[leg]));
       CHECK(supports({feet.begin(), feet.end()}, r.com_B, r.safety_margin));
     }
   }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/io/config_error.hpp"
@@ -93,8 +94,9 @@ TEST_CASE("a zone over LF's whole reachable area but a 2-mm hole at its foot mak
   CHECK(t.terrain.forbidden(Vec2(0.3, 0.5)));
   CHECK_FALSE(t.terrain.forbidden(Vec2(0.6, 0.55)));
   const auto motion = make_motion(MotionSpec{MotionType::Crab, 0.3}, robot.model.com_B);
-  std::array<Vec2, kLegCount> feet;
-  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.model.leg(leg).initial_foot_B;
+  PerLeg<Vec2> stance;
+  for (LegId leg : kAllLegs) stance[leg] = robot.model.leg(leg).initial_foot_B;
+  const auto& feet = stance.array();
   const GaitGenerator free_ground(robot.model, *motion, GaitParams{});
   REQUIRE(free_ground.calculate(0.0, LegId::LF, feet).found);
   const GaitGenerator on_zone(robot.model, *motion, GaitParams{}, KernelKind::Filtered, &t.terrain);
