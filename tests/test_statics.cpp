@@ -13,6 +13,7 @@
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
 #include "crawlsim/sim/simulator.hpp"
+#include "crawlsim/statics/actuator_peaks.hpp"
 #include "crawlsim/statics/force_distribution.hpp"
 #include "crawlsim/statics/step_profile.hpp"
 #include "timeline_table.hpp"
@@ -295,11 +296,67 @@ TEST_CASE("the summary's peaks are the largest values of the timeline", "[static
         if (!run.table.empty(r, n + "_qd" + std::to_string(j)))
           speed = std::max(speed, std::abs(run.table.at(r, n + "_qd" + std::to_string(j))));
     }
-  CHECK(e.peak_normal_force_N == fz);
-  CHECK(e.peak_torque_Nm[2] == knee);
-  CHECK(e.peak_joint_speed_rad_s == speed);
-  // Straight motion without acceleration: no horizontal forces, so no friction is needed.
-  CHECK(e.max_friction_coefficient <= 1e-9);
+  // A peak is the first sample within kPeakTieTolerance of the largest one.
+  CHECK(e.peak_normal_force_N == Approx(fz).epsilon(kPeakTieTolerance));
+  CHECK(e.peak_torque_Nm[2] == Approx(knee).epsilon(kPeakTieTolerance));
+  CHECK(e.peak_joint_speed_rad_s == Approx(speed).epsilon(kPeakTieTolerance));
+  // Straight motion without acceleration: no horizontal forces, so no friction is needed, and
+  // none is reported (not the split's rounding noise), nor a hip-yaw torque.
+  CHECK(e.max_friction_coefficient == 0.0);
+  CHECK(e.peak_torque_Nm[0] == 0.0);
+}
+
+TEST_CASE("a peak's instant is the first of equal samples; a later one larger only by rounding does not move it",
+          "[statics]") {
+  const double w = 49.03325;  // a quarter of 20 kg under g, sampled several times
+  Peak p;
+  p.offer(w, 0.34, LegId::RF);
+  p.offer(w * (1 + 1e-13), 0.42, LegId::RF);  // rounding noise of the split, ~1e-14 relative
+  p.offer(w, 0.50, LegId::LF);
+  CHECK(p.t == 0.34);
+  CHECK(p.leg == LegId::RF);
+  p.offer(w * (1 + 1e-6), 0.61, LegId::LR);  // a real increase, far above kPeakTieTolerance
+  CHECK(p.t == 0.61);
+  CHECK(p.value == w * (1 + 1e-6));
+  // Merging peaks of different legs: of equal peaks the earlier instant wins, whatever the order.
+  Peak early, late;
+  early.offer(w, 0.2, LegId::LR);
+  late.offer(w * (1 + 1e-13), 0.9, LegId::LF);
+  Peak a = late, b = early;
+  a.merge(early);
+  b.merge(late);
+  CHECK(a.t == 0.2);
+  CHECK(b.t == 0.2);
+}
+
+TEST_CASE("the force split of a weight on three feet has exactly zero horizontal force and barycentric vertical loads",
+          "[statics]") {
+  // Feet RF (0.6, -0.55), RR (-0.4, -0.55), LR (-0.4, 0.55), CoM (0, 0) 0.3 m above them. The
+  // CoM's barycentric coordinates: LR's is y-share 0.55 / 1.1 = 1/2; RF and RR share the rest so
+  // that x = 0: 0.6 l_RF - 0.4 l_RR - 0.4 / 2 = 0 with l_RF + l_RR = 1/2, so l_RF = 0.4, l_RR = 0.1.
+  const double m = 10.0;
+  const std::vector<Eigen::Vector3d> feet{{0.6, -0.55, -0.3}, {-0.4, -0.55, -0.3}, {-0.4, 0.55, -0.3}};
+  Wrench w = Wrench::Zero();
+  w[2] = m * g0;
+  const auto f = ForceDistribution::distribute(feet, w);
+  const std::vector<double> share{0.4, 0.1, 0.5};
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(f[i].x() == 0.0);
+    CHECK(f[i].y() == 0.0);
+    CHECK(f[i].z() == Approx(share[i] * m * g0).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("a horizontal force the wrench asks for survives the split's resolution", "[statics]") {
+  // A centripetal 0.05 N on 10 kg (v = 0.1 m/s on r = 2 m: m v² / r) spread over four feet: far
+  // above kForceResolution · |F| ≈ 1e-10 N, so the feet's x forces still add up to it.
+  const std::vector<Eigen::Vector3d> feet{{0.5, 0.5, -0.3}, {0.5, -0.5, -0.3}, {-0.5, -0.5, -0.3}, {-0.5, 0.5, -0.3}};
+  Wrench w = Wrench::Zero();
+  w[0] = 10.0 * 0.1 * 0.1 / 2.0;
+  w[2] = 10.0 * g0;
+  double fx = 0.0;
+  for (const Eigen::Vector3d& f : ForceDistribution::distribute(feet, w)) fx += f.x();
+  CHECK(fx == Approx(w[0]).epsilon(1e-12));
 }
 
 TEST_CASE("on a turn the feet need friction for the centripetal force", "[statics]") {

@@ -6,12 +6,24 @@
 
 namespace crawlsim {
 
+namespace {
+double tie_band(double peak) { return kPeakTieTolerance * std::abs(peak); }
+}  // namespace
+
 void Peak::offer(double v, double at, std::optional<LegId> where) {
-  if (seen && !(v > value)) return;
+  if (seen && !(v > value + tie_band(value))) return;
   value = v;
   t = at;
   leg = where;
   seen = true;
+}
+
+void Peak::merge(const Peak& other) {
+  if (!other.seen) return;
+  const bool larger = other.value > value + tie_band(value);
+  const bool tie_earlier = !(other.value < value - tie_band(value)) && other.t < t;
+  if (seen && !larger && !tie_earlier) return;
+  *this = other;
 }
 
 nlohmann::json Peak::to_json() const {
@@ -166,9 +178,9 @@ nlohmann::json ActuatorPeaks::to_json() const {
         pj["peak_abs_power_W"] = p.power.to_json();
       }
       legs[std::string(leg_name(leg))][name] = pj;
-      if (p.speed.seen) all.speed.offer(p.speed.value, p.speed.t, p.speed.leg);
-      if (p.torque.seen) all.torque.offer(p.torque.value, p.torque.t, p.torque.leg);
-      if (p.power.seen) all.power.offer(p.power.value, p.power.t, p.power.leg);
+      all.speed.merge(p.speed);
+      all.torque.merge(p.torque);
+      all.power.merge(p.power);
     }
     nlohmann::json aj{{"peak_abs_speed_rad_s", all.speed.to_json()}};
     if (forces_) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/statics/force_distribution.hpp"
 
+#include <cmath>
+
 #include <Eigen/QR>
 
 namespace crawlsim {
@@ -22,7 +24,10 @@ std::vector<Eigen::Vector3d> ForceDistribution::distribute(const std::vector<Eig
   std::vector<Eigen::Vector3d> out;
   if (feet_rel_W.empty()) return out;
   const Eigen::MatrixXd g = grasp_matrix(feet_rel_W);
-  const Eigen::VectorXd f = g.completeOrthogonalDecomposition().solve(w);
+  Eigen::VectorXd f = g.completeOrthogonalDecomposition().solve(w);
+  const double resolution = kForceResolution * w.head<3>().norm();
+  for (Eigen::Index i = 0; i < f.size(); ++i)
+    if (std::abs(f[i]) < resolution) f[i] = 0.0;
   for (std::size_t i = 0; i < feet_rel_W.size(); ++i) out.emplace_back(f.segment<3>(3 * static_cast<Eigen::Index>(i)));
   return out;
 }

@@ -12,13 +12,22 @@
 
 namespace crawlsim {
 
-/// A running maximum with the instant [s] and leg where it occurred.
+/// Two samples of a quantity whose values differ by less than this fraction of the peak are the
+/// same peak: the statics chain (pseudo-inverse, Jacobians) rounds at ~1e-14 relative, so a
+/// constant load sampled twice can differ by that much; the tables print 4 significant digits.
+inline constexpr double kPeakTieTolerance = 1e-9;
+
+/// @brief A running maximum with the instant [s] and leg where it occurred: of several equal
+/// samples (equal within kPeakTieTolerance) the first in time is the peak.
 struct Peak {
   double value = 0.0;
   double t = 0.0;
   std::optional<LegId> leg;
   bool seen = false;
+  /// Folds in a sample taken at `at`, later than every sample offered before.
   void offer(double v, double at, std::optional<LegId> where);
+  /// Folds in another peak over other samples (any instant): ties go to the earlier instant.
+  void merge(const Peak& other);
   nlohmann::json to_json() const;
 };
 
