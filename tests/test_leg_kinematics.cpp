@@ -8,8 +8,10 @@
 
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/report/actuator_table.hpp"
+#include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/robot/leg_kinematics.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
+#include "crawlsim/sim/run_writer.hpp"
 #include "crawlsim/sim/simulator.hpp"
 #include "sim_fixture.hpp"
 
@@ -153,4 +155,30 @@ TEST_CASE("the two-joint leg's torques are J^T of the foot force, each joint fro
   CHECK(tau.size() == 2);
   CHECK(tau[0] == 0.0);
   CHECK(tau[1] == Approx(0.6 * 50.0));
+}
+
+TEST_CASE("gait.svg draws one torque panel per joint of the timeline, named from the robot config or by number",
+          "[statics][kinematics][run]") {
+  const RobotModel swivel = swivel_lift_robot();
+  const RunResult two = walk(swivel);
+  const nlohmann::json no_robot{{"motion", {{"type", "crab"}, {"speed", 0.3}}}, {"gait", {{"mode", "wave"}}}};
+  std::string events;
+  for (const std::string& line : two.event_lines) events += line + "\n";
+  const auto files = run_drawings("two", {two.timeline_csv, events, run_summary(two, no_robot).dump()});
+  const std::string& gait = files.at(1).second;
+  // The test-only model is in no config, so its two panels are numbered.
+  CHECK_THAT(gait, Catch::Contains("id=\"torque-joint-1\""));
+  CHECK_THAT(gait, Catch::Contains("id=\"torque-joint-2\""));
+  CHECK_THAT(gait, !Catch::Contains("id=\"torque-joint-3\""));
+  CHECK_THAT(gait, !Catch::Contains("torque-knee"));
+  // The three-dof robot's config names them.
+  const RobotConfig three = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/three-dof-leg.json");
+  const RunResult r = walk(three.model);
+  events.clear();
+  for (const std::string& line : r.event_lines) events += line + "\n";
+  nlohmann::json config = no_robot;
+  config["robot"] = three.source;
+  const std::string gait3 = run_drawings("three", {r.timeline_csv, events, run_summary(r, config).dump()}).at(1).second;
+  for (const char* id : {"torque-hip-yaw", "torque-hip-pitch", "torque-knee"}) CHECK_THAT(gait3, Catch::Contains(id));
+  CHECK_THAT(gait3, Catch::Contains("knee τ3 [N·m]"));
 }

@@ -59,11 +59,13 @@ std::string ActuatorSampler::csv_header() const {
     if (!joints_[leg]) continue;
     const std::string n(leg_name(leg));
     const int joints = joints_[leg]->leg().joint_count();
-    h += "," + n + "_z";
-    for (const char* column : {"_q", "_qd", "_tau"}) {
-      if (std::string(column) == "_tau" && !has_forces()) continue;
+    const auto per_joint = [&](const char* column) {
       for (int k = 1; k <= joints; ++k) h += "," + n + column + std::to_string(k);
-    }
+    };
+    h += "," + n + "_z";
+    per_joint("_q");
+    per_joint("_qd");
+    if (has_forces()) per_joint("_tau");
   }
   return h;
 }
