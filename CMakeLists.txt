@@ -64,6 +64,7 @@ add_library(crawlsim_core STATIC
   src/core/counter_random.cpp
   src/core/format.cpp
   src/robot/reachable_area.cpp
+  src/robot/leg_kinematics.cpp
   src/robot/three_dof_leg.cpp
   src/robot/robot_model.cpp
   src/robot/crawl_sequence.cpp

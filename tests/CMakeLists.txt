@@ -14,6 +14,9 @@ add_executable(crawlsim_tests
   test_starts.cpp
   test_terrain.cpp
   test_sim_loop.cpp
+  test_leg_kinematics.cpp
+  sim_fixture.hpp
+  timeline_table.hpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/core/errors.hpp"
@@ -67,7 +68,7 @@ TEST_CASE("no touchdown of the free gaits is ever on forbidden ground, nor close
           const auto terrain = cells(density, seed, robot);
           const RunResult r = run_on(robot, terrain, m.type, 0.15, mode, m.crab_angle, m.radius);
           INFO(motion_type_name(m.type) << " " << gait_mode_name(mode) << " density " << density << " seed " << seed);
-          CHECK(r.failure_reason != "foot landed in a forbidden zone");
+          CHECK_FALSE(test::failed_with(r, test::failure::kFootInForbiddenZone));
           runs_walking += r.success;
           for (const auto& e : r.events())
             if (e.at("event") == "touchdown") {
@@ -93,8 +94,9 @@ TEST_CASE("a zone over LF's whole reachable area but a 2-mm hole at its foot mak
   CHECK(t.terrain.forbidden(Vec2(0.3, 0.5)));
   CHECK_FALSE(t.terrain.forbidden(Vec2(0.6, 0.55)));
   const auto motion = make_motion(MotionSpec{MotionType::Crab, 0.3}, robot.model.com_B);
-  std::array<Vec2, kLegCount> feet;
-  for (LegId leg : kAllLegs) feet[static_cast<std::size_t>(index(leg))] = robot.model.leg(leg).initial_foot_B;
+  PerLeg<Vec2> stance;
+  for (LegId leg : kAllLegs) stance[leg] = robot.model.leg(leg).initial_foot_B;
+  const auto& feet = stance.array();
   const GaitGenerator free_ground(robot.model, *motion, GaitParams{});
   REQUIRE(free_ground.calculate(0.0, LegId::LF, feet).found);
   const GaitGenerator on_zone(robot.model, *motion, GaitParams{}, KernelKind::Filtered, &t.terrain);
@@ -111,8 +113,7 @@ TEST_CASE("the periodic gait fails where its schedule puts a foot on forbidden g
   const RobotModel robot = default_robot().model;
   const auto terrain = cells(0.3, 4, robot);
   const RunResult periodic = run_on(robot, terrain, MotionType::Crab, 0.2, GaitMode::Periodic);
-  CHECK_FALSE(periodic.success);
-  CHECK(periodic.failure_reason == "periodic gait: scheduled foothold in a forbidden zone");
+  CHECK(test::failed_with(periodic, test::failure::kPeriodicFootholdForbidden));
   const RunResult wave = run_on(robot, terrain, MotionType::Crab, 0.2, GaitMode::Wave);
   CHECK(wave.success);
 }

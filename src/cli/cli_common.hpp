@@ -14,7 +14,7 @@
 
 namespace crawlsim::cli {
 
-/// Exit codes (defined once in io/config_error.hpp, docs/outputs.md).
+/// Exit codes (defined once in core/errors.hpp, docs/outputs.md).
 inline constexpr int kExitOk = exit_code::kOk;
 inline constexpr int kExitFailed = exit_code::kFailed;
 inline constexpr int kExitBadInput = exit_code::kBadInput;

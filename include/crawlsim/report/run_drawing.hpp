@@ -15,7 +15,7 @@ namespace crawlsim {
 /// Both written atomically.
 void draw_run(const std::string& dir);
 
-/// @brief The texts of a run folder's three files (sim/run_writer.hpp writes them).
+/// @brief The texts of a run folder's three files (io/run_writer.hpp writes them).
 struct RunTexts {
   std::string timeline_csv;
   std::string events_jsonl;
