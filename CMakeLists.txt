@@ -86,11 +86,16 @@ add_library(crawlsim_core STATIC
   src/terrain/forbidden_cut.cpp
   src/io/terrain_config.cpp
   src/report/svg_writer.cpp
+  src/report/report_data.cpp
+  src/report/report_figures.cpp
+  src/report/report_results.cpp
+  src/report/report_sections.cpp
   src/report/report.cpp
   src/report/markdown_html.cpp
   src/report/robot_drawing.cpp
   src/report/terrain_drawing.cpp
   src/report/explain.cpp
+  src/report/run_data.cpp
   src/report/run_drawing.cpp
   src/report/actuator_table.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp

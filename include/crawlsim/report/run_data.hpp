@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crawlsim/core/leg_id.hpp"
+
+namespace crawlsim {
+
+class Terrain;
+
+/// @brief One row of a run's timeline.csv.
+struct RunSample {
+  double t, com_x, com_y, margin;
+  std::array<double, kLegCount> km;
+  std::array<Vec2, kLegCount> feet;
+  std::array<double, kLegCount> fz;                  ///< NaN when the run has no forces
+  std::array<std::array<double, 3>, kLegCount> tau;  ///< NaN when absent
+};
+
+/// @brief A run's timeline.csv: its samples and which optional columns it has.
+struct RunTimeline {
+  std::vector<RunSample> samples;
+  bool forces = false, torques = false;
+};
+
+/// @brief One line of a run's events.jsonl (touchdown, lift or another kind).
+struct RunEvent {
+  std::string kind;
+  LegId leg = LegId::LF;
+  Vec2 at{0.0, 0.0};
+  double t = 0.0, touchdown_t = 0.0;
+};
+
+/// @brief What the drawings need of a run's summary.json.
+struct RunSummary {
+  bool success = false;
+  double end_time = 0.0;
+  std::optional<double> failure_time;
+  std::string failure_reason, failure_leg, motion_type, gait_mode;
+  double speed = 0.0;
+  std::shared_ptr<const Terrain> terrain;  ///< config.terrain, when the run had one
+};
+/// timeline.csv's text (`path` names it in messages); ConfigError when malformed or empty.
+RunTimeline read_timeline(const std::string& text, const std::string& path);
+/// events.jsonl's text; ConfigError naming path:line for a malformed line.
+std::vector<RunEvent> read_events(const std::string& text, const std::string& path);
+/// summary.json's text; `last_sample_t` is the end time when the summary gives none.
+RunSummary read_summary(const std::string& text, const std::string& path, double last_sample_t);
+
+}  // namespace crawlsim
