@@ -95,6 +95,9 @@ add_library(crawlsim_core STATIC
   src/report/robot_drawing.cpp
   src/report/terrain_drawing.cpp
   src/report/explain.cpp
+  src/report/explain_input.cpp
+  src/report/explain_svg.cpp
+  src/report/label_placer.cpp
   src/report/run_data.cpp
   src/report/run_drawing.cpp
   src/report/actuator_table.cpp

@@ -45,6 +45,35 @@ if [ -n "$n" ]; then
 else
   fail "the 1.0 m/s run had no failing decision"
 fi
+# Labels do not overlap, on terrain too (every decision of a run): each <text>'s box is measured
+# as the figure places it (0.62 em per character, 0.68 bold; 0.8 em above the baseline, 0.2 below).
+labels_overlap() {
+  python3 - "$1" <<'PY'
+import html, re, sys
+boxes = []
+for m in re.finditer(r'<text ([^>]*)>([^<]*)</text>', open(sys.argv[1], encoding="utf-8").read()):
+    a = dict(re.findall(r'([\w-]+)="([^"]*)"', m.group(1)))
+    if "transform" in a:
+        continue
+    s, size = html.unescape(m.group(2)), float(a["font-size"])
+    w = len(s) * size * (0.68 if a.get("font-weight") == "bold" else 0.62)
+    x, y, anchor = float(a["x"]), float(a["y"]), a.get("text-anchor", "start")
+    x0 = x - w / 2 if anchor == "middle" else x - w if anchor == "end" else x
+    boxes.append((x0 + 1e-6, y - 0.8 * size + 1e-6, x0 + w - 1e-6, y + 0.2 * size - 1e-6, s))
+bad = [(p[4], q[4]) for i, p in enumerate(boxes) for q in boxes[i + 1:]
+       if p[0] < q[2] and q[0] < p[2] and p[1] < q[3] and q[1] < p[3]]
+print("; ".join("%r over %r" % b for b in bad))
+sys.exit(1 if bad else 0)
+PY
+}
+"$bin" terrain --density 0.2 --seed 7 --out "$tmp/d20.json" >/dev/null || fail "terrain for the label check"
+"$bin" simulate --terrain "$tmp/d20.json" --speed 0.2 --duration 6 --out "$tmp/d20" -q || fail "simulate on terrain for the label check"
+decisions=$(grep -c '"event":"decision"' "$tmp/d20/events.jsonl")
+[ "$decisions" -ge 8 ] || fail "the terrain run has only $decisions decisions"
+for n in $(seq 1 "$decisions"); do
+  "$bin" explain --run "$tmp/d20" --decision "$n" --out "$tmp/lbl" >/dev/null
+  why=$(labels_overlap "$tmp/lbl/explain.svg") || fail "explain.svg of terrain decision $n has overlapping labels: $why"
+done
 "$bin" explain --run "$tmp/fwd" --decision 100000 --out "$tmp/ex3" >/dev/null 2>&1; [ $? -eq 2 ] || fail "a missing decision exits 2"
 # README's and explain --help's "why none was found" example really finds none.
 "$bin" simulate --speed 1.0 --out "$tmp/fast" -q

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+#include <array>
+#include <cmath>
+
+#include "crawlsim/core/format.hpp"
+#include "crawlsim/experiment/start_stance.hpp"
+#include "crawlsim/io/config_error.hpp"
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/line_files.hpp"
+#include "crawlsim/io/gait_config.hpp"
+#include "crawlsim/io/motion_config.hpp"
+#include "crawlsim/io/terrain_config.hpp"
+#include "crawlsim/report/explain.hpp"
+
+namespace crawlsim {
+
+namespace {
+
+std::string f3(double v) { return format_double(v, "%.3f"); }
+
+LegId event_leg(const JsonNode& e, const std::string& key) {
+  const JsonNode n = e.at(key);
+  const auto leg = parse_leg(n.as_string());
+  if (!leg) n.fail("unknown leg name (expected LF, RF, RR or LR)");
+  return *leg;
+}
+}  // namespace
+
+ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
+                                      const GaitParams& gait) {
+  const nlohmann::json doc = load_json_file(path, kMaxConfigBytes);
+  const JsonNode root(doc, path, "");
+  root.allow_only({"t", "lt", "feet"});
+  ExplainInput in;
+  in.robot = robot;
+  in.motion = motion;
+  in.gait = gait;
+  in.t = root.number_in("t", 0.0, limits::kMaxDuration);
+  const JsonNode lt = root.at("lt");
+  const auto leg = parse_leg(lt.as_string());
+  if (!leg) lt.fail("unknown leg name");
+  in.lt = *leg;
+  const JsonNode feet = root.at("feet");
+  feet.allow_only({"LF", "RF", "RR", "LR"});
+  if (gait.mode == GaitMode::Periodic)
+    throw UsageError("crawlsim explain --state: the periodic gait has no foothold search to explain (use wave or random)");
+  const auto profile = make_motion(motion, robot.model.com_B);
+  const Pose2 pose = profile->body_pose(profile->path_length(in.t));
+  for (LegId l : kAllLegs) {
+    const JsonNode f = feet.at(std::string(leg_name(l)));
+    Vec2& foot = in.feet_W[static_cast<std::size_t>(index(l))];
+    foot = limits::world_point(f);
+    if (!robot.model.leg(l).area.contains_B(pose.to_body(foot)))
+      f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area at t = " + format_double(in.t, "%.6g") + " s");
+  }
+  in.source = "state " + path;
+  return in;
+}
+
+ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> decision, std::optional<double> time) {
+  const nlohmann::json summary = load_json_file(dir + "/summary.json");
+  const JsonNode cfg(summary, dir + "/summary.json", "");
+  const JsonNode config = cfg.at("config");
+  ExplainInput in;
+  in.robot = parse_robot(config.at("robot").raw(), dir + "/summary.json#/config/robot");
+  in.motion = parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion");
+  in.gait = parse_gait(config.at("gait").raw(), dir + "/summary.json#/config/gait");
+  if (config.has("terrain")) {
+    TerrainConfig t = parse_terrain(config.at("terrain").raw(), dir + "/summary.json#/config/terrain");
+    in.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
+  }
+  if (config.has("start")) {
+    const JsonNode start = config.at("start");
+    StartStance stance;
+    stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
+    const JsonNode feet = start.at("feet_B");
+    for (LegId l : kAllLegs) {
+      const JsonNode f = feet.at(std::string(leg_name(l)));
+      Vec2& foot = stance.feet_B[static_cast<std::size_t>(index(l))];
+      foot = f.as_vec2();
+      if (!in.robot.model.leg(l).area.contains_B(foot)) f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area");
+    }
+    in.robot.model = with_stance(in.robot.model, stance);
+  }
+  in.feet_W = in.robot.model.initial_feet_B(in.motion.crab_angle);
+  const std::string events_path = dir + "/events.jsonl";
+  int count = 0;
+  bool found = false;
+  std::string found_where;
+  std::array<Vec2, kLegCount> feet = in.feet_W;
+  bool done = false;  // every line is still read, so that a malformed one is reported
+  for_each_jsonl(read_input_file(events_path), events_path, [&](const JsonLine& l) {
+    const JsonNode e(l.value, l.where(events_path), "");
+    const std::string kind = e.string("event");
+    const double t = e.number_in("t", 0.0, limits::kMaxDuration);
+    if (done) return true;
+    if (kind == "touchdown") {
+      feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
+    } else if (kind == "decision") {
+      ++count;
+      if ((decision && count == *decision) || (time && t <= *time + 1e-12)) {
+        in.t = t;
+        in.lt = event_leg(e, "LT");
+        in.feet_W = feet;
+        found = true;
+        found_where = l.where(events_path);
+        done = decision.has_value();
+      }
+      done = done || (time && t > *time + 1e-12);
+    }
+    return true;
+  });
+  if (!found)
+    throw UsageError(dir + "/events.jsonl has no " +
+                     (decision ? "decision number " + std::to_string(*decision) + " (it has " + std::to_string(count) + ")"
+                               : "decision at or before t = " + f3(*time) + " s"));
+  const auto profile = make_motion(in.motion, in.robot.model.com_B);
+  const Pose2 pose = profile->body_pose(profile->path_length(in.t));
+  for (LegId l : kAllLegs)
+    if (!in.robot.model.leg(l).area.contains_B(pose.to_body(in.feet_W[static_cast<std::size_t>(index(l))])))
+      throw ConfigError(found_where, "", "the feet rebuilt from the run put " + std::string(leg_name(l)) +
+                                             " outside its reachable area at this decision (an edited run folder?)");
+  in.source = "from " + dir + (decision ? ", decision " + std::to_string(*decision) : ", t <= " + f3(*time) + " s");
+  return in;
+}
+}  // namespace crawlsim
