@@ -36,7 +36,7 @@ int cmd_explain(const std::vector<std::string>& args) {
   desc.add_options()("help,h", "show this help")
       ("run", po::value<std::string>(), "a simulate output folder")
       ("decision", po::value<int>(), "with --run: the N-th S1 decision (1-based) in events.jsonl")
-      ("time", po::value<double>(), "with --run: the last decision at or before t [s]")
+      ("time", po::value<double>(), "with --run: the last decision at or before t [s] (past the run's end: its last decision, with a note)")
       ("state", po::value<std::string>(), "a state file {\"t\", \"lt\", \"feet\": {...}}")
       ("robot", po::value<std::string>(), "with --state: robot config (default: embedded)")
       ("motion", po::value<std::string>(), "with --state: motion file")
@@ -73,6 +73,7 @@ int cmd_explain(const std::vector<std::string>& args) {
   }
   in.kernel = kernel_option(vm);
   const ExplainOutput out = explain_decision(in);
+  if (const std::string note = explain_time_note(in); !note.empty()) std::cerr << "crawlsim explain: note: " << note << "\n";
   const std::string dir = vm["out"].as<std::string>();
   ensure_directory(dir);
   write_files_atomic({{dir + "/explain.svg", explain_svg(in, out)}, {dir + "/explain.json", explain_json(in, out).dump(2) + "\n"}});

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
@@ -20,6 +21,12 @@ nlohmann::json region_json(const ConvexRegion& r) {
 }
 
 }  // namespace
+
+std::string explain_time_note(const ExplainInput& in) {
+  if (!in.time_request || !in.time_request->past_end()) return "";
+  return "--time " + format_double(in.time_request->t, "%g") + " s is past the run's end (" + format_double(in.time_request->run_end, "%.3f") +
+         " s): explaining its last decision, at t = " + format_double(in.t, "%.3f") + " s";
+}
 
 ExplainOutput explain_decision(const ExplainInput& in) {
   const auto motion = make_motion(in.motion, in.robot.model.com_B);
@@ -72,6 +79,10 @@ nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out) {
   for (const NltAttempt& a : d.attempts)
     tried.push_back({{"NLT", std::string(leg_name(a.nlt))}, {"pieces", a.pieces}, {"rejected", a.rejected}});
   j["NLT_tried"] = tried;
+  if (in.time_request) {
+    j["time_request"] = {{"t", in.time_request->t}, {"run_end_time", in.time_request->run_end}, {"past_run_end", in.time_request->past_end()}};
+    if (in.time_request->past_end()) j["time_request"]["note"] = explain_time_note(in);
+  }
   j["config"] = {{"motion", motion_to_json(in.motion)}, {"gait", gait_to_json(in.gait, true)}, {"robot_file", in.robot.file}};
   return j;
 }

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -25,6 +26,19 @@ LegId event_leg(const JsonNode& e, const std::string& key) {
   if (!leg) n.fail("unknown leg name (expected LF, RF, RR or LR)");
   return *leg;
 }
+StartStance start_stance(const JsonNode& start, const RobotModel& robot) {
+  StartStance stance;
+  stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
+  const JsonNode feet = start.at("feet_B");
+  for (LegId l : kAllLegs) {
+    const JsonNode f = feet.at(std::string(leg_name(l)));
+    Vec2& foot = stance.feet_B[static_cast<std::size_t>(index(l))];
+    foot = f.as_vec2();
+    if (!robot.leg(l).area.contains_B(foot)) f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area");
+  }
+  return stance;
+}
+
 }  // namespace
 
 ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
@@ -70,19 +84,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
     TerrainConfig t = parse_terrain(config.at("terrain").raw(), dir + "/summary.json#/config/terrain");
     in.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
   }
-  if (config.has("start")) {
-    const JsonNode start = config.at("start");
-    StartStance stance;
-    stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
-    const JsonNode feet = start.at("feet_B");
-    for (LegId l : kAllLegs) {
-      const JsonNode f = feet.at(std::string(leg_name(l)));
-      Vec2& foot = stance.feet_B[static_cast<std::size_t>(index(l))];
-      foot = f.as_vec2();
-      if (!in.robot.model.leg(l).area.contains_B(foot)) f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area");
-    }
-    in.robot.model = with_stance(in.robot.model, stance);
-  }
+  if (config.has("start")) in.robot.model = with_stance(in.robot.model, start_stance(config.at("start"), in.robot.model));
   in.feet_W = in.robot.model.initial_feet_B(in.motion.crab_angle);
   const std::string events_path = dir + "/events.jsonl";
   int count = 0;
@@ -90,10 +92,12 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   std::string found_where;
   std::array<Vec2, kLegCount> feet = in.feet_W;
   bool done = false;  // every line is still read, so that a malformed one is reported
+  double last_event_t = 0.0;
   for_each_jsonl(read_input_file(events_path), events_path, [&](const JsonLine& l) {
     const JsonNode e(l.value, l.where(events_path), "");
     const std::string kind = e.string("event");
     const double t = e.number_in("t", 0.0, limits::kMaxDuration);
+    last_event_t = std::max(last_event_t, t);
     if (done) return true;
     if (kind == "touchdown") {
       feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
@@ -122,6 +126,12 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
       throw ConfigError(found_where, "", "the feet rebuilt from the run put " + std::string(leg_name(l)) +
                                              " outside its reachable area at this decision (an edited run folder?)");
   in.source = "from " + dir + (decision ? ", decision " + std::to_string(*decision) : ", t <= " + f3(*time) + " s");
+  if (time) {
+    const double end = cfg.has("end_time") ? cfg.number_in("end_time", 0.0, limits::kMaxDuration) : last_event_t;
+    in.time_request = ExplainTimeRequest{*time, end};
+    if (in.time_request->past_end()) in.source += " (past the run's end)";
+  }
   return in;
 }
+
 }  // namespace crawlsim

@@ -74,6 +74,21 @@ for n in $(seq 1 "$decisions"); do
   "$bin" explain --run "$tmp/d20" --decision "$n" --out "$tmp/lbl" >/dev/null
   why=$(labels_overlap "$tmp/lbl/explain.svg") || fail "explain.svg of terrain decision $n has overlapping labels: $why"
 done
+# --time past the run's end explains the last decision and says so (stderr and explain.json).
+end=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["end_time"])' "$tmp/c45/summary.json")
+last=$(grep '"event":"decision"' "$tmp/c45/events.jsonl" | tail -1 | grep -o '"t":[0-9.e-]*' | cut -d: -f2)
+"$bin" explain --run "$tmp/c45" --time 25 --out "$tmp/late" >/dev/null 2>"$tmp/late.err"
+grep -q "past the run's end" "$tmp/late.err" || fail "explain --time 25 past the run's end ($end s) says nothing on stderr"
+python3 - "$tmp/late/explain.json" "$end" "$last" <<'PY' || fail "explain.json of --time 25 past the run's end does not say so"
+import json, sys
+j = json.load(open(sys.argv[1]))
+r = j.get("time_request", {})
+assert r.get("past_run_end") is True and r.get("t") == 25 and abs(r.get("run_end_time", -1) - float(sys.argv[2])) < 1e-12, r
+assert "past the run's end" in r.get("note", "") and abs(j["t"] - float(sys.argv[3])) < 1e-12, j["t"]
+PY
+"$bin" explain --run "$tmp/c45" --time 0.3 --out "$tmp/early" >/dev/null 2>"$tmp/early.err"
+! grep -q "past the run's end" "$tmp/early.err" && grep -q '"past_run_end": false' "$tmp/early/explain.json" ||
+  fail "explain --time inside the run notes a past end"
 "$bin" explain --run "$tmp/fwd" --decision 100000 --out "$tmp/ex3" >/dev/null 2>&1; [ $? -eq 2 ] || fail "a missing decision exits 2"
 # README's and explain --help's "why none was found" example really finds none.
 "$bin" simulate --speed 1.0 --out "$tmp/fast" -q

@@ -15,6 +15,14 @@ namespace crawlsim {
 
 struct DecisionTrace;
 
+/// @brief `explain --run DIR --time T`: the instant asked for and the run's end [s]. Past the end
+/// the run's last decision is explained, and explain says so (stderr, explain.json).
+struct ExplainTimeRequest {
+  double t = 0.0;
+  double run_end = 0.0;  ///< summary.json's end_time (the failure time of a failed run)
+  bool past_end() const { return t > run_end + 1e-12; }
+};
+
 /// @brief A state for one S1 decision: robot, motion, gait, time [s], the leg LT and the feet.
 struct ExplainInput {
   RobotConfig robot;
@@ -29,6 +37,7 @@ struct ExplainInput {
   KernelKind kernel = KernelKind::Filtered;
   /// Forbidden ground (from the run's summary.json, or --terrain with --state); may be null.
   std::shared_ptr<const Terrain> terrain;
+  std::optional<ExplainTimeRequest> time_request;  ///< with --run DIR --time T
 };
 
 /// @brief The decision and every area behind it, computed by GaitGenerator::calculate itself.
@@ -43,6 +52,10 @@ ExplainOutput explain_decision(const ExplainInput& in);
 std::string explain_svg(const ExplainInput& in, const ExplainOutput& out);
 /// Every area's vertices as exact rationals (strings) and doubles, and the decision.
 nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out);
+
+/// With a --time past the run's end: the note saying that the run's last decision is explained
+/// instead (explain prints it on stderr and writes it to explain.json); "" otherwise.
+std::string explain_time_note(const ExplainInput& in);
 
 /// A state file: {"t": s, "lt": "LF", "feet": {"LF": [x, y], ...}} (robot, motion, gait given apart).
 ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
