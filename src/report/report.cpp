@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/report.hpp"
 
+#include <array>
 #include <filesystem>
 
 #include "crawlsim/io/atomic_file.hpp"
@@ -20,6 +21,17 @@ constexpr const char* kHtmlHead =
     "th{background:#eee}img{max-width:100%;margin:1em 0;border:1px solid #ddd}"
     "code{background:#f4f4f4;padding:0 3px;border-radius:3px}</style></head><body>\n";
 constexpr const char* kHtmlFoot = "</body></html>\n";
+constexpr std::array<const char*, 6> kReportFigures{"robot.svg",           "fig13a.svg",  "fig13b.svg", "fig13c.svg",
+                                                    "success_forward.svg", "terrain.svg"};
+
+void remove_stale_figures(const std::string& dir, const ReportFiles& written) {
+  namespace fs = std::filesystem;
+  for (const char* name : kReportFigures) {
+    const std::string path = dir + "/" + name;
+    std::error_code ec;
+    if (!written.count(path) && fs::is_regular_file(fs::symlink_status(path, ec))) fs::remove(path, ec);
+  }
+}
 
 std::string report_markdown(const ReportData& data, ReportFiles& files) {
   const std::string& dir = data.dir;
@@ -39,14 +51,13 @@ std::string report_markdown(const ReportData& data, ReportFiles& files) {
 }  // namespace
 
 std::string write_report(const std::string& dir) {
-  namespace fs = std::filesystem;
   const ReportData data = load_report_data(dir);
   ReportFiles files;
   const std::string md = report_markdown(data, files);
   files[dir + "/report.md"] = md;
   files[dir + "/report.html"] = kHtmlHead + markdown_to_html(md) + kHtmlFoot;
   write_files_atomic({files.begin(), files.end()});
-  if (!files.count(dir + "/success_forward.svg")) fs::remove(dir + "/success_forward.svg");
+  remove_stale_figures(dir, files);
   return dir + "/report.html";
 }
 

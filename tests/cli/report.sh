@@ -52,6 +52,16 @@ PY
 )
 grep -qxF "$expected" "$tmp/r/report.md" || { echo "FAIL: the report's turn line is not: $expected"; grep "normal turns" "$tmp/r/report.md"; fails=$((fails + 1)); }
 grep -q "0.4 m/s" "$tmp/r/report.md" || { echo "FAIL: report lacks the paper's 0.4 m/s"; fails=$((fails + 1)); }
+# Re-rendering a report folder whose sweeps changed removes the figures it no longer draws (regular
+# files of its own names only): crab-turn removed -> no fig13c.svg; a symlink and other files stay.
+cp -r "$tmp/r" "$tmp/r2" && rm -r "$tmp/r2/crab-turn" && echo '<svg/>' > "$tmp/r2/mine.svg" && ln -sf mine.svg "$tmp/r2/success_forward.svg"
+"$bin" report "$tmp/r2" >/dev/null || { echo "FAIL: report after removing the crab-turn sweep"; fails=$((fails + 1)); }
+[ ! -e "$tmp/r2/fig13c.svg" ] || { echo "FAIL: a stale fig13c.svg is left after the crab-turn sweep was removed"; fails=$((fails + 1)); }
+! grep -q "fig13c" "$tmp/r2/report.md" || { echo "FAIL: report.md still shows fig13c"; fails=$((fails + 1)); }
+[ -s "$tmp/r2/fig13a.svg" ] && [ -s "$tmp/r2/fig13b.svg" ] && [ -s "$tmp/r2/mine.svg" ] && [ -L "$tmp/r2/success_forward.svg" ] ||
+  { echo "FAIL: re-rendering removed a figure it draws, a file it did not write or a symlink"; fails=$((fails + 1)); }
+rm -r "$tmp/r2/turn" && "$bin" report "$tmp/r2" >/dev/null && [ ! -e "$tmp/r2/fig13b.svg" ] && [ -s "$tmp/r2/fig13a.svg" ] ||
+  { echo "FAIL: a stale fig13b.svg is left after the turn sweep was removed"; fails=$((fails + 1)); }
 # a robot that breaks eq. (4)'s assumptions (d > l): no V_max, no percentages, empty V_max cells;
 # the output folder's name has a pipe, which must not split the provenance table's command cell
 sq="$(dirname "$0")/../../configs/robots/square-diagonal.json"
