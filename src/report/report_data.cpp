@@ -14,6 +14,7 @@
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/markdown_html.hpp"
+#include "crawlsim/theory/paper_reference.hpp"
 
 namespace crawlsim {
 
@@ -222,7 +223,7 @@ ReportData load_report_data(const std::string& dir) {
   load_panels(data);
   if (data.panels.empty() && data.terrain_rows.empty())
     throw UsageError(dir + " holds no sweep results ({crab,turn,crab-turn,terrain}/max_velocity.csv)");
-  data.vmax_paper = (0.51 - 0.08) / (3 * 0.14);
+  data.vmax_paper = (paper::kLStep - paper::kA) / (3 * paper::kTStep);
   load_vmax(data);
   load_robot_line(data);
   data.duration = "the sweep's duration";

@@ -7,6 +7,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/report/svg_writer.hpp"
+#include "crawlsim/theory/paper_reference.hpp"
 
 namespace crawlsim {
 
@@ -233,7 +234,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   }
   if (has_start_spread(rows)) svg.text(12, H - 20, spread_note(rows), 10, "start", SvgWriter::kTheory);
   svg.begin_group("paper");
-  for (const auto& [v, deg] : {std::pair<double, double>{0.4, 0.0}, {0.75, 45.0}}) {
+  for (const auto& [v, deg] : {std::pair<double, double>{paper::kForwardSpeed, 0.0}, {paper::kBestCrabSpeed, paper::kBestCrabAngleDeg}}) {
     const double a = deg * kPi / 180.0;
     svg.circle(cx + R * v / vscale * std::cos(a), cy - R * v / vscale * std::sin(a), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
   }
@@ -268,9 +269,10 @@ std::string radius_speed_figure(const std::vector<MaxVelocityRow>& rows, const s
   svg.end_group();
   if (mark_paper_turns) {
     svg.begin_group("paper");
-    svg.polyline({{X(0.45), Y(0.1)}, {X(rmax), Y(0.1)}}, SvgWriter::kPaper, 1.5, false, "none", "2,3");
-    svg.circle(X(0.45), Y(0.1), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
-    svg.text(X(0.45) + 8, Y(0.1) - 8, "paper: >= 0.1 m/s for r > 0.45 m", 11);
+    const double r0 = paper::kTurnMinRadius, v0 = paper::kTurnSpeed;
+    svg.polyline({{X(r0), Y(v0)}, {X(rmax), Y(v0)}}, SvgWriter::kPaper, 1.5, false, "none", "2,3");
+    svg.circle(X(r0), Y(v0), 5, SvgWriter::kPaper, "#f1c40f", 1.5);
+    svg.text(X(r0) + 8, Y(v0) - 8, "paper: >= " + format_double(v0, "%g") + " m/s for r > " + format_double(r0, "%g") + " m", 11);
     svg.end_group();
   }
   for (const std::string gait : {"periodic", "wave", "random"}) {

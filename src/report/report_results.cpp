@@ -7,12 +7,16 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/report/report_figures.hpp"
+#include "crawlsim/theory/paper_reference.hpp"
 
 namespace crawlsim {
 
 namespace {
 
+const std::string kBestAngle = paper::kBestCrabAngleName;
+
 std::string f2(double v) { return format_double(v, "%.2f"); }
+std::string g(double v) { return format_double(v, "%g"); }
 
 double best_speed(const std::vector<MaxVelocityRow>& rows, const std::string& gait, double* at = nullptr) {
   double b = 0.0;
@@ -60,9 +64,11 @@ std::string crab_rows(const ReportData& data, const std::vector<MaxVelocityRow>&
   double at = 0.0;
   const double wmax = best_speed(c, "wave", &at);
   std::string md;
-  md += "| wave gait, straight forward (crab angle 0) | 0.4 m/s (40 %) | " + speed_at_angle(c, "wave", 0) + " |\n";
-  md += "| wave gait, crab angle π/4 | 0.75 m/s (75 %) | " + speed_at_angle(c, "wave", 45) + " |\n";
-  md += "| wave gait, best crab angle | 0.75 m/s at π/4 | " + f2(wmax) + " m/s at " + f2(at * 180 / kPi) + "°" + of_vmax(data, wmax) + " |\n";
+  md += "| wave gait, straight forward (crab angle 0) | " + g(paper::kForwardSpeed) + " m/s (" + g(paper::kForwardPercent) + " %) | " +
+        speed_at_angle(c, "wave", 0) + " |\n";
+  md += "| wave gait, crab angle " + kBestAngle + " | " + g(paper::kBestCrabSpeed) + " m/s (" + g(paper::kBestCrabPercent) + " %) | " +
+        speed_at_angle(c, "wave", paper::kBestCrabAngleDeg) + " |\n";
+  md += "| wave gait, best crab angle | " + g(paper::kBestCrabSpeed) + " m/s at " + kBestAngle + " | " + f2(wmax) + " m/s at " + f2(at * 180 / kPi) + "°" + of_vmax(data, wmax) + " |\n";
   md += "| random gait, straight motion | poor | forward " + speed_at_angle(c, "random", 0) + ", best " + f2(best_speed(c, "random")) +
         " m/s |\n";
   bool periodic = false;
@@ -81,8 +87,9 @@ std::string crab_rows(const ReportData& data, const std::vector<MaxVelocityRow>&
 
 std::string turn_rows(const ReportData& data, const std::vector<MaxVelocityRow>& t) {
   const auto& success = data.turn_success;
-  return "| normal turns walk 0.1 m/s (every start, left turns) | for r > 0.45 m | wave: " + turn_radii_holding(success, "wave", 0.1) +
-         "; random: " + turn_radii_holding(success, "random", 0.1) + " |\n" +
+  return "| normal turns walk " + g(paper::kTurnSpeed) + " m/s (every start, left turns) | for r > " + g(paper::kTurnMinRadius) +
+         " m | wave: " + turn_radii_holding(success, "wave", paper::kTurnSpeed) +
+         "; random: " + turn_radii_holding(success, "random", paper::kTurnSpeed) + " |\n" +
          "| normal turns: better gait | random | wave best " + f2(best_speed(t, "wave")) + " m/s, random best " +
          f2(best_speed(t, "random")) + " m/s |\n";
 }
@@ -104,7 +111,8 @@ std::string results_section(const ReportData& data, ReportFiles& files) {
         "speed whose run (" + data.duration + ") succeeded (success need not be monotone in speed; `max_velocity.csv` also gives the highest "
         "speed below which every grid speed succeeded).\n\n";
   md += "| quantity | paper | crawlsim |\n|---|---|---|\n";
-  md += "| theoretical V_max, eq. (5) (l_step 0.51, t_step 0.14, a 0.08) | 1 m/s | " + f2(data.vmax_paper) + " m/s |\n";
+  md += "| theoretical V_max, eq. (5) (l_step " + g(paper::kLStep) + ", t_step " + g(paper::kTStep) + ", a " + g(paper::kA) + ") | " +
+        g(paper::kVmax) + " m/s | " + f2(data.vmax_paper) + " m/s |\n";
   md += "| V_max from the robot geometry, eqs. (2)+(4) | — | " +
         (data.vmax_geom > 0 ? f2(data.vmax_geom) + " m/s" : std::string("does not apply to this robot (`crawlsim vmax` says why)")) + " |\n";
   if (const auto c = data.panels.find("crab"); c != data.panels.end()) {
@@ -131,16 +139,16 @@ std::string starts_table(const std::vector<MaxVelocityRow>& crab, const std::vec
                            const std::string& duration) {
   if (!has_start_spread(crab)) return "";
   std::string out;
-  for (const auto& [deg, name] : {std::pair<double, const char*>{0.0, "forward (0)"}, {45.0, "π/4"}, {90.0, "π/2"}, {180.0, "π"}}) {
+  for (const auto& [deg, name] : {std::pair<double, const char*>{0.0, "forward (0)"}, {paper::kBestCrabAngleDeg, paper::kBestCrabAngleName}, {90.0, "π/2"}, {180.0, "π"}}) {
     const double a = deg * kPi / 180.0;
     out += std::string("| ") + name;
     for (const std::string gait : {"wave", "random"}) {
       const MaxVelocityRow* row = nullptr;
       for (const auto& r : crab)
         if (r.gait == gait && r.direction == "left" && std::abs(r.param - a) < 1e-6 && r.spread) row = &r;
-      std::string reach = "(0.75 m/s not swept)";
+      std::string reach = "(" + g(paper::kBestCrabSpeed) + " m/s not swept)";
       for (const auto& s : success)
-        if (s.gait == gait && s.direction == "left" && std::abs(s.param - a) < 1e-6 && std::abs(s.speed - 0.75) < 1e-9)
+        if (s.gait == gait && s.direction == "left" && std::abs(s.param - a) < 1e-6 && std::abs(s.speed - paper::kBestCrabSpeed) < 1e-9)
           reach = std::to_string(s.successes) + "/" + std::to_string(s.starts) + " (" +
                   format_double(100.0 * s.successes / s.starts, "%.0f") + " %)";
       out += row ? " | " + f2((*row->spread)[2]) + " m/s (" + f2((*row->spread)[1]) + "–" + f2((*row->spread)[3]) + ") | " + reach +
@@ -149,11 +157,12 @@ std::string starts_table(const std::vector<MaxVelocityRow>& crab, const std::vec
     }
     out += " |\n";
   }
-  return "## Starts: capability or luck?\n\nThe paper calls its 0.75 m/s at π/4 a \"lucky coincidence\" of the initial "
+  const std::string best = g(paper::kBestCrabSpeed) + " m/s";
+  return "## Starts: capability or luck?\n\nThe paper calls its " + best + " at " + kBestAngle + " a \"lucky coincidence\" of the initial "
          "condition. Over the starts of each cell: the median (quartiles) of the highest speed that walked " + duration + ", the "
-         "fraction of starts that walk at 0.75 m/s, and start 0 (the config's stance).\n\n"
-         "| crab angle | wave: median (quartiles) | wave: starts walking 0.75 m/s | wave: start 0 | random: median "
-         "(quartiles) | random: starts walking 0.75 m/s | random: start 0 |\n|---|---|---|---|---|---|---|\n" + out + "\n";
+         "fraction of starts that walk at " + best + ", and start 0 (the config's stance).\n\n"
+         "| crab angle | wave: median (quartiles) | wave: starts walking " + best + " | wave: start 0 | random: median "
+         "(quartiles) | random: starts walking " + best + " | random: start 0 |\n|---|---|---|---|---|---|---|\n" + out + "\n";
 }
 
 std::string terrain_table(const std::vector<MaxVelocityRow>& rows, const std::vector<SuccessRateRow>& success) {

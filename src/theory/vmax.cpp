@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "crawlsim/robot/robot_model.hpp"
+#include "crawlsim/theory/paper_reference.hpp"
 
 namespace crawlsim {
 
@@ -28,7 +29,7 @@ VmaxResult compute_vmax(const VmaxInputs& in) {
       r.violation = buf;
     }
   } else {
-    r.a_used = in.a.value_or(0.08);
+    r.a_used = in.a.value_or(paper::kA);
     r.vmax = (ls - r.a_used) / (3.0 * t);
     r.l_actual = ls + t * r.vmax;
     r.equations.push_back({"(4)", "V = (l_step - a) / (3 t_step)", r.vmax, "a given"});

@@ -7,14 +7,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/theory/paper_reference.hpp"
+
 namespace crawlsim {
 
 struct RobotModel;
 
 /// @brief Inputs of the paper's Sec. 4 speed theory, with where each came from.
 struct VmaxInputs {
-  double l_step = 0.51;  ///< stroke: reachable area's extent along the motion [m]
-  double t_step = 0.14;  ///< time of one step of length l_step [s]
+  double l_step = paper::kLStep;  ///< stroke: reachable area's extent along the motion [m]
+  double t_step = paper::kTStep;  ///< time of one step of length l_step [s]
   std::optional<double> a;  ///< CoM travel while two legs move [m] (eq. 4), given
   std::optional<double> d;  ///< rear leg's foremost to front leg's rearmost position [m]
   std::string source = "paper eq. (5)";
