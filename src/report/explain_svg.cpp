@@ -59,7 +59,6 @@ constexpr AreaStyle kB{"area-B", "B: NLT liftable at s_L", "#16a085"};
 constexpr AreaStyle kC{"area-C", "C: LT in reach k TD_min after s_L", "#7f5b2a"};
 constexpr AreaStyle kCombined{"combined", "combined A∩B∩C∩O∩D", "#1f3a93"};
 
-/// @brief The state drawn: the motion at the decision's instant, the view and the map's labels.
 struct Scene {
   const ExplainInput& in;
   const FootholdDecision& d;

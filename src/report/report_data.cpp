@@ -28,7 +28,6 @@ constexpr std::array<const char*, 7> kActuatorColumns{
     "peak_normal_force_N",   "max_friction_coefficient", "peak_torque_hip_yaw_Nm", "peak_torque_hip_pitch_Nm",
     "peak_torque_knee_Nm",   "peak_joint_speed_rad_s",   "peak_power_W"};
 
-/// The gait name in a CSV cell (ConfigError naming file:line and column unless wave, random or periodic).
 std::string gait_cell(const CsvTable& csv, std::size_t row, std::size_t col) {
   const std::string& g = csv.text(row, col);
   if (!parse_gait_mode(g)) csv.fail(row, col, "expected wave, random or periodic, found \"" + g + "\"");

@@ -13,7 +13,6 @@ namespace crawlsim {
 
 namespace {
 
-/// Grid spacing of a speed or radius axis: `base` up to 10 lines, coarser beyond.
 double axis_step(double top, double base) { return base * std::max(1.0, std::ceil(top / (10.0 * base))); }
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
@@ -30,14 +29,12 @@ const char* gait_colour(const std::string& gait) {
   return gait == "wave" ? SvgWriter::kWave : gait == "random" ? SvgWriter::kRandom : SvgWriter::kPeriodic;
 }
 
-/// A Cartesian plot area: origin (x0, y0) in SVG units, pw × ph wide, values 0…x_top, 0…y_top.
 struct PlotArea {
   double x0, y0, pw, ph, x_top, y_top;
   double X(double x) const { return x0 + pw * x / x_top; }
   double Y(double y) const { return y0 - ph * y / y_top; }
 };
 
-/// Grid lines every x_step / y_step, tick labels (y ticks through `y_text`), axes and labels.
 template <class YText>
 void draw_axes(SvgWriter& svg, const PlotArea& a, double x_step, double y_step, const std::string& x_label,
                const std::string& y_label, YText y_text) {

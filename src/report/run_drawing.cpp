@@ -134,7 +134,6 @@ std::string run_top_view(const std::vector<RunSample>& samples, const RunSummary
   return run.str();
 }
 
-/// @brief A panel of gait.svg: one series (or one per leg) against the time axis.
 struct GaitPanel {
   std::string id;
   double top_y, h;
