@@ -46,17 +46,26 @@ else
   fail "the 1.0 m/s run had no failing decision"
 fi
 # Labels do not overlap, on terrain too (every decision of a run): each <text>'s box is measured
-# as the figure places it (0.62 em per character, 0.68 bold; 0.8 em above the baseline, 0.2 below).
+# as the figure places it (src/report/label_placer.cpp: DejaVu Sans advance widths of ASCII
+# characters, 1 em for others; 0.8 em above the baseline, 0.2 below).
+widths="$(dirname "$0")/../../src/report/label_placer.cpp"
 labels_overlap() {
-  python3 - "$1" <<'PY'
+  python3 - "$1" "$widths" <<'PY'
 import html, re, sys
+src = open(sys.argv[2], encoding="utf-8").read()
+table = {name: [int(v) for v in body.replace("\n", " ").split(",")]
+         for name, body in re.findall(r"std::uint16_t, 95> (kRegular|kBold)\{([^}]*)\}", src)}
+assert len(table.get("kRegular", [])) == 95 and len(table.get("kBold", [])) == 95, "width tables not found"
+def width(s, bold):
+    t = table["kBold" if bold else "kRegular"]
+    return sum(t[ord(c) - 32] / 1000 if 32 <= ord(c) <= 126 else 1.0 for c in s)
 boxes = []
 for m in re.finditer(r'<text ([^>]*)>([^<]*)</text>', open(sys.argv[1], encoding="utf-8").read()):
     a = dict(re.findall(r'([\w-]+)="([^"]*)"', m.group(1)))
     if "transform" in a:
         continue
     s, size = html.unescape(m.group(2)), float(a["font-size"])
-    w = len(s) * size * (0.68 if a.get("font-weight") == "bold" else 0.62)
+    w = width(s, a.get("font-weight") == "bold") * size
     x, y, anchor = float(a["x"]), float(a["y"]), a.get("text-anchor", "start")
     x0 = x - w / 2 if anchor == "middle" else x - w if anchor == "end" else x
     boxes.append((x0 + 1e-6, y - 0.8 * size + 1e-6, x0 + w - 1e-6, y + 0.2 * size - 1e-6, s))

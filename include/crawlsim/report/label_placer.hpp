@@ -19,9 +19,10 @@ struct LabelSpot {
   std::string anchor = "start";
 };
 
-/// The box a text occupies, from its character count (UTF-8 code points) and font size: 0.62 em
-/// per character (0.68 bold), an upper bound for the figures' DejaVu Sans; from 0.8 em above the
-/// baseline to 0.2 em below it. tests/cli/explain.sh measures labels the same way.
+/// The box a text occupies at font size `size`: as wide as its characters' advance widths in the
+/// figures' font, DejaVu Sans (regular or bold; the ASCII widths from the font's hmtx table, in
+/// thousandths of an em rounded up; 1 em for any other character), from 0.8 em above the baseline
+/// to 0.2 em below it. tests/cli/explain.sh measures labels with the same table.
 LabelBox text_box(const LabelSpot& at, const std::string& text, double size, bool bold);
 
 /// @brief Places a figure's labels one after the other so that no two overlap: each goes to the
