@@ -7,6 +7,18 @@
 
 namespace crawlsim {
 
+namespace {
+constexpr const char* kTidyFormat = "%.12g";
+constexpr double kTidyUlps = 4.0;
+}  // namespace
+
+double tidy_decimal(double v) {
+  if (!std::isfinite(v) || v == 0.0) return v;
+  const double t = std::strtod(format_double(v, kTidyFormat).c_str(), nullptr);
+  const double ulp = std::nextafter(std::fabs(v), INFINITY) - std::fabs(v);
+  return std::fabs(t - v) <= kTidyUlps * ulp ? t : v;
+}
+
 std::string format_double(double v, const char* printf_format) {
   char buf[64];
   std::snprintf(buf, sizeof buf, printf_format, v);

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/experiment/start_stance.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -14,6 +17,8 @@
 namespace crawlsim {
 
 namespace {
+
+constexpr std::chrono::milliseconds kProgressPeriod{100};
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -111,10 +116,30 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
                    std::to_string(spec.seed) + ")");
 }
 
-std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain) {
+std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain,
+                                       const StanceProgress& progress) {
   std::vector<StartStance> out;
-  for (int k = 0; k < spec.count; ++k) out.push_back(start_stance(robot, spec, k, terrain));
+  for (int k = 0; k < spec.count; ++k) {
+    out.push_back(start_stance(robot, spec, k, terrain));
+    if (progress) progress(k + 1, spec.count);
+  }
   return out;
+}
+
+StanceProgress stderr_stance_progress(const std::string& label) {
+  struct State {
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+    bool shown = false;
+  };
+  auto state = std::make_shared<State>();
+  return [label, state](int done, int total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - state->last < kProgressPeriod && !(done == total && state->shown)) return;
+    state->last = now;
+    state->shown = true;
+    std::fprintf(stderr, "\r%s: drawing starts %d/%d%s", label.c_str(), done, total, done == total ? "\n" : "   ");
+    std::fflush(stderr);
+  };
 }
 
 RobotModel with_stance(RobotModel robot, const StartStance& stance) {

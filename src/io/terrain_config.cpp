@@ -110,25 +110,38 @@ nlohmann::json cell_terrain_json(const CellField& c, double clearance, const std
             {"clear", {{c.clear_W[0].x(), c.clear_W[0].y()}, {c.clear_W[1].x(), c.clear_W[1].y()}}}}}};
 }
 
-std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell) {
+namespace {
+std::array<Vec2, 2> reach_box(const RobotModel& robot) {
   Vec2 lo = robot.legs[0].area.vertices_B().front(), hi = lo;
   for (const LegModel& leg : robot.legs)
     for (const Vec2& v : leg.area.vertices_B()) {
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-  return {lo - Vec2(cell, cell), hi + Vec2(cell, cell)};
+  return {lo, hi};
+}
+
+}  // namespace
+
+std::array<Vec2, 2> start_clear_box(const RobotModel& robot, double cell) {
+  const auto [lo, hi] = reach_box(robot);
+  const auto clean = [](const Vec2& v) { return Vec2(tidy_decimal(v.x()), tidy_decimal(v.y())); };
+  return {clean(lo - Vec2(cell, cell)), clean(hi + Vec2(cell, cell))};
+}
+
+std::string cell_size_problem(const RobotModel& robot, double cell) {
+  const auto [lo, hi] = reach_box(robot);
+  const double span = (hi - lo).maxCoeff();
+  if (span / cell <= limits::kMaxTerrainCellsAcross) return "";
+  return "cells of " + format_double(cell, "%g") + " m are too small for this robot's reach (" + format_double(span, "%g") +
+         " m: at most " + format_double(limits::kMaxTerrainCellsAcross, "%g") + " cells across)";
 }
 
 void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, const std::string& file,
                              const std::vector<double>& start_directions) {
-  if (terrain.cells) {
-    const auto box = start_clear_box(robot, 0.0);
-    const double span = (box[1] - box[0]).maxCoeff();
-    if (span / terrain.cells->size > limits::kMaxTerrainCellsAcross)
-      throw ConfigError(file, "/cells/size", "cells of " + format_double(terrain.cells->size, "%g") + " m are too small for this robot's reach (" +
-                                                 format_double(span, "%g") + " m: at most " + format_double(limits::kMaxTerrainCellsAcross, "%g") + " cells across)");
-  }
+  if (terrain.cells)
+    if (const std::string problem = cell_size_problem(robot, terrain.cells->size); !problem.empty())
+      throw ConfigError(file, "/cells/size", problem);
   for (const LegModel& leg : robot.legs)
     if (terrain.forbidden(leg.initial_foot_B))
       throw ConfigError(file, "", "the initial foot of " + std::string(leg_name(leg.id)) +

@@ -86,6 +86,15 @@ std::vector<std::vector<Vec2>> convex_parts(const ZonePolygon& z) {
 
 long floor_index(double x, double size) { return static_cast<long>(std::floor(x / size)); }
 
+/// A cell counts as meeting a window when it overlaps it by more than this fraction of its edge.
+constexpr double kCellOverlapTolerance = 1e-9;
+/// The zone index has about √zones buckets per axis, at most this many.
+constexpr long kMaxBucketsPerAxis = 1024;
+/// Smallest bucket edge [m] (zones all on one line still get a grid).
+constexpr double kMinBucketEdge = 1e-6;
+/// A zone meeting more buckets than this is kept in one list tested for every point instead.
+constexpr long kMaxBucketsPerZone = 64;
+
 }  // namespace
 
 bool CellField::forbidden_cell(long i, long j) const {
@@ -132,6 +141,7 @@ std::string Terrain::zone_problem(const ZonePolygon& z) {
 }
 
 void Terrain::decompose() {
+  build_index();
   parts_.clear();
   for (const ZonePolygon& z : zones)
     for (auto& v : convex_parts(z)) {
@@ -145,17 +155,74 @@ void Terrain::decompose() {
     }
 }
 
-bool Terrain::forbidden(const Vec2& p_W) const {
+bool Terrain::in_zone(std::size_t zi, const Vec2& p_W) const {
+  const ZonePolygon& z = zones[zi];
   const P2 p(p_W.x(), p_W.y());
+  const auto outer = points(z.outer_W);
+  if (CGAL::bounded_side_2(outer.begin(), outer.end(), p, K()) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  for (const auto& h : z.holes_W) {
+    const auto hole = points(h);
+    if (CGAL::bounded_side_2(hole.begin(), hole.end(), p, K()) == CGAL::ON_BOUNDED_SIDE) return false;
+  }
+  return true;
+}
+
+std::pair<long, long> Terrain::ZoneIndex::bucket_of(const Vec2& p_W) const {
+  const auto axis = [](double x, double lo, double edge, long n) {
+    const double k = std::floor((x - lo) / edge);
+    return k < 0.0 ? 0L : k >= static_cast<double>(n) ? n - 1 : static_cast<long>(k);
+  };
+  return {axis(p_W.x(), lo_W.x(), bucket.x(), nx), axis(p_W.y(), lo_W.y(), bucket.y(), ny)};
+}
+
+void Terrain::build_index() {
+  index_ = ZoneIndex{};
+  if (zones.empty()) return;
+  ZoneIndex& ix = index_;
   for (const ZonePolygon& z : zones) {
-    const auto outer = points(z.outer_W);
-    if (CGAL::bounded_side_2(outer.begin(), outer.end(), p, K()) == CGAL::ON_UNBOUNDED_SIDE) continue;
-    bool in_hole = false;
-    for (const auto& h : z.holes_W) {
-      const auto hole = points(h);
-      in_hole = in_hole || CGAL::bounded_side_2(hole.begin(), hole.end(), p, K()) == CGAL::ON_BOUNDED_SIDE;
+    std::array<Vec2, 2> box{z.outer_W.front(), z.outer_W.front()};
+    for (const Vec2& v : z.outer_W) {
+      box[0] = box[0].cwiseMin(v);
+      box[1] = box[1].cwiseMax(v);
     }
-    if (!in_hole) return true;
+    ix.boxes_W.push_back(box);
+  }
+  Vec2 lo = ix.boxes_W.front()[0], hi = ix.boxes_W.front()[1];
+  for (const auto& b : ix.boxes_W) {
+    lo = lo.cwiseMin(b[0]);
+    hi = hi.cwiseMax(b[1]);
+  }
+  const long per_axis = std::max(1L, std::min(kMaxBucketsPerAxis, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(zones.size()))))));
+  ix.lo_W = lo;
+  ix.nx = ix.ny = per_axis;
+  ix.bucket = ((hi - lo) / static_cast<double>(per_axis)).cwiseMax(Vec2(kMinBucketEdge, kMinBucketEdge));
+  ix.buckets.assign(static_cast<std::size_t>(ix.nx * ix.ny), {});
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    const auto [i0, j0] = ix.bucket_of(ix.boxes_W[z][0]);
+    const auto [i1, j1] = ix.bucket_of(ix.boxes_W[z][1]);
+    if ((i1 - i0 + 1) * (j1 - j0 + 1) > kMaxBucketsPerZone) {
+      ix.large.push_back(static_cast<int>(z));
+      continue;
+    }
+    for (long i = i0; i <= i1; ++i)
+      for (long j = j0; j <= j1; ++j) ix.buckets[static_cast<std::size_t>(j * ix.nx + i)].push_back(static_cast<int>(z));
+  }
+  ix.zone_count = zones.size();
+}
+
+bool Terrain::forbidden(const Vec2& p_W) const {
+  if (index_.zone_count == zones.size() && !zones.empty()) {
+    const auto [i, j] = index_.bucket_of(p_W);
+    const auto hit = [&](int z) {
+      const auto& box = index_.boxes_W[static_cast<std::size_t>(z)];
+      const bool in_box = p_W.x() >= box[0].x() && p_W.x() <= box[1].x() && p_W.y() >= box[0].y() && p_W.y() <= box[1].y();
+      return in_box && in_zone(static_cast<std::size_t>(z), p_W);
+    };
+    const auto& bucket = index_.buckets[static_cast<std::size_t>(j * index_.nx + i)];
+    if (std::any_of(bucket.begin(), bucket.end(), hit) || std::any_of(index_.large.begin(), index_.large.end(), hit)) return true;
+  } else {
+    for (std::size_t z = 0; z < zones.size(); ++z)
+      if (in_zone(z, p_W)) return true;
   }
   if (cells) {
     const long i = floor_index(p_W.x(), cells->size), j = floor_index(p_W.y(), cells->size);
@@ -201,14 +268,19 @@ void Terrain::parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<Forbi
 
 std::pair<long, long> Terrain::cell_count(const Vec2& lo_W, const Vec2& hi_W) const {
   if (!cells) return {0, 0};
-  const double s = cells->size;
+  const double s = cells->size, tol = kCellOverlapTolerance * s;
+  const auto meets = [&](long k, double lo, double hi) {
+    return static_cast<double>(k + 1) * s > lo + tol && static_cast<double>(k) * s < hi - tol;
+  };
   long forbidden = 0, all = 0;
-  for (long i = floor_index(lo_W.x(), s); (static_cast<double>(i) + 0.5) * s <= hi_W.x(); ++i)
-    for (long j = floor_index(lo_W.y(), s); (static_cast<double>(j) + 0.5) * s <= hi_W.y(); ++j) {
-      if ((static_cast<double>(i) + 0.5) * s < lo_W.x() || (static_cast<double>(j) + 0.5) * s < lo_W.y()) continue;
+  for (long i = floor_index(lo_W.x(), s) - 1; static_cast<double>(i) * s < hi_W.x(); ++i) {
+    if (!meets(i, lo_W.x(), hi_W.x())) continue;
+    for (long j = floor_index(lo_W.y(), s) - 1; static_cast<double>(j) * s < hi_W.y(); ++j) {
+      if (!meets(j, lo_W.y(), hi_W.y())) continue;
       ++all;
       forbidden += cells->forbidden_cell(i, j);
     }
+  }
   return {forbidden, all};
 }
 

@@ -91,5 +91,18 @@ grep -q '<table>' "$tmp/rep/report.html" || fail "report.html has no tables"
 "$bin" report "$tmp/rep45" >/dev/null || fail "report of a sweep without 0 deg"
 [ ! -e "$tmp/rep45/success_forward.svg" ] || fail "a sweep without 0 deg has a forward success-rate figure"
 grep -q "success_forward" "$tmp/rep45/report.md" && fail "report.md links a forward success-rate figure it has not drawn"
+# 200 perturbed starts checked along 24 directions on a terrain of 10 000 zones: the zones' bucket
+# index answers at once (it took 16 s and more, every zone tested for every foot); the starts
+# are those of the shard that runs nothing, so only the drawing and checking is timed
+python3 - "$tmp/zones.json" <<'PY'
+import json, sys
+zones = [{"outer": [[3 + i * 0.5, -25 + j * 0.5], [3.2 + i * 0.5, -25 + j * 0.5], [3.2 + i * 0.5, -24.8 + j * 0.5],
+                    [3 + i * 0.5, -24.8 + j * 0.5]]} for i in range(100) for j in range(100)]
+json.dump({"name": "many-zones", "zones": zones}, open(sys.argv[1], "w"))
+PY
+timeout 8 "$bin" sweep --motion crab --angles 0:345deg:15deg --speeds 0.1 --duration 0.5 --gait random --starts 200 --seed 3 \
+  --perturb 0.01 --terrain "$tmp/zones.json" --jobs 1 -q --shard 100000/100000 --out "$tmp/zones" \
+  || fail "200 starts on a 10 000-zone terrain: not drawn within 8 s (exit $?)"
+grep -q '"runs_executed": 0' "$tmp/zones/provenance.json" || fail "200 starts on a 10 000-zone terrain: provenance.json"
 [ $fails -eq 0 ] && echo "starts: all checks passed"
 exit $((fails > 0))

@@ -14,6 +14,11 @@ cmp -s "$tmp/a.json" "$tmp/b.json" && cmp -s "$tmp/a.svg" "$tmp/b.svg" || fail "
 "$bin" terrain --density 0.25 --seed 10 --out "$tmp/c.json" --svg >/dev/null
 cmp -s "$tmp/a.svg" "$tmp/c.svg" && fail "seeds 9 and 10 draw the same terrain"
 xmllint --noout "$tmp/a.svg" || fail "terrain svg is not XML"
+grep -q '"clear": \[' "$tmp/a.json" && grep -E -q '[0-9]{12}' "$tmp/a.json" && fail "terrain file has rounding noise: $(grep -E '[0-9]{12}' "$tmp/a.json")"
+# cells larger than the window: the count is of the cells drawn (those meeting the window), not 0 of 0
+out7=$("$bin" terrain --density 0.3 --cell 7 --out "$tmp/c7.json" --svg) || fail "terrain --cell 7"
+case "$out7" in *" 0 of 0 cells"*) fail "terrain --cell 7 counts no cells: $out7";; *" of 12 cells"*) ;; *) fail "terrain --cell 7: $out7";; esac
+grep -q " of 12 cells" "$tmp/c7.svg" || fail "terrain --cell 7: the drawing's count differs from the printed one"
 
 args=(--motion crab --angles 0:90deg:90deg --speeds 0.1:0.5:0.2 --duration 4 --gait all --terrain-density 0:0.4:0.2
       --terrain-seeds 2 --terrain-seed 5 --quiet)

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -61,8 +62,14 @@ struct StartStance {
 /// and for the runs' directions by the caller (check_terrain_for_robot).
 StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start, const Terrain* terrain = nullptr);
 inline constexpr int kMaxStanceDraws = 100000;
-/// The stances of starts 0 … spec.count − 1.
-std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain = nullptr);
+/// Told (starts drawn, starts in all) after each start while start_stances() draws.
+using StanceProgress = std::function<void(int done, int total)>;
+/// The stances of starts 0 … spec.count − 1 (`progress` told after each one, when given).
+std::vector<StartStance> start_stances(const RobotModel& robot, const StartSpec& spec, const Terrain* terrain = nullptr,
+                                       const StanceProgress& progress = {});
+/// A StanceProgress that shows "LABEL: drawing starts K/N" on stderr once drawing has taken
+/// 100 ms, then at most every 100 ms and when done (many starts on a terrain of many zones).
+StanceProgress stderr_stance_progress(const std::string& label);
 
 /// The robot with its initial feet replaced by the stance's. A random stance is explicit feet:
 /// it does not turn with the motion (RobotModel::start_com_offset_motion is cleared); the config's

@@ -59,14 +59,16 @@ class Terrain {
   /// Closed convex parts (counter-clockwise vertices, W) whose union is the forbidden set
   /// within the box [lo, hi]: every forbidden point of the box is in one of them.
   void parts_in_box(const Vec2& lo_W, const Vec2& hi_W, std::vector<ForbiddenPart>& out) const;
-  /// The number of forbidden cells and of all cells whose centre is in the box (reports).
+  /// The number of forbidden cells and of all cells that overlap the box (the cells a drawing of
+  /// the box shows, partly or wholly; reports).
   std::pair<long, long> cell_count(const Vec2& lo_W, const Vec2& hi_W) const;
 
   /// Why a zone cannot be used (empty when it can): a ring with fewer than 3 vertices, not
   /// simple or of zero area; a hole not strictly inside the outer boundary or meeting another.
   static std::string zone_problem(const ZonePolygon& zone);
   /// Prepares the convex decomposition of the polygon zones (CGAL constrained triangulation
-  /// for non-convex zones and zones with holes). Called by the readers.
+  /// for non-convex zones and zones with holes) and the zones' bucket index that forbidden()
+  /// uses (without it, forbidden() tests every zone). Called by the readers.
   void decompose();
 
  private:
@@ -74,7 +76,23 @@ class Terrain {
     std::vector<Vec2> vertices_W;
     Vec2 lo_W, hi_W;  ///< bounding box
   };
+  /// @brief Grid buckets over the zones' bounding boxes: bucket (i, j) lists the zones whose box
+  /// meets it, so a point is tested against the zones of its bucket only (same answers).
+  struct ZoneIndex {
+    std::size_t zone_count = 0;  ///< zones indexed (0: none; forbidden() then tests all zones)
+    Vec2 lo_W{0, 0};
+    Vec2 bucket{1, 1};  ///< bucket edges [m]
+    long nx = 0, ny = 0;
+    std::vector<std::array<Vec2, 2>> boxes_W;  ///< per zone: min and max corner
+    std::vector<std::vector<int>> buckets;     ///< row-major, nx × ny
+    std::vector<int> large;                    ///< zones meeting too many buckets: tested for every point
+    /// The bucket (i, j) of a point, clamped to the grid (monotone in each coordinate).
+    std::pair<long, long> bucket_of(const Vec2& p_W) const;
+  };
+  bool in_zone(std::size_t z, const Vec2& p_W) const;
+  void build_index();
   std::vector<Part> parts_;
+  ZoneIndex index_;
 };
 
 }  // namespace crawlsim
