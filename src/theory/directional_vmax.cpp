@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -73,10 +74,11 @@ DirectionalVmax directional_vmax(const RobotModel& robot, double crab_angle) {
 }
 
 nlohmann::json directional_vmax_to_json(const DirectionalVmax& v) {
-  nlohmann::json j{{"crab_angle", v.crab_angle}, {"l_step", v.l_step}, {"d", v.d},   {"t_step", v.t_step},
-                   {"a", v.a},                   {"l", v.l},           {"sector", v.sector}};
+  nlohmann::json j{{"crab_angle", v.crab_angle},  {"l_step", tidy_decimal(v.l_step)}, {"d", tidy_decimal(v.d)},
+                   {"t_step", tidy_decimal(v.t_step)}, {"a", tidy_decimal(v.a)},   {"l", tidy_decimal(v.l)},
+                   {"sector", v.sector}};
   if (v.vmax) {
-    j["V"] = *v.vmax;
+    j["V"] = tidy_decimal(*v.vmax);
     j["equation"] = v.equation;
   } else {
     j["V"] = nullptr;

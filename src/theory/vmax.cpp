@@ -4,9 +4,15 @@
 #include <cstdio>
 #include <sstream>
 
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 
 namespace crawlsim {
+
+namespace {
+/// Whether equation i is the bound (the last one) of inputs that break the theory's assumptions.
+bool bound_fails(const VmaxResult& r, std::size_t i) { return !r.violation.empty() && i + 1 == r.equations.size(); }
+}  // namespace
 
 VmaxResult compute_vmax(const VmaxInputs& in) {
   VmaxResult r;
@@ -68,8 +74,10 @@ std::string format_vmax_text(const VmaxResult& r) {
   os << buf;
   std::snprintf(buf, sizeof buf, "  %-8s %-34s %10s\n", "eq.", "formula", "V [m/s]");
   os << buf;
-  for (const auto& e : r.equations) {
-    std::snprintf(buf, sizeof buf, "  %-8s %-34s %10.4f\n", e.label.c_str(), e.formula.c_str(), e.value);
+  for (std::size_t i = 0; i < r.equations.size(); ++i) {
+    const auto& e = r.equations[i];
+    if (bound_fails(r, i)) std::snprintf(buf, sizeof buf, "  %-8s %-34s %10s\n", e.label.c_str(), e.formula.c_str(), "n/a");
+    else std::snprintf(buf, sizeof buf, "  %-8s %-34s %10.4f\n", e.label.c_str(), e.formula.c_str(), e.value);
     os << buf;
   }
   if (!r.violation.empty()) {
@@ -83,22 +91,27 @@ std::string format_vmax_text(const VmaxResult& r) {
 
 nlohmann::json vmax_to_json(const VmaxResult& r) {
   nlohmann::json j;
-  j["inputs"] = {{"l_step", r.inputs.l_step}, {"t_step", r.inputs.t_step}, {"source", r.inputs.source},
+  j["inputs"] = {{"l_step", tidy_decimal(r.inputs.l_step)}, {"t_step", tidy_decimal(r.inputs.t_step)}, {"source", r.inputs.source},
                  {"t_step_source", r.inputs.t_step_source}};
-  if (r.inputs.a) j["inputs"]["a"] = *r.inputs.a;
-  if (r.inputs.d) j["inputs"]["d"] = *r.inputs.d;
-  j["l_step"] = r.inputs.l_step;
-  j["t_step"] = r.inputs.t_step;
-  if (r.inputs.d) j["d"] = *r.inputs.d;
-  j["a"] = r.a_used;
-  j["l"] = r.l_actual;
-  j["V"] = r.vmax;
+  if (r.inputs.a) j["inputs"]["a"] = tidy_decimal(*r.inputs.a);
+  if (r.inputs.d) j["inputs"]["d"] = tidy_decimal(*r.inputs.d);
+  j["l_step"] = tidy_decimal(r.inputs.l_step);
+  j["t_step"] = tidy_decimal(r.inputs.t_step);
+  if (r.inputs.d) j["d"] = tidy_decimal(*r.inputs.d);
+  j["a"] = tidy_decimal(r.a_used);
+  j["l"] = tidy_decimal(r.l_actual);
+  j["V"] = tidy_decimal(r.vmax);
   if (!r.violation.empty()) {
     j["V"] = nullptr;
     j["violation"] = r.violation;
   }
   nlohmann::json eqs = nlohmann::json::array();
-  for (const auto& e : r.equations) eqs.push_back({{"equation", e.label}, {"formula", e.formula}, {"V", e.value}, {"note", e.note}});
+  for (std::size_t i = 0; i < r.equations.size(); ++i) {
+    const auto& e = r.equations[i];
+    nlohmann::json eq{{"equation", e.label}, {"formula", e.formula}, {"V", tidy_decimal(e.value)}, {"note", e.note}};
+    if (bound_fails(r, i)) eq["V"] = nullptr;
+    eqs.push_back(eq);
+  }
   j["equations"] = eqs;
   return j;
 }
