@@ -79,8 +79,16 @@ add_library(crawlsim_core STATIC
   src/io/line_files.cpp
   src/theory/vmax.cpp
   src/theory/directional_vmax.cpp
+  src/experiment/grid.cpp
+  src/experiment/sweep_spec.cpp
+  src/experiment/run_record.cpp
+  src/experiment/sweep_tables.cpp
   src/experiment/sweep.cpp
+  src/experiment/checkpoint.cpp
+  src/experiment/worker_pool.cpp
+  src/experiment/sweep_folder.cpp
   src/experiment/sweep_runner.cpp
+  src/experiment/sweep_merge.cpp
   src/experiment/start_stance.cpp
   src/terrain/terrain.cpp
   src/terrain/forbidden_cut.cpp
@@ -110,7 +118,11 @@ add_executable(crawlsim
   src/cli/cmd_vmax.cpp
   src/cli/cmd_terrain.cpp
   src/cli/cmd_simulate.cpp
+  src/cli/sweep_options.cpp
   src/cli/cmd_sweep.cpp
+  src/cli/cmd_merge.cpp
+  src/cli/cmd_reproduce.cpp
+  src/cli/cmd_report.cpp
   src/cli/cmd_explain.cpp
   src/cli/run_options.cpp
   src/cli/cmd_actuators.cpp

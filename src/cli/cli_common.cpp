@@ -15,15 +15,32 @@
 
 namespace crawlsim::cli {
 
+namespace {
+std::string spelled_out(const po::options_description& desc, const std::string& given_name) {
+  std::string name = given_name;
+  while (!name.empty() && name.front() == '-') name.erase(name.begin());
+  if (const auto eq = name.find('='); eq != std::string::npos) name.erase(eq);
+  std::string matches;
+  for (const auto& o : desc.options())
+    if (!name.empty() && o->long_name().compare(0, name.size(), name) == 0) matches += (matches.empty() ? "--" : " or --") + o->long_name();
+  return matches.empty() ? std::string() : " (options are not abbreviated: did you mean " + matches + "?)";
+}
+}  // namespace
+
+int parser_style() { return po::command_line_style::default_style & ~po::command_line_style::allow_guessing; }
+
 po::variables_map parse_options(const std::string& command, const po::options_description& desc,
                                 const std::vector<std::string>& args, const po::positional_options_description* positional) {
   po::variables_map vm;
   try {
     static const po::positional_options_description none;
-    auto parser = po::command_line_parser(args).options(desc);
+    auto parser = po::command_line_parser(args).options(desc).style(parser_style());
     parser.positional(positional ? *positional : none);
     po::store(parser.run(), vm);
     po::notify(vm);
+  } catch (const po::unknown_option& e) {
+    throw UsageError("crawlsim " + command + ": " + e.what() + spelled_out(desc, e.get_option_name()) + " (see crawlsim " +
+                     command + " --help)");
   } catch (const po::error& e) {
     throw UsageError("crawlsim " + command + ": " + e.what() + " (see crawlsim " + command + " --help)");
   }
@@ -79,9 +96,10 @@ void add_start_options(po::options_description& desc, bool sweep) {
   if (sweep)
     desc.add_options()("starts", po::value<int>()->default_value(1),
                        "N >= 1 stances per cell: start 0 is the config's, starts 1..N-1 random (or --perturb) ones");
-  desc.add_options()("seed", po::value<std::string>()->default_value("0"), "seed of the starts' random stances (0 ... 2^53-1)")
-      ("perturb", po::value<double>(), "starts: the config's stance with each foot moved <= E [m], not random stances")
-      ("start-margin", po::value<double>()->default_value(0.0), "random stances: keep feet this far inside their areas [m]");
+  const std::string with = sweep ? "with --starts N: " : "with --start K: ";
+  desc.add_options()("seed", po::value<std::string>(), (with + "seed of the starts' random stances, 0 ... 2^53-1 (default 0)").c_str())
+      ("perturb", po::value<double>(), (with + "the config's stance with each foot moved <= E [m], 0 < E <= 100, not random stances").c_str())
+      ("start-margin", po::value<double>(), (with + "random stances keep feet this far inside their areas [m] (default 0)").c_str());
 }
 
 std::uint64_t parse_seed(const std::string& seed, const char* option) {
@@ -99,10 +117,12 @@ StartSpec start_options(const po::variables_map& vm) {
     if (s.count < 1 || s.count > limits::kMaxStarts)
       throw UsageError("--starts must be from 1 to " + std::to_string(limits::kMaxStarts));
   }
-  s.seed = parse_seed(vm["seed"].as<std::string>());
+  s.seed = vm.count("seed") ? parse_seed(vm["seed"].as<std::string>()) : 0;
   double perturb = 0.0;
+  if (vm.count("perturb") && !(vm["perturb"].as<double>() > 0.0))
+    throw UsageError("--perturb must be more than 0 and at most " + format_double(limits::kMaxLength, "%g") +
+                     " m (0 would give every start the config's stance: start 0 is that stance already)");
   bounded_option(vm, "perturb", 0.0, limits::kMaxLength, perturb);
-  if (vm.count("perturb") && !(perturb > 0.0)) throw UsageError("--perturb must be positive [m]");
   s.perturb = perturb;
   bounded_option(vm, "start-margin", 0.0, limits::kMaxLength, s.margin);
   if (vm.count("perturb") && given(vm, "start-margin"))

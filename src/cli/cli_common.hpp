@@ -25,6 +25,8 @@ inline constexpr const char* kExitCodesHelp =
 
 namespace po = boost::program_options;
 
+/// The command-line style of every parser: Boost's default without guessing abbreviations.
+int parser_style();
 /// Parses a subcommand's options; throws UsageError on unknown or bad options.
 po::variables_map parse_options(const std::string& command, const po::options_description& desc,
                                 const std::vector<std::string>& args,

@@ -84,10 +84,12 @@ int cmd_explain(const std::vector<std::string>& args) {
 
 int cmd_draw(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim draw options");
-  desc.add_options()("help,h", "show this help")("dir", po::value<std::string>(), "a simulate output folder");
+  desc.add_options()("help,h", "show this help");
+  po::options_description all;
+  all.add(desc).add_options()("dir", po::value<std::string>(), "");
   po::positional_options_description pos;
   pos.add("dir", 1);
-  const auto vm = parse_options("draw", desc, args, &pos);
+  const auto vm = parse_options("draw", all, args, &pos);
   if (vm.count("help") || !vm.count("dir")) {
     print_help("crawlsim draw DIR", desc, "  crawlsim draw runs/forward     # -> runs/forward/run.svg, runs/forward/gait.svg\n");
     return vm.count("help") ? kExitOk : kExitBadInput;

@@ -48,7 +48,8 @@ int cmd_terrain(const std::vector<std::string>& args) {
       ("out", po::value<std::string>(), "terrain file to write (required)");
   const auto vm = parse_options("terrain", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim terrain --density D [--cell 0.1] [--seed S] [--robot R.json] [--extent X0:X1:Y0:Y1] [--svg] --out T.json",
+    print_help("crawlsim terrain --density D [--cell 0.1] [--seed S] [--clearance 0.001] [--robot R.json]\n"
+               "                        [--extent X0:X1:Y0:Y1] [--svg] --out T.json",
                desc,
                "  crawlsim terrain --density 0.2 --seed 7 --out terrains/d20.json --svg\n"
                "  crawlsim simulate --terrain terrains/d20.json --speed 0.3 --out runs/d20\n"
@@ -69,6 +70,8 @@ int cmd_terrain(const std::vector<std::string>& args) {
   bounded_option(vm, "clearance", limits::kMinTerrainClearance, limits::kMaxTerrainClearance, clearance);
   cells.seed = parse_seed(vm["seed"].as<std::string>());
   const RobotConfig robot = load_robot_option(vm);
+  if (const std::string problem = cell_size_problem(robot.model, cells.size); !problem.empty())
+    throw UsageError("--cell: " + problem);
   cells.clear_W = start_clear_box(robot.model, cells.size);
   const auto [lo, hi] = extent_option(vm["extent"].as<std::string>());
   if (((hi - lo).x() / cells.size + 3) * ((hi - lo).y() / cells.size + 3) > 1e6)

@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
     std::signal(e.signal(), SIG_DFL);
     std::raise(e.signal());
     return 128 + e.signal();
+  } catch (const SweepWorkerKilled& e) {
+    std::cerr << "crawlsim: error: " << e.what() << "\n";
+    return exit_code::kFailed;
   } catch (const std::exception& e) {
     remove_new_empty_directories();
     const ErrorKind kind = classify(e);

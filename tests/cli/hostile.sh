@@ -82,6 +82,34 @@ printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [5, -5], "RR": [-
 case_ 2 "/feet/RF: the foot is outside RF's reachable area" explain --state "$tmp/in/far.json" --out OUT
 printf '{"t": 0, "lt": "LF", "feet": {"LF": [0.6, 0.55], "RF": [0.6, -0.55], "RR": [-0.4, -0.55], "LR": [-0.4, 0.55]}}\n' > "$tmp/in/ok.json"
 case_ 2 "the periodic gait has no foothold search" explain --state "$tmp/in/ok.json" --gait periodic --out OUT
+# the outside audit (a hostile new user)
+big=$src/tests/data/robots/big-reach.json
+case_ 2 "--terrain-cell: cells of 0.01 m are too small for this robot's reach" sweep --motion crab --angles 0 --speeds 0.1 --robot "$big" --terrain-density 0.3 --terrain-cell 0.01 --out OUT
+case_ 2 "--terrain-cell: cells of 0.01 m are too small" reproduce --robot "$big" --terrain-density 0.3 --terrain-cell 0.01 --out OUT
+case_ 2 "--cell: cells of 0.01 m are too small" terrain --density 0.3 --cell 0.01 --robot "$big" --out OUT/t.json
+case_ 2 "unrecognised option '--dur' (options are not abbreviated: did you mean --duration?)" simulate --dur 1 --out OUT
+case_ 2 "unrecognised option '--ter' (options are not abbreviated: did you mean --terrain" sweep --motion crab --ter x --out OUT
+case_ 2 "unrecognised option '--spe'" reproduce --spe 0.1:0.2:0.1 --out OUT
+case_ 2 "unrecognised option '--dens'" terrain --dens 0.1 --out OUT/t.json
+case_ 2 "--perturb must be more than 0 and at most 100 m" sweep --motion crab --starts 2 --perturb 0 --out OUT
+case_ 2 "--perturb must be more than 0 and at most 100 m" simulate --start 1 --perturb 0 --out OUT
+case_ 2 "--perturb must be more than 0 and at most 100 m" simulate --start 1 --perturb -1 --out OUT
+"$bin" sweep --motion crab --angles 0 --speeds 0.1 --gait wave --duration 0.5 --jobs 1 -q --out "$tmp/done" \
+  >/dev/null 2>&1 || { echo "FAIL: cannot make a sweep"; fails=$((fails + 1)); }
+case_ 2 "--speeds given without --motion: --resume alone continues the sweep of $tmp/done/sweep-spec.json" sweep --resume --speeds 0.2 --out "$tmp/done"
+count=$((count + 1))
+for c in simulate sweep reproduce; do
+  "$bin" $c --help | grep -E -- "--(seed|start-margin|terrain-seed|terrain-seeds|terrain-cell|terrain-clearance) .*\(=" \
+    && { echo "FAIL [$c --help]: shows a default that is refused without --start(s)/--terrain-density"; fails=$((fails + 1)); }
+done
+for c in merge report draw; do "$bin" $c --help | grep -q -- "--dir" && { echo "FAIL [$c --help]: lists --dir/--dirs"; fails=$((fails + 1)); }; done
+count=$((count + 1))
+"$bin" vmax --robot "$src/configs/robots/square-diagonal.json" >"$tmp/vsq.txt"
+grep -q "^  (2)+(4) .* n/a$" "$tmp/vsq.txt" && ! grep -q "1.2245" "$tmp/vsq.txt" || { echo "FAIL [vmax square]: prints a bound that does not apply"; fails=$((fails + 1)); }
+"$bin" vmax --robot "$src/configs/robots/square-diagonal.json" --format json | python3 -c 'import json,sys; j=json.load(sys.stdin); sys.exit(0 if j["V"] is None and j["equations"][-1]["V"] is None and j["t_step"] == 0.14 else 1)' \
+  || { echo "FAIL [vmax square --format json]: a number for the bound that does not apply, or t_step with rounding noise"; fails=$((fails + 1)); }
+"$bin" vmax --crab-angle 90deg --format json | grep -q '"l_step": 0.3,' || { echo "FAIL [vmax --crab-angle 90deg]: l_step printed with rounding noise"; fails=$((fails + 1)); }
+"$bin" terrain --help | grep -q -- "--clearance 0.001\]" || { echo "FAIL [terrain --help]: usage omits --clearance"; fails=$((fails + 1)); }
 # names the file system refuses: the folders made for them are removed again, exit 2 (not 3)
 long=$(printf 't%.0s' $(seq 256))
 case_ 2 "File name too long" terrain --density 0.1 --out "OUT/a/b/$long.json"

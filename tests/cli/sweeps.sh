@@ -90,5 +90,48 @@ head -1 "$tmp/dup/checkpoint.jsonl" | sed 's/"id":[0-9]*/"id":9999/' >> "$tmp/du
 warn=$("$bin" sweep "${args[@]}" --resume --out "$tmp/dup" 2>&1 >/dev/null)
 case "$warn" in *"2 line(s) name a run id outside this sweep"*) ;; *) echo "FAIL: no warning for repeated/foreign checkpoint lines: $warn"; fails=$((fails + 1));; esac
 same "$tmp/j1" "$tmp/dup"
+# the outside audit: a worker killed from outside is reported as such (exit 1, not 3), resumable
+setsid "$bin" sweep "${args[@]}" --jobs 2 --out "$tmp/wk" 2>"$tmp/wk.err" & pid=$!
+started "$tmp/wk" 2
+worker=$(pgrep -P "$pid" | head -1)
+if [ -n "$worker" ] && [ ! -f "$tmp/wk/runs.csv" ]; then
+  kill -9 "$worker"; wait "$pid"; rc=$?
+  [ "$rc" -eq 1 ] || { echo "FAIL: a killed worker: exit $rc, expected 1: $(cat "$tmp/wk.err")"; fails=$((fails + 1)); }
+  grep -q "sweep worker $worker was killed by signal 9 (Killed) from outside crawlsim: .*continue with --resume" "$tmp/wk.err" \
+    || { echo "FAIL: killed worker message: $(cat "$tmp/wk.err")"; fails=$((fails + 1)); }
+  "$bin" sweep --resume --out "$tmp/wk" --quiet || { echo "FAIL: resume after a killed worker"; fails=$((fails + 1)); }
+  same "$tmp/j1" "$tmp/wk"
+else
+  wait "$pid"; echo "note: no worker to kill (sweep finished first)"
+fi
+# bad checkpoint lines are counted exactly: 3 complete bad lines (the last one too), a torn end not
+cp -r "$tmp/j1" "$tmp/bad3"
+{ echo 'garbage'; cat "$tmp/j1/checkpoint.jsonl"; echo '{}'; echo '{"id": 1}'; printf '{"id": 7, "succ'; } > "$tmp/bad3/checkpoint.jsonl"
+warn=$("$bin" sweep --resume --out "$tmp/bad3" --quiet 2>&1 >/dev/null)
+case "$warn" in *"checkpoint.jsonl: 3 line(s) are not finished runs of this sweep"*) ;; *) echo "FAIL: bad-line count of --resume: $warn"; fails=$((fails + 1));; esac
+same "$tmp/j1" "$tmp/bad3"
+for k in 1 2 3; do cp -r "$tmp/s$k" "$tmp/b$k"; done
+{ echo 'x'; echo 'y'; } >> "$tmp/b2/checkpoint.jsonl"
+warn=$("$bin" merge "$tmp/b1" "$tmp/b2" "$tmp/b3" --out "$tmp/bm" 2>&1 >/dev/null)
+case "$warn" in *"b2/checkpoint.jsonl: 2 line(s) that are not finished runs of this shard"*) ;; *) echo "FAIL: bad-line count of merge: $warn"; fails=$((fails + 1));; esac
+same "$tmp/j1" "$tmp/bm"
+# merge of shards of different sweeps names the sweep-spec.json members that differ
+"$bin" sweep --motion crab --angles 0:90deg:45deg --speeds 0.1:0.7:0.15 --duration 5 --quiet --jobs 1 --shard 2/3 --out "$tmp/o2" \
+  || fails=$((fails + 1))
+err=$("$bin" merge "$tmp/s1" "$tmp/o2" "$tmp/s3" --out "$tmp/om" 2>&1); rc=$?
+[ "$rc" -eq 2 ] && [ ! -e "$tmp/om" ] || { echo "FAIL: merge of different sweeps: exit $rc"; fails=$((fails + 1)); }
+case "$err" in *"o2 belongs to a different sweep than $tmp/s1 (sweep-spec.json differs in /duration)"*) ;; *) echo "FAIL: merge message: $err"; fails=$((fails + 1));; esac
+# a resume with nothing left to run records its own wall time and keeps the earlier executions'
+cp -r "$tmp/j1" "$tmp/noop"
+"$bin" sweep --resume --out "$tmp/noop" --quiet || fails=$((fails + 1))
+python3 - "$tmp/j1/provenance.json" "$tmp/noop/provenance.json" <<'PY' || fails=$((fails + 1))
+import json, sys
+first, now = (json.load(open(p)) for p in sys.argv[1:])
+earlier = now["earlier_executions"]
+ok = (now["runs_executed"] == 0 and now["wall_time_s"] > 0 and len(earlier) == len(first.get("earlier_executions", [])) + 1
+      and earlier[-1]["wall_time_s"] == first["wall_time_s"] and now["all_executions"]["runs_executed"] == 45
+      and abs(now["all_executions"]["wall_time_s"] - sum(e["wall_time_s"] for e in earlier) - now["wall_time_s"]) < 1e-9)
+sys.exit(0 if ok else print("FAIL: provenance after a no-op resume:", json.dumps(now)) or 1)
+PY
 echo "sweeps: $fails problems (killed after $lines finished runs, resumed $resumed)"
 [ "$fails" -eq 0 ]

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "crawlsim/experiment/checkpoint.hpp"
 #include "crawlsim/experiment/sweep.hpp"
+#include "crawlsim/experiment/sweep_merge.hpp"
 
 namespace crawlsim {
 
@@ -35,24 +37,25 @@ class SweepInterrupted : public std::runtime_error {
   int signal_;
 };
 
+/// @brief A sweep worker process was killed by a signal from outside (kill -9, the OOM killer):
+/// the runs it had finished are in the checkpoint, its current run is not (continue with
+/// --resume). The CLI exits 1 (docs/outputs.md, "Exit codes"), not 3: it is no bug of crawlsim.
+class SweepWorkerKilled : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// @brief Runs a sweep's runs (this shard's 1/N, in enumeration order modulo N) in `jobs`
 /// worker processes. Every finished run is appended as one line to DIR/checkpoint.jsonl in a
 /// single write, so an interrupted (even SIGKILLed) sweep loses no finished run; --resume drops
 /// a torn last line and runs only what is missing. When the whole sweep is in DIR (one shard)
 /// it writes runs.csv, max_velocity.csv and sweep.json (deterministic) and provenance.json.
 /// Workers die with the parent (PR_SET_PDEATHSIG), so a SIGKILLed sweep leaves none running;
-/// SIGINT/SIGTERM stop the workers and throw SweepInterrupted. A folder used by a running sweep
-/// is refused (lock on sweep-spec.json).
+/// SIGINT/SIGTERM stop the workers and throw SweepInterrupted; a worker killed by another signal
+/// throws SweepWorkerKilled once the others are done. A folder used by a running sweep is refused
+/// (lock on sweep-spec.json).
 /// @return the records of this shard, sorted by id.
 std::vector<RunRecord> run_sweep(const RobotConfig& robot, const SweepSpec& spec, const SweepOptions& options);
-
-/// @brief Joins shard folders into `out_dir` with the files an unsharded sweep writes.
-void merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir, const std::string& command_line);
-
-/// Reads the valid records of a checkpoint that belong to the sweep with this fingerprint (a
-/// torn or foreign line, or one of another sweep, is skipped). With `unreadable`, also counts the
-/// skipped lines other than a last one (a torn last line is what SIGKILL leaves).
-std::vector<RunRecord> read_checkpoint(const std::string& path, const std::string& fingerprint, int* unreadable = nullptr);
 
 /// The eq. (4) bound used for ratios: V = (l_step + d)/(7 t_step) from the robot geometry.
 std::optional<double> sweep_vmax(const RobotModel& robot);
