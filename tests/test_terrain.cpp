@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/io/config_error.hpp"
 #include "crawlsim/io/robot_config.hpp"
@@ -153,4 +154,32 @@ TEST_CASE("a stance that turns with the motion is checked for forbidden ground i
   CHECK_NOTHROW(check_terrain_for_robot(zone.terrain, robot.model, "t.json", {0.0, kPi}));
   CHECK_THROWS_WITH(check_terrain_for_robot(zone.terrain, robot.model, "t.json", {0.0, kPi / 2}),
                     Catch::Contains("LF is on forbidden ground when the stance turns to 90 deg"));
+}
+
+TEST_CASE("the zones' bucket index gives the answers of testing every zone", "[terrain]") {
+  Terrain indexed;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) {
+      const double x = -3.0 + 0.1 * i, y = -3.0 + 0.1 * j, s = (i + j) % 3 == 0 ? 0.35 : 0.04;
+      ZonePolygon z;
+      z.outer_W = {Vec2(x, y), Vec2(x + s, y), Vec2(x + s, y + s), Vec2(x, y + s)};
+      if (i % 7 == 0 && s > 0.1) z.holes_W = {{Vec2(x + 0.1, y + 0.1), Vec2(x + 0.2, y + 0.1), Vec2(x + 0.2, y + 0.2), Vec2(x + 0.1, y + 0.2)}};
+      indexed.zones.push_back(z);
+    }
+  indexed.zones.push_back(ZonePolygon{{Vec2(-10, -10), Vec2(10, -10), Vec2(10, -9), Vec2(-10, -9)}, {}});
+  Terrain linear = indexed;  // without decompose(): every zone is tested
+  indexed.decompose();
+  StartRandom rng(7, 1);
+  long hits = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p(-11.0 + 22.0 * rng.uniform(), -11.0 + 22.0 * rng.uniform());
+    REQUIRE(indexed.forbidden(p) == linear.forbidden(p));
+    hits += indexed.forbidden(p);
+  }
+  for (const ZonePolygon& z : indexed.zones)
+    for (const Vec2& v : z.outer_W) {
+      REQUIRE(indexed.forbidden(v));
+      REQUIRE(linear.forbidden(v));
+    }
+  CHECK(hits > 0);
 }
