@@ -20,9 +20,8 @@ inline constexpr int kExitFailed = exit_code::kFailed;
 inline constexpr int kExitBadInput = exit_code::kBadInput;
 /// The exit-code line every help text ends with.
 inline constexpr const char* kExitCodesHelp =
-    "exit codes: 0 ok, 1 simulation failed / nothing found / a sweep worker killed from outside (--resume),\n"
-    "            2 bad usage or input (file, place and problem named;\n"
-    "            nothing written), 3 internal error (a bug: please report it)\n";
+    "exit codes: 0 ok, 1 simulation failed / nothing found / a sweep worker killed from outside, 2 bad usage or input\n"
+    "            (file, place and problem named; nothing written), 3 internal error (a bug: please report it)\n";
 
 namespace po = boost::program_options;
 

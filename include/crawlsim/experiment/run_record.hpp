@@ -11,7 +11,7 @@
 
 namespace crawlsim {
 
-/// The outcome of one run, as stored in the checkpoint and runs.csv.
+/// @brief The outcome of one run, as stored in the checkpoint and runs.csv.
 struct RunRecord {
   long id = 0;
   bool success = false;

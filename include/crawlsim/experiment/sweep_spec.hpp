@@ -69,7 +69,7 @@ struct SweepSpec {
 /// work bounds (UsageError naming `where`).
 void check_sweep_size(const SweepSpec& spec, const std::string& where);
 
-/// One simulation of a sweep, identified by its index in the enumeration order
+/// @brief One simulation of a sweep, identified by its index in the enumeration order
 /// (gait, parameter, direction, start, speed).
 struct RunSpec {
   long id = 0;
