@@ -20,11 +20,13 @@ inline constexpr int kExitFailed = exit_code::kFailed;
 inline constexpr int kExitBadInput = exit_code::kBadInput;
 /// The exit-code line every help text ends with.
 inline constexpr const char* kExitCodesHelp =
-    "exit codes: 0 ok, 1 simulation failed / nothing found, 2 bad usage or input (file, place and problem named;\n"
-    "            nothing written), 3 internal error (a bug: please report it)\n";
+    "exit codes: 0 ok, 1 simulation failed / nothing found / a sweep worker killed from outside, 2 bad usage or input\n"
+    "            (file, place and problem named; nothing written), 3 internal error (a bug: please report it)\n";
 
 namespace po = boost::program_options;
 
+/// The command-line style of every parser: Boost's default without guessing abbreviations.
+int parser_style();
 /// Parses a subcommand's options; throws UsageError on unknown or bad options.
 po::variables_map parse_options(const std::string& command, const po::options_description& desc,
                                 const std::vector<std::string>& args,

@@ -14,5 +14,9 @@ std::string format_shortest(double v);
 /// Appends v as "%.17g" prints it (the same bytes), with std::to_chars: no locale, no
 /// allocation beyond the string's growth (timeline.csv's cells).
 void append_g17(std::string& out, double v);
+/// v with its rounding noise removed: the number of v's 12-significant-digit spelling when that
+/// is within 4 ulps of v (0.29999999999999993 → 0.3, 0.13999999999999999 → 0.14), else v itself
+/// (0.42426406871192834 = 0.3·√2 stays).
+double tidy_decimal(double v);
 
 }  // namespace crawlsim
