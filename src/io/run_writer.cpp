@@ -18,7 +18,7 @@ nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
   }
   j["end_time"] = r.end_time;
   j["distance"] = r.distance;
-  j["mean_speed"] = r.end_time > 0.0 ? r.distance / r.end_time : 0.0;
+  j["mean_speed"] = r.mean_speed;
   j["transfers"] = r.transfers;
   j["decisions"] = r.decisions;
   std::string seq;

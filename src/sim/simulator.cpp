@@ -206,6 +206,7 @@ void Simulator::fail(SimState& s, double t, Failure f) {
   r.out.failure_leg = f.leg;
   emit(EndEvent{t, false, r.out.failure_reason, f.leg});
   r.out.distance = motion_->path_length(t);
+  r.out.mean_speed = t > 0.0 ? motion_->speed() : 0.0;
   s.finished = true;
 }
 
@@ -216,6 +217,7 @@ void Simulator::succeed(SimState& s) {
   r.out.success = true;
   r.out.end_time = spec_.duration;
   r.out.distance = motion_->path_length(spec_.duration);
+  r.out.mean_speed = spec_.duration > 0.0 ? motion_->speed() : 0.0;
   emit(EndEvent{spec_.duration, true, {}, std::nullopt});
   s.finished = true;
 }

@@ -44,6 +44,9 @@ struct RunResult {
   std::optional<FailureKind> failure_kind;  ///< set when the run failed
   std::optional<LegId> failure_leg;
   double distance = 0.0;            ///< CoM path length [m]
+  /// Mean CoM speed over the run [m/s]: a prescribed motion walks at its speed from t = 0, so
+  /// the mean is that speed exactly (distance / end_time would round: 0.29999999999999993).
+  double mean_speed = 0.0;
   int transfers = 0;
   std::vector<LegId> sequence;      ///< legs in lift order
   double min_margin = 0.0;          ///< minimum signed distance CoM–support boundary [m]
