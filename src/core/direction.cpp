@@ -44,19 +44,6 @@ double canonical_angle(double a) {
   return r <= -kPi ? r + 2.0 * kPi : r;
 }
 
-Vec2 yaw_direction(double a) {
-  const double quarter = std::nearbyint(a / (0.5 * kPi));
-  if (std::abs(a - quarter * 0.5 * kPi) < kAxisSnap) {
-    switch (((static_cast<long>(quarter) % 4) + 4) % 4) {
-      case 0: return Vec2(1.0, 0.0);
-      case 1: return Vec2(0.0, 1.0);
-      case 2: return Vec2(-1.0, 0.0);
-      default: return Vec2(0.0, -1.0);
-    }
-  }
-  return Vec2(std::cos(a), std::sin(a));
-}
-
 Vec2 unit_direction(double a) {
   if (const auto micro = micro_degrees(a)) return octant_direction(*micro);
   return yaw_direction(a);

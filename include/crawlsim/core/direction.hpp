@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cmath>
+
+#include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/leg_id.hpp"
 
 namespace crawlsim {
@@ -23,6 +26,17 @@ double canonical_angle(double a);
 
 /// A yaw rotation (cos a, sin a), exactly an axis vector within kAxisSnap of a quarter turn
 /// (yaws are path lengths over radii, never typed in degrees).
-Vec2 yaw_direction(double a);
+inline Vec2 yaw_direction(double a) {
+  const double quarter = std::nearbyint(a / (0.5 * kPi));
+  if (std::abs(a - quarter * 0.5 * kPi) < kAxisSnap) {
+    switch (((static_cast<long>(quarter) % 4) + 4) % 4) {
+      case 0: return Vec2(1.0, 0.0);
+      case 1: return Vec2(0.0, 1.0);
+      case 2: return Vec2(-1.0, 0.0);
+      default: return Vec2(0.0, -1.0);
+    }
+  }
+  return Vec2(std::cos(a), std::sin(a));
+}
 
 }  // namespace crawlsim
