@@ -23,16 +23,14 @@ inline RunResult run_motion(const RobotModel& robot, MotionType type, double spe
   return Simulator(robot, m, g, std::move(options)).run();
 }
 
-/// The kinds of run failure the tests name. Today a kind is the failure message the simulator
-/// writes; with a FailureKind in src/sim these become its values and `failed_with` compares
-/// the run's kind, so no test compares a message itself.
+/// The kinds of run failure the tests name (the simulator's FailureKind).
 namespace failure {
-inline constexpr std::string_view kFootInForbiddenZone = "foot landed in a forbidden zone";
-inline constexpr std::string_view kPeriodicFootholdForbidden = "periodic gait: scheduled foothold in a forbidden zone";
-inline constexpr std::string_view kStanceFootOutOfReach = "stance foot left its reachable area";
+inline constexpr FailureKind kFootInForbiddenZone = FailureKind::LandedForbidden;
+inline constexpr FailureKind kPeriodicFootholdForbidden = FailureKind::PeriodicForbidden;
+inline constexpr FailureKind kStanceFootOutOfReach = FailureKind::StanceOutOfReach;
 }  // namespace failure
 
-/// True when the run failed, and for the failure kind `kind` (a `failure::` constant).
-inline bool failed_with(const RunResult& r, std::string_view kind) { return !r.success && r.failure_reason == kind; }
+/// True when the run failed, and with the failure kind `kind`.
+inline bool failed_with(const RunResult& r, FailureKind kind) { return !r.success && r.failure_kind == kind; }
 
 }  // namespace crawlsim::test

@@ -80,7 +80,8 @@ TEST_CASE("the periodic wave gait's measured cycle obeys the rectangular profile
     GaitParams g;
     g.mode = GaitMode::Periodic;
     g.duty_factor = k.beta;
-    const RunResult r = Simulator(rectangle_robot(stroke, k.spacing), m, g).run();
+    const RobotModel robot = rectangle_robot(stroke, k.spacing);
+    const RunResult r = Simulator(robot, m, g).run();
     INFO("beta " << k.beta << ", v " << k.speed << ", L " << k.spacing);
     CHECK(r.success);
     const double T = r.periodic.at("period").get<double>(), lambda = r.periodic.at("stride").get<double>();
@@ -114,7 +115,8 @@ TEST_CASE("at beta = 3/4 the periodic gait's margin is zero and the run leaves s
   g.duty_factor = beta;
   SimOptions o;
   o.record = false;
-  const RunResult r = Simulator(rectangle_robot(beta * v * T_setup, spacing), m, g, o).run();
+  const RobotModel robot = rectangle_robot(beta * v * T_setup, spacing);
+  const RunResult r = Simulator(robot, m, g, o).run();
   const double T = r.periodic.at("period").get<double>();
   CHECK((1 - beta) * T * vf == Approx(v * T + 2 * h).epsilon(1e-12));
   CHECK(std::abs(r.min_longitudinal_margin) <= 1e-9);
@@ -138,7 +140,8 @@ TEST_CASE("the periodic gait's top speed is where the legs stand three times as 
   g.mode = GaitMode::Periodic;
   SimOptions o;
   o.record = false;
-  const RunResult r = Simulator(rectangle_robot(c, 1.0), m, g, o).run();
+  const RobotModel robot = rectangle_robot(c, 1.0);
+  const RunResult r = Simulator(robot, m, g, o).run();
   CHECK(r.periodic.at("duty_factor").get<double>() == Approx(0.75).epsilon(1e-12));
 }
 

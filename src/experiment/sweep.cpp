@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/experiment/sweep.hpp"
 
+#include <optional>
+
 #include <cmath>
 
 #include "crawlsim/core/errors.hpp"
@@ -70,8 +72,9 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   o.record = false;
   o.kernel = kernel;
   o.terrain = terrains.at(static_cast<std::size_t>(run.terrain));
-  const RunResult r = run.start == 0 ? Simulator(robot, m, g, o).run()
-                                     : Simulator(with_stance(robot, stances.at(static_cast<std::size_t>(run.start))), m, g, o).run();
+  std::optional<RobotModel> staged;
+  if (run.start != 0) staged = with_stance(robot, stances.at(static_cast<std::size_t>(run.start)));
+  const RunResult r = Simulator(staged ? *staged : robot, m, g, o).run();
   RunRecord rec;
   rec.id = run.id;
   rec.success = r.success;

@@ -32,26 +32,32 @@ nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
   return j;
 }
 
-std::vector<std::pair<std::string, std::string>> run_files(const std::string& dir, const RunResult& r,
-                                                           const nlohmann::json& config) {
+namespace {
+
+std::string events_text(const RunResult& r) {
   std::string events;
   events.reserve(r.event_bytes);
-  for (const std::string& line : r.event_lines) events += line + "\n";
-  return {{dir + "/timeline.csv", r.timeline_csv},
-          {dir + "/events.jsonl", events},
-          {dir + "/summary.json", run_summary(r, config).dump(2) + "\n"}};
+  for (const std::string& line : r.event_lines) events.append(line).push_back('\n');
+  return events;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> run_files(const std::string& dir, const RunResult& r,
+                                                           const nlohmann::json& config) {
+  RunResult copy = r;
+  return take_run_files(dir, copy, config);
 }
 
 std::vector<std::pair<std::string, std::string>> take_run_files(const std::string& dir, RunResult& r,
                                                                 const nlohmann::json& config) {
-  std::string events;
-  events.reserve(r.event_bytes);
-  for (const std::string& line : r.event_lines) events.append(line).push_back('\n');
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back(dir + "/timeline.csv", std::move(r.timeline_csv));
-  files.emplace_back(dir + "/events.jsonl", std::move(events));
+  files.emplace_back(dir + "/events.jsonl", events_text(r));
   files.emplace_back(dir + "/summary.json", run_summary(r, config).dump(2) + "\n");
+  r.timeline_csv.clear();
   r.event_lines.clear();
+  r.event_bytes = 0;
   return files;
 }
 

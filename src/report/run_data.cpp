@@ -55,7 +55,7 @@ RunTimeline read_timeline(const std::string& text, const std::string& path) {
     return c ? csv.number_in_or_empty(r, *c, -bound, bound, unit).value_or(std::nan("")) : std::nan("");
   };
   for (std::size_t r = 0; r < csv.rows(); ++r) {
-    RunSample s{csv.number_in(r, c_t, 0.0, limits::kMaxDuration, "s"), csv.number_in(r, c_x, -w, w, "m"), csv.number_in(r, c_y, -w, w, "m"),
+    TimelineSample s{csv.number_in(r, c_t, 0.0, limits::kMaxDuration, "s"), csv.number_in(r, c_x, -w, w, "m"), csv.number_in(r, c_y, -w, w, "m"),
              value(r, c_margin, w, "m"), {}, {}, {}, {}};
     for (std::size_t k = 0; k < kLegCount; ++k) {
       s.feet[k] = Vec2(csv.number_in(r, c_fx[k], -w, w, "m"), csv.number_in(r, c_fy[k], -w, w, "m"));

@@ -31,7 +31,7 @@ struct Footprints {
   std::vector<std::array<Vec2, 3>> supports;
 };
 
-Footprints collect_footprints(const std::vector<RunSample>& samples, const std::vector<EventRow>& events) {
+Footprints collect_footprints(const std::vector<TimelineSample>& samples, const std::vector<EventRow>& events) {
   Footprints out;
   std::array<Vec2, kLegCount> feet = samples.front().feet;
   for (int k = 0; k < kLegCount; ++k) out.prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
@@ -85,7 +85,7 @@ void draw_top_legend(SvgWriter& run, const TopView& v, bool terrain) {
   run.end_group();
 }
 
-void draw_failure(SvgWriter& run, const TopView& v, const RunSample& last, const RunSummary& summary) {
+void draw_failure(SvgWriter& run, const TopView& v, const TimelineSample& last, const RunSummary& summary) {
   const double size = v.size;
   run.begin_group("failure");
   run.polyline({{v.X(last.com_x) - 9, v.Y(last.com_y) - 9}, {v.X(last.com_x) + 9, v.Y(last.com_y) + 9}}, "#e74c3c", 3.0);
@@ -96,9 +96,9 @@ void draw_failure(SvgWriter& run, const TopView& v, const RunSample& last, const
   run.end_group();
 }
 
-std::string run_top_view(const std::vector<RunSample>& samples, const RunSummary& summary, const std::vector<EventRow>& events) {
+std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSummary& summary, const std::vector<EventRow>& events) {
   TopView v;
-  for (const RunSample& s : samples) v.grow(s.com_x, s.com_y);
+  for (const TimelineSample& s : samples) v.grow(s.com_x, s.com_y);
   const Footprints fp = collect_footprints(samples, events);
   for (const auto& [k, p] : fp.prints) v.grow(p.x(), p.y());
   v.fit();
@@ -117,7 +117,7 @@ std::string run_top_view(const std::vector<RunSample>& samples, const RunSummary
   run.end_group();
   run.begin_group("com-path");
   std::vector<std::pair<double, double>> path;
-  for (const RunSample& s : samples) path.emplace_back(v.X(s.com_x), v.Y(s.com_y));
+  for (const TimelineSample& s : samples) path.emplace_back(v.X(s.com_x), v.Y(s.com_y));
   run.polyline(path, "#222", 2.0);
   run.end_group();
   for (int k = 0; k < kLegCount; ++k) {
@@ -145,13 +145,13 @@ constexpr double kGaitWidth = 900, kGaitX0 = 70, kGaitPlotWidth = 780;
 
 double time_x(double t, double t_end) { return kGaitX0 + kGaitPlotWidth * t / std::max(t_end, 1e-9); }
 
-void plot_panel(SvgWriter& g, const std::vector<RunSample>& samples, double t_end, const GaitPanel& p,
-                const std::function<double(const RunSample&, int)>& value) {
+void plot_panel(SvgWriter& g, const std::vector<TimelineSample>& samples, double t_end, const GaitPanel& p,
+                const std::function<double(const TimelineSample&, int)>& value) {
   const double x0 = kGaitX0, pw = kGaitPlotWidth;
   const auto T = [t_end](double t) { return time_x(t, t_end); };
   const int k_begin = p.per_leg ? 0 : -1, k_end = p.per_leg ? kLegCount : 0;
   double lo = 0.0, hi = 0.0;
-  for (const RunSample& s : samples)
+  for (const TimelineSample& s : samples)
     for (int k = k_begin; k < k_end; ++k) {
       const double v = value(s, k);
       if (!std::isnan(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
@@ -166,7 +166,7 @@ void plot_panel(SvgWriter& g, const std::vector<RunSample>& samples, double t_en
   g.vertical_text(20, p.top_y + p.h / 2, p.label, 11);
   for (int k = k_begin; k < k_end; ++k) {
     std::vector<std::pair<double, double>> pts;
-    for (const RunSample& s : samples) {
+    for (const TimelineSample& s : samples) {
       const double v = value(s, k);
       if (std::isnan(v)) {
         g.polyline(pts, k < 0 ? "#222" : kLegColour[k], 1.2);
@@ -228,13 +228,13 @@ std::string gait_diagram(const RunTimeline& timeline, const std::vector<EventRow
              (timeline.forces ? ", normal forces" : "") + (timeline.torques ? ", joint torques" : ""),
          15, "middle", "#222", true);
   draw_lifted_bars(g, events, t_end);
-  plot_panel(g, samples, t_end, {"stability-margin", 190, 130, "margin [m]", false}, [](const RunSample& s, int) { return s.margin; });
+  plot_panel(g, samples, t_end, {"stability-margin", 190, 130, "margin [m]", false}, [](const TimelineSample& s, int) { return s.margin; });
   plot_panel(g, samples, t_end, {"kinematic-margins", 350, 130, "KM [m]", true},
-             [](const RunSample& s, int k) { return s.km[static_cast<std::size_t>(k)]; });
+             [](const TimelineSample& s, int k) { return s.km[static_cast<std::size_t>(k)]; });
   double y = 500;
   if (timeline.forces) {
     plot_panel(g, samples, t_end, {"normal-forces", y, 120, "f_z [N]", true},
-               [](const RunSample& s, int k) { return s.fz[static_cast<std::size_t>(k)]; });
+               [](const TimelineSample& s, int k) { return s.fz[static_cast<std::size_t>(k)]; });
     y += 150;
   }
   for (std::size_t j = 0; j < timeline.joints; ++j) {
@@ -244,7 +244,7 @@ std::string gait_diagram(const RunTimeline& timeline, const std::vector<EventRow
     std::replace_if(id.begin(), id.end(), [](char c) { return c == '_' || c == ' '; }, '-');
     std::replace(words.begin(), words.end(), '_', ' ');
     plot_panel(g, samples, t_end, {id, y, 100, words + " τ" + number + " [N·m]", true},
-               [j](const RunSample& s, int k) { return s.tau[static_cast<std::size_t>(k)][j]; });
+               [j](const TimelineSample& s, int k) { return s.tau[static_cast<std::size_t>(k)][j]; });
     y += 130;
   }
   draw_time_axis(g, t_end, panels_bottom);

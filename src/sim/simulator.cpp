@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 
 #include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/gait/path_frame.hpp"
@@ -19,7 +20,7 @@ struct Simulator::Run {
   std::unique_ptr<ActuatorRecorder> actuators;
   std::unique_ptr<TimelineRecorder> timeline;
   std::unique_ptr<EventLog> events;
-  std::vector<RunObserver*> observers;  ///< actuators first: their events precede the sample's row
+  std::vector<RunObserver*> observers;  ///< in this order: a sample's joint_limit events precede the next lift
 };
 
 Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
@@ -69,6 +70,7 @@ SimState Simulator::start() {
     r.observers.push_back(r.events.get());
   }
   SimState s;
+  source_.reset();
   s.body = source_.advance_to(0.0);
   const auto feet_B = robot_.initial_feet_B(motion_->crab_angle_B(0.0));
   for (std::size_t i = 0; i < kLegCount; ++i) {
@@ -86,19 +88,31 @@ SimState Simulator::start() {
   return s;
 }
 
+Simulator::Run& Simulator::current() {
+  if (!run_) throw std::logic_error("Simulator: no run under way (call start() first)");
+  return *run_;
+}
+
 void Simulator::step(SimState& s) {
+  if (s.finished) return;
   plan(s);
   if (!s.finished) advance(s);
 }
 
 void Simulator::plan(SimState& s) {
-  Run& r = *run_;
-  const auto t0 = std::chrono::steady_clock::now();
-  const GaitAction a = r.policy->act(s);
-  const auto t1 = std::chrono::steady_clock::now();
-  if (options_.time_decisions && !a.decisions.empty()) {
-    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() / a.decisions.size();
-    r.out.decision_us.insert(r.out.decision_us.end(), a.decisions.size(), us);
+  Run& r = current();
+  if (s.finished) return;
+  GaitAction a;
+  if (options_.time_decisions) {
+    const auto t0 = std::chrono::steady_clock::now();
+    a = r.policy->act(s);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!a.decisions.empty()) {
+      const double us = std::chrono::duration<double, std::micro>(t1 - t0).count() / a.decisions.size();
+      r.out.decision_us.insert(r.out.decision_us.end(), a.decisions.size(), us);
+    }
+  } else {
+    a = r.policy->act(s);
   }
   r.out.decisions += static_cast<int>(a.decisions.size());
   for (const FootholdDecision& d : a.decisions) emit(DecisionEvent{&d});
@@ -112,7 +126,8 @@ void Simulator::plan(SimState& s) {
 }
 
 void Simulator::advance(SimState& s) {
-  Run& r = *run_;
+  Run& r = current();
+  if (s.finished) return;
   const double t = s.t;
   r.out.min_longitudinal_margin = std::min(r.out.min_longitudinal_margin, monitor_.longitudinal_margin(s, t));
   if (auto v = monitor_.violation(s, t)) {
@@ -166,9 +181,7 @@ void Simulator::land(SimState& s) {
   const auto i = static_cast<std::size_t>(index(tr.leg));
   s.transfer.reset();
   s.feet_W[i] = tr.to_W;
-  const FailureKind on_forbidden =
-      gait_.mode == GaitMode::Periodic ? FailureKind::PeriodicForbidden : FailureKind::LandedForbidden;
-  if (auto f = monitor_.landing(tr, s.t, on_forbidden)) {
+  if (auto f = monitor_.landing(tr, s.t, run_->policy->forbidden_landing())) {
     fail(s, s.t, *f);
     return;
   }
@@ -223,7 +236,7 @@ void Simulator::succeed(SimState& s) {
 }
 
 RunResult Simulator::take_result() {
-  Run& r = *run_;
+  Run& r = current();
   if (r.timeline) r.out.timeline_csv = r.timeline->take_csv();
   if (r.events) {
     r.out.event_bytes = r.events->bytes();

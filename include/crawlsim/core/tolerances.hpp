@@ -4,8 +4,10 @@
 namespace crawlsim {
 
 /// @file
-/// @brief Named tolerances of the simulation loop, in one place (docs/model.md says where each
-/// one acts). Geometry decisions do not use tolerances: they are exact (geometry/exact.hpp).
+/// @brief Named tolerances of the simulation loop's clock and schedule, in one place. The
+/// gait's own tolerances (KM ties, near-tie distances, the arc sampling's slack) are gait
+/// settings or named where they act (docs/model.md, "Ties"); containment and orientation
+/// decisions are exact (geometry/exact.hpp).
 
 /// A run's failure instant is bisected to this width [s] (paper Sec. 5: the instant a stance
 /// foot leaves its reach or the CoM its support pattern).

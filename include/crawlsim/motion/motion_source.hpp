@@ -16,7 +16,10 @@ namespace crawlsim {
 class MotionSource {
  public:
   virtual ~MotionSource() = default;
-  /// Moves the source to time t [s] (never earlier than the last call) and returns the body state there.
+  /// Back to t = 0 (a new run).
+  virtual void reset() = 0;
+  /// Moves the source to time t [s] (never earlier than the last call since reset()) and
+  /// returns the body state there.
   virtual BodyState advance_to(double t) = 0;
   /// The path the gait predicts from (PathFrame's motion) at the current instant.
   virtual const MotionProfile& path_ahead() const = 0;
@@ -27,6 +30,7 @@ class MotionSource {
 class PrescribedMotion final : public MotionSource {
  public:
   PrescribedMotion(const MotionSpec& spec, const Vec2& com_B, double com_height_m);
+  void reset() override {}
   BodyState advance_to(double t) override;
   const MotionProfile& path_ahead() const override { return *profile_; }
   const MotionProfile& profile() const { return *profile_; }

@@ -16,7 +16,7 @@ namespace crawlsim {
 class Terrain;
 
 /// @brief One row of a run's timeline.csv.
-struct RunSample {
+struct TimelineSample {
   double t, com_x, com_y, margin;
   std::array<double, kLegCount> km;
   std::array<Vec2, kLegCount> feet;
@@ -26,7 +26,7 @@ struct RunSample {
 
 /// @brief A run's timeline.csv: its samples and which optional columns it has.
 struct RunTimeline {
-  std::vector<RunSample> samples;
+  std::vector<TimelineSample> samples;
   bool forces = false, torques = false;
   std::size_t joints = 0;  ///< the most <leg>_tau<k> columns of a leg
 };

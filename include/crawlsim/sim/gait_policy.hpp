@@ -53,6 +53,9 @@ class GaitPolicy {
   /// Touchdowns this close after an interval's end [s] belong to it (the periodic schedule's
   /// rounding: its lift and touchdown instants coincide in exact arithmetic).
   virtual double touchdown_slack() const { return 0.0; }
+  /// The failure of a foot this gait put on forbidden ground (the free gaits choose off it:
+  /// LandedForbidden means a bug in the cut; the periodic schedule does not look).
+  virtual FailureKind forbidden_landing() const { return FailureKind::LandedForbidden; }
   /// The gait's own parameters for summary.json (periodic: duty factor, period, ...), or null.
   virtual nlohmann::json summary() const { return nullptr; }
   /// Decisions and exact-kernel fallbacks so far.

@@ -20,6 +20,7 @@ class PeriodicGaitPolicy final : public GaitPolicy {
   /// The earliest next lift of a leg in contact before `horizon` (legs in leg order; the first wins ties).
   Wakeup next_wakeup(const SimState& state, double horizon) const override;
   double touchdown_slack() const override;
+  FailureKind forbidden_landing() const override { return FailureKind::PeriodicForbidden; }
   nlohmann::json summary() const override;
 
  private:

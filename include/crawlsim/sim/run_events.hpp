@@ -26,7 +26,8 @@ struct TouchdownEvent {
   Vec2 at_W{0.0, 0.0};
 };
 
-/// @brief One S1 attempt (decision event), as the gait generator returned it.
+/// @brief One S1 attempt (decision event), as the gait generator returned it (the decision is
+/// the simulator's: valid during the observer's callback only).
 struct DecisionEvent {
   const FootholdDecision* decision = nullptr;
 };

@@ -10,7 +10,7 @@ struct ActuatorSample;
 
 /// @brief The state at one sample instant (every SimOptions::sample_period), as observers see
 /// it: the state machine's state and, when the run computes them, the statics layer's forces
-/// and joints.
+/// and joints. Its references are valid during the observer's callback only.
 struct RunSample {
   double t = 0.0;  ///< [s]
   const SimState& state;
@@ -18,7 +18,8 @@ struct RunSample {
 };
 
 /// @brief Something that records a run as it goes (timeline, events, actuator peaks): it
-/// receives typed samples and events from the simulation loop and owns what it writes.
+/// receives typed samples and events from the simulation loop and owns what it writes. What
+/// a callback receives lives only during the call: an observer copies what it keeps.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;

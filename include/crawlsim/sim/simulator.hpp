@@ -79,7 +79,9 @@ struct RunResult {
 /// any number of times, with identical results.
 class Simulator {
  public:
+  /// The robot must outlive the simulator (it is not copied).
   Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options = {});
+  Simulator(RobotModel&&, const MotionSpec&, const GaitParams&, SimOptions = {}) = delete;
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -91,14 +93,19 @@ class Simulator {
   /// One step: plan(), then advance() unless the plan ended the run.
   void step(SimState& state);
   /// The gait acts at state.t (S0/S1 of the free gaits, the periodic gait's scheduled lift).
+  /// std::logic_error before start() or after take_result().
   void plan(SimState& state);
-  /// Checks the stance at state.t, then moves the state to the next event.
+  /// Checks the stance at state.t, then moves the state to the next event. A failure ends
+  /// the run at its bisected instant (RunResult::end_time); the state keeps the instant the
+  /// interval began.
   void advance(SimState& state);
-  /// The result of the run that start() began (after the state is finished).
+  /// The result of the run that start() began (after the state is finished); the records
+  /// so far when a recorder stopped the run with a UsageError (a file over what crawlsim reads).
   RunResult take_result();
 
  private:
   struct Run;
+  Run& current();
   void lift(SimState& s, const LiftCommand& cmd);
   void land(SimState& s);
   void sample_until(const SimState& s, double t_end);
