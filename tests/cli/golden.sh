@@ -13,9 +13,9 @@ out=$tmp/out; mkdir -p "$out"
 cd "$out" || exit 1
 R=$src/configs/robots; M=$src/configs/motions; G=$src/configs/gaits
 fails=0
-run() {  # run NAME EXPECTED_EXIT CMD...: stdout to NAME.stdout (stderr dropped: progress)
+run() {  # run NAME EXPECTED_EXIT CMD...: stdout to NAME.stdout, stderr to NAME.stderr
   local name=$1 want=$2; shift 2
-  "$bin" "$@" >"$name.stdout" 2>/dev/null
+  "$bin" "$@" >"$name.stdout" 2>"$name.stderr"
   local rc=$?
   echo "$rc" > "$name.exit"
   [ "$rc" = "$want" ] || { echo "FAIL: $name: crawlsim $* exited $rc, want $want"; fails=$((fails + 1)); }
@@ -89,6 +89,7 @@ PY
 
 manifest() { (cd "$1" && find . -type f | LC_ALL=C sort | xargs sha256sum); }
 if [ "$mode" = --write ]; then
+  [ $fails -eq 0 ] || { echo "golden: not written: $fails commands exited otherwise than expected"; exit 1; }
   rm -rf "$gold/files" && mkdir -p "$gold/files"
   manifest "$out" > "$gold/MANIFEST.sha256"
   # Readable copies of the smaller files, for a diff when a hash differs.
