@@ -3,6 +3,7 @@
 
 #include "cli_common.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/paper_reference.hpp"
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/theory/directional_vmax.hpp"
 #include "crawlsim/io/limits.hpp"
@@ -14,9 +15,9 @@ int cmd_vmax(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim vmax options");
   desc.add_options()("help,h", "show this help")
       ("robot", po::value<std::string>(), "derive l_step, d and t_step from a robot config")
-      ("l-step", po::value<double>(), "stroke l_step [m] (default 0.51, or from --robot)")
-      ("t-step", po::value<double>(), "step time t_step [s] (default 0.14, or from --robot)")
-      ("a", po::value<double>(), "CoM travel a while two legs move [m] (eq. 4; default 0.08)")
+      ("l-step", po::value<double>(), ("stroke l_step [m] (default " + format_shortest(paper::kLStep) + ", or from --robot)").c_str())
+      ("t-step", po::value<double>(), ("step time t_step [s] (default " + format_shortest(paper::kTStep) + ", or from --robot)").c_str())
+      ("a", po::value<double>(), ("CoM travel a while two legs move [m] (eq. 4; default " + format_shortest(paper::kA) + ")").c_str())
       ("d", po::value<double>(), "gap d between rear foremost and front rearmost foot [m] (solves eqs. 2+4)")
       ("crab-angle", po::value<std::string>(), "V_max(α) along a crab angle (rad or e.g. 45deg) from the robot geometry")
       ("format", po::value<std::string>()->default_value("text"), "text | json");
@@ -64,8 +65,8 @@ int cmd_vmax(const std::vector<std::string>& args) {
     in.d = d;
     in.a.reset();
   }
-  if (!in.d && !(in.a.value_or(0.08) < in.l_step))
-    throw UsageError(std::string(vm.count("a") ? "--a" : "a (the paper's 0.08 m; give --a or --d)") + " must be smaller than " +
+  if (!in.d && !(in.a.value_or(paper::kA) < in.l_step))
+    throw UsageError((vm.count("a") ? std::string("--a") : "a (the paper's " + format_shortest(paper::kA) + " m; give --a or --d)") + " must be smaller than " +
                      (vm.count("l-step") ? "--l-step" : "l_step") + " (" + format_double(in.l_step, "%.6g") +
                      " m): eq. (4) gives no positive speed otherwise");
   if (vm.count("l-step") || vm.count("a") || vm.count("d") || vm.count("t-step"))

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "crawlsim/core/paper_reference.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/limits.hpp"
@@ -55,7 +56,7 @@ void add_grid_options(po::options_description& desc, bool terrain_file) {
   desc.add_options()("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
       ("gait", po::value<std::string>()->default_value("all"), "wave | random | periodic | both (wave, random) | all | G.json (settings; all modes)")
       ("speeds", po::value<std::string>()->default_value(kDefaultSpeeds), "speed grid FROM:TO:STEP [m/s]")
-      ("duration", po::value<double>()->default_value(25.0), "run length [s]")
+      ("duration", po::value<double>()->default_value(paper::kRunDuration), "run length [s]")
       ("jobs,j", po::value<int>(), "worker processes (default: all cores)")
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("quiet,q", "no progress bar");

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 
 namespace crawlsim {
 
 namespace {
-constexpr double kHorizon = 4.0;
 constexpr double kMinStep = 1e-4;
 constexpr double kRotationSlack = 1e-12;
 constexpr double kKmUpperSlack = 2e-9;
@@ -109,7 +109,7 @@ double BasicPathFrame<FT>::bracket_exit(const std::function<double(double)>& ins
   double lo = from, hi = from;
   bool found = false;
   double s = from;
-  while (s <= from + kHorizon) {
+  while (s <= from + kKmHorizon) {
     const double step = std::max(g / lipschitz, kMinStep);
     lo = s;
     s += step;
@@ -120,7 +120,7 @@ double BasicPathFrame<FT>::bracket_exit(const std::function<double(double)>& ins
       break;
     }
   }
-  if (!found) return from + kHorizon;
+  if (!found) return from + kKmHorizon;
   for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
     const double mid = 0.5 * (lo + hi);
     (inside(mid) < 0.0 ? hi : lo) = mid;
@@ -141,7 +141,7 @@ FT BasicPathFrame<FT>::km(LegId leg, const Point& p, const FT& sigma_from, bool 
       best = any ? min_of(best, v) : v;
       any = true;
     }
-    return any ? best : FT(kHorizon);
+    return any ? best : FT(kKmHorizon);
   }
   return FT(km_double(leg, settle(p), settle(sigma_from)) + (upper ? kKmUpperSlack : 0.0));
 }
@@ -163,7 +163,7 @@ double BasicPathFrame<FT>::km_double(LegId leg, const Vec2& p, double sigma_from
     const Vec2 u = pose.to_body(pose.origin_W + motion_.tangent_W(s0_));
     const Vec2 q = pose.to_body(p);
     const auto& v = robot_.leg(leg).area.vertices_B();
-    double best = kHorizon;
+    double best = kKmHorizon;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const Vec2 e = v[(i + 1) % v.size()] - v[i];
       const Vec2 inward(-e.y(), e.x());
@@ -174,7 +174,7 @@ double BasicPathFrame<FT>::km_double(LegId leg, const Vec2& p, double sigma_from
     return best;
   }
   const auto& area = robot_.leg(leg).area;
-  const double lipschitz = 1.0 + std::abs(motion_.yaw_rate_per_length()) * ((p - com_at_double(0.0)).norm() + kHorizon);
+  const double lipschitz = 1.0 + std::abs(motion_.yaw_rate_per_length()) * ((p - com_at_double(0.0)).norm() + kKmHorizon);
   return bracket_exit([&](double s) { return area.inner_distance_B(motion_.body_pose(s0_ + s).to_body(p)); },
                       sigma_from, lipschitz, false);
 }
@@ -192,7 +192,7 @@ FT BasicPathFrame<FT>::exit_distance(const Region& region, bool upper) const {
       best = any ? min_of(best, v) : v;
       any = true;
     }
-    return any ? best : FT(kHorizon);
+    return any ? best : FT(kKmHorizon);
   }
   const auto lines = settled_unit_lines(region);
   return FT(bracket_exit([&](double s) { return signed_inner_distance(lines, com_at_double(s)); }, 0.0, 1.0, upper));

@@ -14,7 +14,7 @@
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/line_files.hpp"
 #include "crawlsim/report/markdown_html.hpp"
-#include "crawlsim/theory/paper_reference.hpp"
+#include "crawlsim/core/paper_reference.hpp"
 
 namespace crawlsim {
 

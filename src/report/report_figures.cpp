@@ -7,7 +7,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/report/svg_writer.hpp"
-#include "crawlsim/theory/paper_reference.hpp"
+#include "crawlsim/core/paper_reference.hpp"
 
 namespace crawlsim {
 

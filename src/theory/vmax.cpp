@@ -6,7 +6,7 @@
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/robot/robot_model.hpp"
-#include "crawlsim/theory/paper_reference.hpp"
+#include "crawlsim/core/paper_reference.hpp"
 
 namespace crawlsim {
 

@@ -25,4 +25,10 @@ inline constexpr double kPeriodicScheduleSlack = 1e-9;
 /// counter-clockwise of it (docs/model.md, "Wave sequence").
 inline constexpr double kSectorBorder = 1e-9;
 
+/// How far along the path [m] the kinematic margin KM is searched. A stance foot still in
+/// reach after this much CoM travel (on a turn, a foot near the turn's centre can stay in
+/// reach for good) gets KM = kKmHorizon; every decision compares KMs below it (docs/model.md,
+/// "Kinematic margin").
+inline constexpr double kKmHorizon = 4.0;
+
 }  // namespace crawlsim

@@ -48,7 +48,7 @@ struct SweepSpec {
   std::vector<double> params;      ///< crab angles [rad] (crab) or radii [m] (turns)
   std::vector<int> directions{1};  ///< turns: +1 left, −1 right
   std::vector<double> speeds;      ///< [m/s]
-  double duration = 25.0;          ///< [s]
+  double duration = paper::kRunDuration;  ///< [s] (paper Sec. 5)
   GaitParams gait;                 ///< settings shared by all modes (mode overridden)
   StartSpec starts;                ///< initial stances per cell (written only when count > 1)
   TerrainSweep terrain;            ///< forbidden ground (written only when any)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "crawlsim/core/direction.hpp"
+#include "crawlsim/core/paper_reference.hpp"
 #include "crawlsim/core/leg_id.hpp"
 
 namespace crawlsim {
@@ -31,7 +32,7 @@ struct MotionSpec {
   double crab_angle = 0.0;  ///< crab: direction of motion in B [rad]; turns: initial direction
   double radius = 2.0;      ///< turns: radius of the CoM circle [m]
   int direction = 1;        ///< turns: +1 left (counter-clockwise), −1 right
-  double duration = 25.0;   ///< run length [s] (paper Sec. 5)
+  double duration = paper::kRunDuration;  ///< run length [s] (paper Sec. 5)
 };
 
 /// @brief The body's prescribed motion (paper Sec. 5, Fig. 12), in closed form as a function

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crawlsim/theory/paper_reference.hpp"
+#include "crawlsim/core/paper_reference.hpp"
 
 namespace crawlsim {
 

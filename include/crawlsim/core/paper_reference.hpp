@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-/// The numbers of Dresscher et al. (SIMPAR 2014) that crawlsim uses or compares against, each
-/// written once here (paper text: /work/shared/paper/). The theory's defaults (vmax), the report's
+/// @file
+/// @brief The numbers of Dresscher et al. (SIMPAR 2014) that crawlsim uses or compares against,
+/// each written once here. The theory's defaults (vmax), the report's
 /// "paper" column and the paper's marks in the Fig. 13 figures all read them from here.
 namespace crawlsim::paper {
 
