@@ -36,6 +36,11 @@ void print_usage() {
 
 int run_command(const std::string& command, const std::vector<std::string>& args) {
   using namespace crawlsim;
+  if (command == "help" && args.size() == 1) return run_command(args.front(), {"--help"});
+  const bool top_level = command.empty() || command == "--help" || command == "-h" || command == "help" ||
+                         command == "--version" || command == "-V";
+  if (top_level && !args.empty())
+    throw UsageError("crawlsim " + command + ": unexpected argument '" + args.front() + "'");
   if (command.empty() || command == "--help" || command == "-h" || command == "help") {
     print_usage();
     return command.empty() ? cli::kExitBadInput : cli::kExitOk;

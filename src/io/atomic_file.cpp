@@ -2,8 +2,11 @@
 #include "crawlsim/io/atomic_file.hpp"
 
 #include <pthread.h>
+#include <signal.h>
+#include <sys/types.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -28,6 +31,26 @@ std::string temp_of(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   const std::string name = ".crawlsim-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++) + ".tmp";
   return (parent / name).string();
+}
+
+/// Removes the temporary files that crawlsim processes no longer alive left in `folder` (a
+/// kill -9 between writing and renaming): `.crawlsim-PID-N.tmp` whose PID runs no process.
+void remove_stale_temps(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::directory_iterator it(folder.empty() ? "." : folder, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::string prefix = ".crawlsim-";
+    if (name.rfind(prefix, 0) != 0 || name.size() < prefix.size() + 6 || name.substr(name.size() - 4) != ".tmp") continue;
+    const std::size_t dash = name.find('-', prefix.size());
+    if (dash == std::string::npos) continue;
+    const std::string digits = name.substr(prefix.size(), dash - prefix.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid() || !(::kill(pid, 0) != 0 && errno == ESRCH)) continue;
+    std::error_code regular;
+    if (std::filesystem::is_regular_file(std::filesystem::symlink_status(it->path(), regular))) std::filesystem::remove(it->path(), regular);
+  }
 }
 
 /// Writes `contents` to a temporary file beside `path` and returns its name; IoError naming
@@ -83,6 +106,12 @@ class SignalHold {
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
   for (const auto& [path, contents] : files) check_writable(path);
+  std::vector<std::filesystem::path> folders;
+  for (const auto& [path, contents] : files) {
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (std::find(folders.begin(), folders.end(), folder) == folders.end()) folders.push_back(folder);
+  }
+  for (const auto& folder : folders) remove_stale_temps(folder);
   const SignalHold hold;
   std::vector<std::string> temps;
   try {

@@ -93,9 +93,12 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   std::array<Vec2, kLegCount> feet = in.feet_W;
   bool done = false;  // every line is still read, so that a malformed one is reported
   double last_event_t = 0.0;
+  std::string last_kind, last_where;
   for_each_jsonl(read_input_file(events_path), events_path, [&](const JsonLine& l) {
     const JsonNode e(l.value, l.where(events_path), "");
     const std::string kind = e.string("event");
+    last_kind = kind;
+    last_where = l.where(events_path);
     const double t = e.number_in("t", 0.0, limits::kMaxDuration);
     last_event_t = std::max(last_event_t, t);
     if (done) return true;
@@ -115,6 +118,9 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
     }
     return true;
   });
+  if (last_kind != "success" && last_kind != "failure")
+    throw ConfigError(last_where.empty() ? events_path : last_where, "",
+                      "the run's last event is not its end (success or failure): a truncated or edited file?");
   if (!found)
     throw UsageError(dir + "/events.jsonl has no " +
                      (decision ? "decision number " + std::to_string(*decision) + " (it has " + std::to_string(count) + ")"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/run_data.hpp"
 
+#include "crawlsim/core/format.hpp"
+
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -106,6 +108,7 @@ RunSummary read_summary(const std::string& text, const std::string& path, double
     if (f.has("leg") && !f.at("leg").raw().is_null()) s.failure_leg = f.string("leg");
   }
   const JsonNode config = root.at("config");
+  if (config.has("sample_period")) s.sample_period = config.number_in("sample_period", limits::kMinPeriod, limits::kMaxSamplePeriod);
   s.motion_type = config.at("motion").string_or("type", "");
   s.speed = config.at("motion").number_or("speed", 0.0);
   s.gait_mode = config.at("gait").string_or("mode", "");
@@ -113,6 +116,25 @@ RunSummary read_summary(const std::string& text, const std::string& path, double
     s.terrain = std::make_shared<const Terrain>(parse_terrain(config.at("terrain").raw(), path + "#/config/terrain").terrain);
   if (config.has("robot")) s.robot = config.at("robot").raw();
   return s;
+}
+
+void check_run_complete(const RunTimeline& timeline, const std::vector<EventRow>& events, const RunSummary& summary,
+                        const std::string& dir) {
+  const std::string events_path = dir + "/events.jsonl";
+  if (events.empty() || (events.back().kind != "success" && events.back().kind != "failure"))
+    throw ConfigError(events_path, events.empty() ? "" : "line " + std::to_string(events.size()),
+                      "the run's last event is not its end (success or failure): a truncated or edited file?");
+  if (events.back().t != summary.end_time)
+    throw ConfigError(events_path, "line " + std::to_string(events.size()),
+                      "the run ends at t = " + format_shortest(events.back().t) + " s, but summary.json's end_time is " +
+                          format_shortest(summary.end_time) + " s: files of different runs?");
+  const double last = timeline.samples.back().t;
+  const double period = summary.sample_period.value_or(last > 0.0 ? last : 0.0);
+  if (summary.end_time - last > period * (1.0 + 1e-9) || last > summary.end_time + period * 1e-9)
+    throw ConfigError(dir + "/timeline.csv", "line " + std::to_string(timeline.samples.size() + 1),
+                      "the last sample is at t = " + format_shortest(last) + " s, but the run ends at " +
+                          format_shortest(summary.end_time) + " s (samples every " + format_shortest(period) +
+                          " s): a truncated file?");
 }
 
 std::vector<std::string> robot_joint_names(const nlohmann::json& robot, const std::string& path) {

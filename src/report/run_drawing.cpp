@@ -257,6 +257,7 @@ std::vector<std::pair<std::string, std::string>> run_drawings(const std::string&
   const RunTimeline timeline = read_timeline(texts.timeline_csv, dir + "/timeline.csv");
   const RunSummary summary = read_summary(texts.summary_json, dir + "/summary.json", timeline.samples.back().t);
   const std::vector<EventRow> events = read_events(texts.events_jsonl, dir + "/events.jsonl");
+  check_run_complete(timeline, events, summary, dir);
   return {{dir + "/run.svg", run_top_view(timeline.samples, summary, events)},
           {dir + "/gait.svg", gait_diagram(timeline, events, summary.end_time,
                                            timeline.joints > 0 ? robot_joint_names(summary.robot, dir + "/summary.json")

@@ -153,5 +153,25 @@ mkdir -p "$tmp/in/fifo-sweep" && mkfifo "$tmp/in/fifo-sweep/checkpoint.jsonl"
 count=$((count + 1))
 err=$(timeout 60 "$bin" sweep --motion crab --angles 0 --speeds 0.1 --gait wave --duration 1 --jobs 1 -q --out "$tmp/in/fifo-sweep" 2>&1); rc=$?
 [ "$rc" -eq 2 ] && [ "$(ls "$tmp/in/fifo-sweep")" = "checkpoint.jsonl" ] || { echo "FAIL [sweep, FIFO checkpoint]: exit $rc, $err, left $(ls "$tmp/in/fifo-sweep")"; fails=$((fails + 1)); }
+# a run folder cut short is refused by draw and explain, and nothing is drawn into it
+for cut in timeline events empty-events; do
+  mkdir -p "$tmp/in/cut-$cut" && cp "$R"/timeline.csv "$R"/events.jsonl "$R"/summary.json "$tmp/in/cut-$cut/"
+done
+head -n 50 "$R/timeline.csv" > "$tmp/in/cut-timeline/timeline.csv"
+head -n 10 "$R/events.jsonl" > "$tmp/in/cut-events/events.jsonl"
+: > "$tmp/in/cut-empty-events/events.jsonl"
+case_ 2 "timeline.csv: line 50" draw "$tmp/in/cut-timeline"
+case_ 2 "the run's last event is not its end" draw "$tmp/in/cut-events"
+case_ 2 "the run's last event is not its end" draw "$tmp/in/cut-empty-events"
+case_ 2 "the run's last event is not its end" explain --run "$tmp/in/cut-events" --decision 1 --out OUT
+case_ 2 "unexpected argument 'extra'" --version extra
+# a temporary file that a killed crawlsim left (kill -9 between write and rename) goes at the next write
+mkdir -p "$tmp/stale" && "$bin" simulate --speed 0.3 --duration 1 --out "$tmp/stale" -q
+stale_pid=999999; while kill -0 "$stale_pid" 2>/dev/null; do stale_pid=$((stale_pid - 1)); done
+echo partial > "$tmp/stale/.crawlsim-$stale_pid-0.tmp"; echo mine > "$tmp/stale/.crawlsim-$$-0.tmp"
+count=$((count + 1))
+"$bin" simulate --speed 0.3 --duration 1 --out "$tmp/stale" -q
+[ ! -e "$tmp/stale/.crawlsim-$stale_pid-0.tmp" ] && [ -e "$tmp/stale/.crawlsim-$$-0.tmp" ] ||
+  { echo "FAIL [stale temporaries]: $(ls -A "$tmp/stale")"; fails=$((fails + 1)); }
 echo "$count hostile command lines checked, $fails problems"
 [ "$fails" -eq 0 ]

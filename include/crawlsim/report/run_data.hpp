@@ -43,6 +43,7 @@ struct EventRow {
 struct RunSummary {
   bool success = false;
   double end_time = 0.0;
+  std::optional<double> sample_period;  ///< config.sample_period [s], when recorded
   std::optional<double> failure_time;
   std::string failure_reason, failure_leg, motion_type, gait_mode;
   double speed = 0.0;
@@ -55,6 +56,11 @@ RunTimeline read_timeline(const std::string& text, const std::string& path);
 std::vector<EventRow> read_events(const std::string& text, const std::string& path);
 /// summary.json's text; `last_sample_t` is the end time when the summary gives none.
 RunSummary read_summary(const std::string& text, const std::string& path, double last_sample_t);
+/// ConfigError unless the three files are one whole run: events.jsonl ends with the run's end
+/// (a `success` or `failure` event at summary.json's end_time) and timeline.csv reaches it
+/// (its last sample within one sample period of end_time). `dir` names the folder.
+void check_run_complete(const RunTimeline& timeline, const std::vector<EventRow>& events, const RunSummary& summary,
+                        const std::string& dir);
 /// The joint names of the robot a summary records (`path` names summary.json), or none when
 /// it records none or one crawlsim cannot read.
 std::vector<std::string> robot_joint_names(const nlohmann::json& robot, const std::string& path);
