@@ -60,17 +60,23 @@ std::vector<Vec2> hull_of(const std::vector<Vec2>& feet_W) {
 }
 }  // namespace
 
-double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W) {
-  const std::vector<Vec2> hull = hull_of(feet_W);
+std::vector<Vec2> support_hull(const std::vector<Vec2>& feet_W) { return hull_of(feet_W); }
+
+double hull_margin(const std::vector<Vec2>& hull, const Vec2& p_W) {
   if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
   return convex_inner_distance(hull, p_W);
 }
 
-double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u) {
-  const std::vector<Vec2> hull = hull_of(feet_W);
+double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W) { return hull_margin(hull_of(feet_W), p_W); }
+
+double hull_longitudinal_margin(const std::vector<Vec2>& hull, const Vec2& p_W, const Vec2& u) {
   if (hull.size() < 3) return -std::numeric_limits<double>::infinity();
   const auto [lo, hi] = convex_line_interval(hull, p_W, u);
   return std::min(hi, -lo);
+}
+
+double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u) {
+  return hull_longitudinal_margin(hull_of(feet_W), p_W, u);
 }
 
 template <class FT>

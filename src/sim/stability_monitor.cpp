@@ -34,13 +34,23 @@ double StabilityMonitor::first_violation(const SimState& s, double t0, double t1
   return hi;
 }
 
+const std::vector<Vec2>& StabilityMonitor::hull(const SimState& s) const {
+  std::vector<Vec2> stance = s.stance_feet_W();
+  if (!hull_valid_ || stance != stance_W_) {
+    hull_W_ = support_hull(stance);
+    stance_W_ = std::move(stance);
+    hull_valid_ = true;
+  }
+  return hull_W_;
+}
+
 double StabilityMonitor::margin(const SimState& s, double t) const {
-  return support_margin(s.stance_feet_W(), motion_.com_W(motion_.path_length(t))) - robot_.safety_margin;
+  return hull_margin(hull(s), motion_.com_W(motion_.path_length(t))) - robot_.safety_margin;
 }
 
 double StabilityMonitor::longitudinal_margin(const SimState& s, double t) const {
   const double path = motion_.path_length(t);
-  return longitudinal_stability_margin(s.stance_feet_W(), motion_.com_W(path), motion_.tangent_W(path));
+  return hull_longitudinal_margin(hull(s), motion_.com_W(path), motion_.tangent_W(path));
 }
 
 bool StabilityMonitor::forbidden(const Vec2& p_W) const { return terrain_ && terrain_->forbidden(p_W); }

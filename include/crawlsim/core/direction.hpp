@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Directions from angles: exact axis vectors, degree spellings recognised, yaw rotations.
+
 #include <cmath>
 
 #include "crawlsim/core/angle.hpp"

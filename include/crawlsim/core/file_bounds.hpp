@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief The largest files crawlsim reads (and so the largest records a run may write).
+
 #include <cstddef>
 
 namespace crawlsim {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Number formatting for outputs: printf-style, shortest round-trip, and "%.17g" by std::to_chars.
+
 #include <string>
 
 namespace crawlsim {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief The crawlsim version.
+
 #include <string_view>
 
 namespace crawlsim {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief A sweep's terrains and start stances, and one of its runs executed (with the parts of a sweep it includes: grid, spec, records, tables).
+
 #include <memory>
 #include <vector>
 

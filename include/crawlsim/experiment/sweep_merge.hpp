@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Joining the shard folders of one sweep into the files of an unsharded sweep.
+
 #include <string>
 #include <vector>
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief A sweep's result tables: starts.csv, runs.csv, max_velocity.csv and success_rate.csv texts.
+
 #include <optional>
 #include <string>
 #include <vector>

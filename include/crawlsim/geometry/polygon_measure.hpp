@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Double-precision measures of convex polygons: the inner distance of a point and the chord along a line.
+
 #include <utility>
 #include <vector>
 

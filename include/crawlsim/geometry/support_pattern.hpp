@@ -28,6 +28,12 @@ double support_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W);
 /// McGhee–Frank longitudinal stability margin: the distance from p to the boundary of the hull
 /// of the feet along ±u, the smaller one; negative when p is outside (double, for reports/tests).
 double longitudinal_stability_margin(const std::vector<Vec2>& feet_W, const Vec2& p_W, const Vec2& u);
+/// The convex hull of the feet, counter-clockwise (its vertices are input points: exact).
+std::vector<Vec2> support_hull(const std::vector<Vec2>& feet_W);
+/// support_margin() and longitudinal_stability_margin() of a hull support_hull() returned, for a
+/// caller that asks many times for one stance.
+double hull_margin(const std::vector<Vec2>& hull, const Vec2& p_W);
+double hull_longitudinal_margin(const std::vector<Vec2>& hull, const Vec2& p_W, const Vec2& u);
 
 /// @brief The wedge {P : c ∈ triangle(P, a, b)} as two half-planes through c
 /// (docs/model.md: c ∈ T(P) ⇔ P ∈ c + cone(c − a, c − b)). Clip a bounded region by both

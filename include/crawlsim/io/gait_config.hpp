@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Gait files (docs/configs.md) read into GaitParams and written back as JSON.
+
 #include <string>
 
 #include <nlohmann/json.hpp>

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Motion files (docs/configs.md) read into a MotionSpec and written back as JSON.
+
 #include <string>
 
 #include <nlohmann/json.hpp>

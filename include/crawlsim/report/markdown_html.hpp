@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief Markdown for the report: cmark-gfm rendering and escaping of texts from files.
+
 #include <string>
 
 namespace crawlsim {

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief The report page of a report folder (report.md, report.html and its figures).
+
 #include <string>
 
 #include "crawlsim/report/report_data.hpp"

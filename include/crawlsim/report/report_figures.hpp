@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief The report's figures: Fig. 13a/b/c, success rates over starts, terrain densities.
+
 #include <string>
 #include <vector>
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief The report's sections that compare with the paper: results table, starts, terrain.
+
 #include <map>
 #include <string>
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+/// @file
+/// @brief The report's own sections: robot, provenance, actuator requirements, files.
+
 #include <string>
 #include <vector>
 

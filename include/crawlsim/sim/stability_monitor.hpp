@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/robot_model.hpp"
@@ -37,9 +38,15 @@ class StabilityMonitor {
   bool forbidden(const Vec2& p_W) const;
 
  private:
+  /// The support hull of the stance last asked about (the stance changes only at lifts and
+  /// touchdowns; the margins are asked at every sample and step).
+  const std::vector<Vec2>& hull(const SimState& s) const;
+
   const RobotModel& robot_;
   const MotionProfile& motion_;
   const Terrain* terrain_;
+  mutable std::vector<Vec2> stance_W_, hull_W_;
+  mutable bool hull_valid_ = false;
 };
 
 }  // namespace crawlsim
