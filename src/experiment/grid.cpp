@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/limits.hpp"
 
@@ -31,8 +32,8 @@ bool repeats_direction(std::set<double>& seen, double x) {
   double d = std::fmod(x, turn);
   if (d < 0.0) d += turn;
   const auto near = [&](double y) {
-    const auto it = seen.lower_bound(y - 1e-9);
-    return it != seen.end() && *it <= y + 1e-9;
+    const auto it = seen.lower_bound(y - kGridTolerance);
+    return it != seen.end() && *it <= y + kGridTolerance;
   };
   if (near(d) || near(d - turn) || near(d + turn)) return true;
   seen.insert(d);
@@ -53,7 +54,7 @@ std::vector<double> Grid::values() const {
         u = std::strtod(buf, nullptr);
       }
     }
-    if (u > to + 1e-9 * step) break;
+    if (u > to + kGridTolerance * step) break;
     const double x = in_unit(u);
     if (!angles || !repeats_direction(directions, x)) v.push_back(x);
     if (i + 1 >= limits::kMaxGridValues) break;

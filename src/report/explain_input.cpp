@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
@@ -106,7 +107,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
       feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
     } else if (kind == "decision") {
       ++count;
-      if ((decision && count == *decision) || (time && t <= *time + 1e-12)) {
+      if ((decision && count == *decision) || (time && t <= *time + kEventTimeSlack)) {
         in.t = t;
         in.lt = event_leg(e, "LT");
         in.feet_W = feet;
@@ -114,7 +115,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
         found_where = l.where(events_path);
         done = decision.has_value();
       }
-      done = done || (time && t > *time + 1e-12);
+      done = done || (time && t > *time + kEventTimeSlack);
     }
     return true;
   });

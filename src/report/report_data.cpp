@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/experiment/sweep.hpp"
 #include "crawlsim/core/errors.hpp"
@@ -127,7 +128,7 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
     if (csv.has_column("terrain_density")) {
       r.density = csv.number_in(i, csv.column("terrain_density"), 0.0, limits::kMaxTerrainDensity);
     }
-    if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > 1e-9)
+    if (std::abs(csv.number(i, c_rate) - static_cast<double>(r.successes) / r.starts) > kGridTolerance)
       csv.fail(i, c_rate, "must be successes / samples");
     rows.push_back(r);
   }
@@ -155,7 +156,7 @@ void load_panels(ReportData& data) {
   const std::string path = dir + "/terrain/max_velocity.csv";
   data.terrain_rows = read_max_velocity(path, "crab");
   const auto& rows = data.terrain_rows;
-  const bool forward = std::any_of(rows.begin(), rows.end(), [](const auto& r) { return std::abs(r.param) < 1e-9; });
+  const bool forward = std::any_of(rows.begin(), rows.end(), [](const auto& r) { return std::abs(r.param) < kGridTolerance; });
   if (!rows.front().density)
     throw ConfigError(path, "", "a terrain/ folder holds a density sweep (sweep --terrain-density); this one has no terrain_density column");
   if (!forward) throw ConfigError(path, "", "a terrain/ folder holds a forward sweep (crab angle 0); this one has none");

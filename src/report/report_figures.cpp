@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/report/svg_writer.hpp"
 #include "crawlsim/core/paper_reference.hpp"
@@ -39,11 +40,11 @@ template <class YText>
 void draw_axes(SvgWriter& svg, const PlotArea& a, double x_step, double y_step, const std::string& x_label,
                const std::string& y_label, YText y_text) {
   svg.begin_group("axes");
-  for (double y = 0; y <= a.y_top + 1e-9; y += y_step) {
+  for (double y = 0; y <= a.y_top + kAxisTickSlack; y += y_step) {
     svg.line(a.x0, a.Y(y), a.x0 + a.pw, a.Y(y), SvgWriter::kGrid);
     svg.text(a.x0 - 8, a.Y(y) + 4, y_text(y), 11, "end");
   }
-  for (double x = 0; x <= a.x_top + 1e-9; x += x_step) {
+  for (double x = 0; x <= a.x_top + kAxisTickSlack; x += x_step) {
     svg.line(a.X(x), a.y0, a.X(x), a.y0 - a.ph, SvgWriter::kGrid);
     svg.text(a.X(x), a.y0 + 18, f2(x), 11, "middle");
   }
@@ -98,7 +99,7 @@ std::string success_rate_figure(const std::vector<SuccessRateRow>& rows, double 
     std::vector<std::pair<double, double>> pts;
     int starts = 0;
     for (const auto& r : rows)
-      if (r.gait == gait && r.direction == "left" && std::abs(r.param - crab_angle) < 1e-9) {
+      if (r.gait == gait && r.direction == "left" && std::abs(r.param - crab_angle) < kGridTolerance) {
         pts.emplace_back(X(r.speed), Y(static_cast<double>(r.successes) / r.starts));
         starts = std::max(starts, r.starts);
       }
@@ -138,7 +139,7 @@ std::string terrain_speed_figure(const std::vector<MaxVelocityRow>& rows, const 
   for (const std::string gait : {"periodic", "wave", "random"}) {
     std::vector<const MaxVelocityRow*> g;
     for (const auto& r : rows)
-      if (r.gait == gait && r.density && std::abs(r.param) < 1e-9) g.push_back(&r);
+      if (r.gait == gait && r.density && std::abs(r.param) < kGridTolerance) g.push_back(&r);
     if (g.empty()) continue;
     std::sort(g.begin(), g.end(), [](const auto* a, const auto* b) { return *a->density < *b->density; });
     const char* colour = gait_colour(gait);
@@ -153,7 +154,7 @@ std::string terrain_speed_figure(const std::vector<MaxVelocityRow>& rows, const 
     svg.polyline(median, colour, 2.5);
     for (const auto& [x, y] : median) svg.circle(x, y, 3, colour, colour);
     for (const auto& s : success)
-      if (s.gait == gait && s.density && std::abs(s.param) < 1e-9 && s.speed == vmin)
+      if (s.gait == gait && s.density && std::abs(s.param) < kGridTolerance && s.speed == vmin)
         rate.emplace_back(right.X(*s.density), right.Y(static_cast<double>(s.successes) / s.starts));
     std::sort(rate.begin(), rate.end());
     svg.polyline(rate, colour, 2.5);
@@ -173,7 +174,7 @@ std::string polar_speed_figure(const std::vector<MaxVelocityRow>& rows, double v
   SvgWriter svg(W, H, "Fig. 13a: maximum stable speed against crab angle");
   svg.text(W / 2, 28, "Fig. 13a — max. stable speed [m/s] vs crab angle (straight)", 15, "middle", "#222", true);
   svg.begin_group("grid");
-  for (double v = axis_step(vscale, 0.25); v <= vscale + 1e-9; v += axis_step(vscale, 0.25)) {
+  for (double v = axis_step(vscale, 0.25); v <= vscale + kAxisTickSlack; v += axis_step(vscale, 0.25)) {
     svg.circle(cx, cy, R * v / vscale, SvgWriter::kGrid, "none");
     svg.text(cx + 4, cy - R * v / vscale - 3, f2(v) + " m/s", 10, "start", "#777");
   }

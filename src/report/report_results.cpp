@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "crawlsim/core/angle.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/report/report_figures.hpp"
 #include "crawlsim/core/paper_reference.hpp"
@@ -37,7 +38,7 @@ std::string speed_at_angle(const std::vector<MaxVelocityRow>& rows, const std::s
 std::string turn_radii_holding(const std::vector<SuccessRateRow>& rows, const std::string& gait, double speed) {
   std::vector<std::pair<double, bool>> radii;
   for (const auto& r : rows)
-    if (r.gait == gait && r.direction == "left" && std::abs(r.speed - speed) < 1e-9)
+    if (r.gait == gait && r.direction == "left" && std::abs(r.speed - speed) < kGridTolerance)
       radii.emplace_back(r.param, r.starts > 0 && r.successes == r.starts);
   if (radii.empty()) {
     const bool swept = std::any_of(rows.begin(), rows.end(), [&](const SuccessRateRow& r) { return r.gait == gait; });
@@ -76,7 +77,7 @@ std::string crab_rows(const ReportData& data, const std::vector<MaxVelocityRow>&
   if (periodic) {
     double v0 = 0.0;
     for (const auto& r : c)
-      if (r.gait == "periodic" && std::abs(r.param) < 1e-9) v0 = r.max_success;
+      if (r.gait == "periodic" && std::abs(r.param) < kGridTolerance) v0 = r.max_success;
     md += "| periodic wave gait (McGhee–Frank baseline), forward | — | periodic wave gait reaches " + f2(v0) + " m/s forward" +
           of_vmax(data, v0) +
           (data.periodic_top > 0 ? "; its β = 3/4 limit with the CoM centred is " + f2(data.periodic_top) + " m/s" : std::string()) +
@@ -96,7 +97,7 @@ std::string turn_rows(const ReportData& data, const std::vector<MaxVelocityRow>&
 
 std::string crab_turn_rows(const std::vector<MaxVelocityRow>& t) {
   int irregular = 0;
-  for (const auto& r : t) irregular += r.max_success > r.max_contiguous + 1e-9;
+  for (const auto& r : t) irregular += r.max_success > r.max_contiguous + kGridTolerance;
   return "| crab turns | too unpredictable to be useful | wave best " + f2(best_speed(t, "wave")) + " m/s, random best " +
          f2(best_speed(t, "random")) + " m/s; " + std::to_string(irregular) + " of " + std::to_string(t.size()) +
          " curves non-monotone in speed |\n";
@@ -170,9 +171,9 @@ std::string terrain_table(const std::vector<MaxVelocityRow>& rows, const std::ve
   double vmin = 1e9;
   for (const auto& s : success) vmin = std::min(vmin, s.speed);
   for (const auto& r : rows)
-    if (r.density && std::abs(r.param) < 1e-9) table[*r.density][r.gait].first = r.curve_speed();
+    if (r.density && std::abs(r.param) < kGridTolerance) table[*r.density][r.gait].first = r.curve_speed();
   for (const auto& s : success)
-    if (s.density && std::abs(s.param) < 1e-9 && s.speed == vmin && table.count(*s.density))
+    if (s.density && std::abs(s.param) < kGridTolerance && s.speed == vmin && table.count(*s.density))
       table[*s.density][s.gait].second = std::to_string(s.successes) + "/" + std::to_string(s.starts);
   std::string out, wins;
   for (const auto& [d, gaits] : table) {
@@ -186,7 +187,7 @@ std::string terrain_table(const std::vector<MaxVelocityRow>& rows, const std::ve
     double best_free = -1.0;
     for (const std::string g : {"wave", "random"})
       if (gaits.count(g)) best_free = std::max(best_free, gaits.at(g).first);
-    if (p != gaits.end() && best_free > p->second.first + 1e-9) wins += (wins.empty() ? "" : ", ") + format_double(100 * d, "%.0f") + " %";
+    if (p != gaits.end() && best_free > p->second.first + kGridTolerance) wins += (wins.empty() ? "" : ", ") + format_double(100 * d, "%.0f") + " %";
   }
   return "## Terrain: forbidden cells\n\nForward (crab angle 0) over random forbidden cells (`terrain/`; docs/model.md, "
          "\"Terrain\"): per density, the median over terrain seeds × starts of the highest speed that walked, and the "
@@ -205,7 +206,7 @@ std::string starts_section(const ReportData& data, ReportFiles& files) {
   const auto& success = data.crab_success;
   std::string md = starts_table(crab->second, success, data.duration);
   if (md.empty()) return md;
-  const bool forward = std::any_of(success.begin(), success.end(), [](const SuccessRateRow& r) { return std::abs(r.param) < 1e-9; });
+  const bool forward = std::any_of(success.begin(), success.end(), [](const SuccessRateRow& r) { return std::abs(r.param) < kGridTolerance; });
   if (forward) {
     files[data.dir + "/success_forward.svg"] =
         success_rate_figure(success, 0.0, "Starts that walk " + data.duration + " against speed, forward", data.duration);

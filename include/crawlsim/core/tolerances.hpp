@@ -31,4 +31,14 @@ inline constexpr double kSectorBorder = 1e-9;
 /// "Kinematic margin").
 inline constexpr double kKmHorizon = 4.0;
 
+/// Two values of a sweep grid (speeds [m/s], crab angles [rad], radii [m], densities) this
+/// close are one grid point: grids are built by repeated addition, so a value looked up
+/// from a table equals its grid point only up to rounding.
+inline constexpr double kGridTolerance = 1e-9;
+/// A figure's axis ticks run to the axis end, reached by repeated addition, within this [the
+/// axis' unit].
+inline constexpr double kAxisTickSlack = 1e-9;
+/// An event this close after an asked instant [s] is at it (explain --time).
+inline constexpr double kEventTimeSlack = 1e-12;
+
 }  // namespace crawlsim

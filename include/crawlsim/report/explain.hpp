@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/io/robot_config.hpp"
 
 namespace crawlsim {
@@ -20,7 +21,7 @@ struct DecisionTrace;
 struct ExplainTimeRequest {
   double t = 0.0;
   double run_end = 0.0;  ///< summary.json's end_time (the failure time of a failed run)
-  bool past_end() const { return t > run_end + 1e-12; }
+  bool past_end() const { return t > run_end + kEventTimeSlack; }
 };
 
 /// @brief A state for one S1 decision: robot, motion, gait, time [s], the leg LT and the feet.
