@@ -101,7 +101,7 @@ TEST_CASE("the free and the periodic gaits are both gait policies of the loop", 
   // The periodic gait's schedule, not the control clock, wakes it: its first lift is a phase
   // of its period, not a multiple of the 5-ms control period.
   SimState s;
-  for (std::size_t i = 0; i < kLegCount; ++i) s.contact[i] = true;
+  for (LegId leg : kAllLegs) s.contact[leg] = true;
   REQUIRE_FALSE(periodic->start(s).has_value());
   const Wakeup w = periodic->next_wakeup(s, 5.0);
   REQUIRE(w.leg.has_value());

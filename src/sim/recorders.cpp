@@ -50,7 +50,7 @@ void TimelineRecorder::on_sample(const RunSample& sample) {
   row.stability_margin = monitor_.margin(st, sample.t);
   const BasicPathFrame<filtered::FT> frame(robot_, motion_, s, arc_sample_step_, &areas_->filtered_areas);
   for (LegId leg : kAllLegs)
-    if (st.in_contact(leg)) row.km[static_cast<std::size_t>(index(leg))] = frame.km_double(leg, st.foot_W(leg));
+    if (st.in_contact(leg)) row.km[leg] = frame.km_double(leg, st.foot_W(leg));
   append_timeline_row(csv_, row);
   if (actuators_ && sample.actuators) csv_ += actuators_->csv_fields(*sample.actuators);
   csv_ += '\n';

@@ -12,14 +12,14 @@ std::vector<Vec2> SimState::stance_feet_W() const {
   return stance;
 }
 
-std::array<Vec2, kLegCount> SimState::feet_at(double t_s, double clearance, double foot_speed) const {
-  std::array<Vec2, kLegCount> f = feet_W;
+PerLeg<Vec2> SimState::feet_at(double t_s, double clearance, double foot_speed) const {
+  PerLeg<Vec2> f = feet_W;
   if (transfer) {
     const double up = clearance / foot_speed;
     const double move = (transfer->to_W - transfer->from_W).norm() / foot_speed;
     double lambda = move > 0.0 ? (t_s - transfer->t_lift - up) / move : 1.0;
     lambda = std::clamp(lambda, 0.0, 1.0);
-    f[static_cast<std::size_t>(index(transfer->leg))] = transfer->from_W + lambda * (transfer->to_W - transfer->from_W);
+    f[transfer->leg] = transfer->from_W + lambda * (transfer->to_W - transfer->from_W);
   }
   return f;
 }

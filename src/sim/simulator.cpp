@@ -34,16 +34,16 @@ Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const Ga
 
 Simulator::~Simulator() = default;
 
-std::array<FootInput, kLegCount> Simulator::foot_inputs(const SimState& s, double t) const {
-  std::array<FootInput, kLegCount> in;
-  for (std::size_t i = 0; i < kLegCount; ++i) {
-    in[i].contact = s.contact[i];
-    in[i].p_W = Eigen::Vector3d(s.feet_W[i].x(), s.feet_W[i].y(), 0.0);
+PerLeg<FootInput> Simulator::foot_inputs(const SimState& s, double t) const {
+  PerLeg<FootInput> in;
+  for (LegId leg : kAllLegs) {
+    in[leg].contact = s.contact[leg];
+    in[leg].p_W = Eigen::Vector3d(s.feet_W[leg].x(), s.feet_W[leg].y(), 0.0);
   }
   if (s.transfer) {
     const StepProfile step(s.transfer->from_W, s.transfer->to_W, s.transfer->t_lift, robot_.transfer.clearance,
                            robot_.transfer.foot_speed);
-    FootInput& f = in[static_cast<std::size_t>(index(s.transfer->leg))];
+    FootInput& f = in[s.transfer->leg];
     f.p_W = step.position_W(t);
     f.v_W = step.velocity_W(t);
   }
@@ -72,11 +72,8 @@ SimState Simulator::start() {
   SimState s;
   source_.reset();
   s.body = source_.advance_to(0.0);
-  const auto feet_B = robot_.initial_feet_B(motion_->crab_angle_B(0.0));
-  for (std::size_t i = 0; i < kLegCount; ++i) {
-    s.feet_W[i] = feet_B[i];
-    s.contact[i] = true;
-  }
+  s.feet_W = robot_.initial_feet_B(motion_->crab_angle_B(0.0));
+  for (LegId leg : kAllLegs) s.contact[leg] = true;
   r.out.periodic = r.policy->summary();
   r.out.min_margin = std::numeric_limits<double>::infinity();
   if (auto f = r.policy->start(s)) {
@@ -167,10 +164,9 @@ void Simulator::advance(SimState& s) {
 
 void Simulator::lift(SimState& s, const LiftCommand& cmd) {
   Run& r = *run_;
-  const auto i = static_cast<std::size_t>(index(cmd.leg));
-  const double travel = (cmd.to_W - s.feet_W[i]).norm();
-  s.transfer = Transfer{cmd.leg, s.feet_W[i], cmd.to_W, s.t, s.t + robot_.transfer.duration(travel)};
-  s.contact[i] = false;
+  const double travel = (cmd.to_W - s.feet_W[cmd.leg]).norm();
+  s.transfer = Transfer{cmd.leg, s.feet_W[cmd.leg], cmd.to_W, s.t, s.t + robot_.transfer.duration(travel)};
+  s.contact[cmd.leg] = false;
   r.out.transfers += 1;
   r.out.sequence.push_back(cmd.leg);
   emit(LiftEvent{s.t, cmd.leg, s.transfer->from_W, s.transfer->to_W, s.transfer->t_touchdown});
@@ -178,14 +174,13 @@ void Simulator::lift(SimState& s, const LiftCommand& cmd) {
 
 void Simulator::land(SimState& s) {
   const Transfer tr = *s.transfer;
-  const auto i = static_cast<std::size_t>(index(tr.leg));
   s.transfer.reset();
-  s.feet_W[i] = tr.to_W;
+  s.feet_W[tr.leg] = tr.to_W;
   if (auto f = monitor_.landing(tr, s.t, run_->policy->forbidden_landing())) {
     fail(s, s.t, *f);
     return;
   }
-  s.contact[i] = true;
+  s.contact[tr.leg] = true;
   emit(TouchdownEvent{s.t, tr.leg, tr.to_W});
 }
 

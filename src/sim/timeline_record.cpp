@@ -27,10 +27,10 @@ void append_timeline_row(std::string& out, const TimelineRow& row) {
   cell(row.com_W.x());
   cell(row.com_W.y());
   cell(row.yaw);
-  for (std::size_t i = 0; i < kLegCount; ++i) {
-    cell(row.feet_W[i].x());
-    cell(row.feet_W[i].y());
-    out += row.contact[i] ? ",1" : ",0";
+  for (LegId leg : kAllLegs) {
+    cell(row.feet_W[leg].x());
+    cell(row.feet_W[leg].y());
+    out += row.contact[leg] ? ",1" : ",0";
   }
   cell(row.stability_margin);
   for (const std::optional<double>& km : row.km) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/motion/body_state.hpp"
 
 namespace crawlsim {
@@ -32,20 +33,20 @@ struct SimState {
   BodyState body;                  ///< the moving mass at t (from the motion source)
   long tick = 0;                   ///< control ticks completed (free gaits: t_tick = (tick + 1)·T_c)
   bool tick_due = true;            ///< the gait's state machine runs at this instant
-  std::array<Vec2, kLegCount> feet_W{};      ///< feet in contact where they stand; a lifted foot where it left
-  std::array<bool, kLegCount> contact{};
+  PerLeg<Vec2> feet_W;             ///< feet in contact where they stand; a lifted foot where it left
+  PerLeg<bool> contact;
   std::optional<Transfer> transfer;          ///< at most one leg in the air
   std::optional<LegId> scheduled_lift;       ///< periodic gait: the leg its schedule lifts now
   bool terrain_blocked = false;    ///< the last S1 attempts failed only because of forbidden ground
   bool finished = false;           ///< the run has ended (success or failure)
 
-  bool in_contact(LegId leg) const { return contact[static_cast<std::size_t>(index(leg))]; }
-  const Vec2& foot_W(LegId leg) const { return feet_W[static_cast<std::size_t>(index(leg))]; }
+  bool in_contact(LegId leg) const { return contact[leg]; }
+  const Vec2& foot_W(LegId leg) const { return feet_W[leg]; }
   /// The positions of the feet in contact, in leg order.
   std::vector<Vec2> stance_feet_W() const;
   /// Every foot at time t: the swing foot on its Fig. 3 profile (rise, straight move at the
   /// foot speed, descent), the others where they stand.
-  std::array<Vec2, kLegCount> feet_at(double t, double clearance, double foot_speed) const;
+  PerLeg<Vec2> feet_at(double t, double clearance, double foot_speed) const;
 };
 
 }  // namespace crawlsim

@@ -112,7 +112,7 @@ class Simulator {
   void fail(SimState& s, double t, Failure f);
   void succeed(SimState& s);
   void emit(const RunEvent& e);
-  std::array<FootInput, kLegCount> foot_inputs(const SimState& s, double t) const;
+  PerLeg<FootInput> foot_inputs(const SimState& s, double t) const;
 
   const RobotModel& robot_;
   MotionSpec spec_;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/core/per_leg.hpp"
 
 namespace crawlsim {
 
@@ -17,10 +18,10 @@ struct TimelineRow {
   std::optional<LegId> transfer_leg;    ///< S2 (a leg in the air) when set, else S0
   Vec2 com_W{0.0, 0.0};                 ///< [m]
   double yaw = 0.0;                     ///< [rad]
-  std::array<Vec2, kLegCount> feet_W{};  ///< [m]; a swing foot on its Fig. 3 profile
-  std::array<bool, kLegCount> contact{};
+  PerLeg<Vec2> feet_W;                  ///< [m]; a swing foot on its Fig. 3 profile
+  PerLeg<bool> contact;
   double stability_margin = 0.0;        ///< [m], minus the safety margin
-  std::array<std::optional<double>, kLegCount> km;  ///< KM of each stance foot [m]
+  PerLeg<std::optional<double>> km;     ///< KM of each stance foot [m]
 };
 
 /// The header line's columns of TimelineRow, without newline.
