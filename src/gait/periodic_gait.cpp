@@ -26,7 +26,7 @@ double chord_through(const std::vector<Vec2>& poly, const Vec2& p, const Vec2& u
 double PeriodicGait::top_speed(double c, double vf, double h) { return c * vf / (4.0 * c + 6.0 * h); }
 
 PeriodicGait::PeriodicGait(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params)
-    : robot_(robot), motion_(motion) {
+    : motion_(motion) {
   const double alpha = motion.crab_angle_B(0.0);
   const Vec2 u_B = unit_direction(alpha);
   chord_ = std::numeric_limits<double>::infinity();
@@ -34,7 +34,7 @@ PeriodicGait::PeriodicGait(const RobotModel& robot, const MotionProfile& motion,
     const auto& area = robot.leg(leg).area;
     Vec2 front;
     chord_ = std::min(chord_, chord_through(area.vertices_B(), area.centroid_B(), u_B, &front) - 2.0 * kEdgeGuard);
-    front_B_[static_cast<std::size_t>(index(leg))] = front - kEdgeGuard * u_B;
+    front_B_[leg] = front - kEdgeGuard * u_B;
   }
   const double v = motion.speed(), vf = robot.transfer.foot_speed, h = robot.transfer.clearance;
   beta_ = params.duty_factor ? *params.duty_factor : chord_ * (vf - v) / (2.0 * h * v + chord_ * vf);
@@ -49,10 +49,10 @@ PeriodicGait::PeriodicGait(const RobotModel& robot, const MotionProfile& motion,
   stride_ = v * period_;
   const GaitGenerator gen(robot, motion, params);
   const auto seq = gen.wave_sequence(0.0);
-  phase_[static_cast<std::size_t>(index(seq[0]))] = 0.0;                                  // FL
-  phase_[static_cast<std::size_t>(index(seq[2]))] = 0.5;                                  // FR
-  phase_[static_cast<std::size_t>(index(seq[3]))] = std::fmod(beta_, 1.0);                // RL
-  phase_[static_cast<std::size_t>(index(seq[1]))] = std::fmod(beta_ - 0.5 + 1.0, 1.0);    // RR
+  phase_[seq[0]] = 0.0;                                  // FL
+  phase_[seq[2]] = 0.5;                                  // FR
+  phase_[seq[3]] = std::fmod(beta_, 1.0);                // RL
+  phase_[seq[1]] = std::fmod(beta_ - 0.5 + 1.0, 1.0);    // RR
 }
 
 double PeriodicGait::next_lift(LegId leg, double t) const {
@@ -62,14 +62,14 @@ double PeriodicGait::next_lift(LegId leg, double t) const {
 }
 
 Vec2 PeriodicGait::foothold_at(LegId leg, double t) const {
-  return motion_.body_pose(motion_.path_length(t)).to_world(front_B_[static_cast<std::size_t>(index(leg))]);
+  return motion_.body_pose(motion_.path_length(t)).to_world(front_B_[leg]);
 }
 
-std::array<Vec2, kLegCount> PeriodicGait::initial_feet() const {
-  std::array<Vec2, kLegCount> feet{};
+PerLeg<Vec2> PeriodicGait::initial_feet() const {
+  PerLeg<Vec2> feet;
   for (LegId leg : kAllLegs) {
     const double since = std::fmod(1.0 - touchdown_phase(leg), 1.0) * period_;
-    feet[static_cast<std::size_t>(index(leg))] = foothold_at(leg, -since);
+    feet[leg] = foothold_at(leg, -since);
   }
   return feet;
 }

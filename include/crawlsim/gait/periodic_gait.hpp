@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/robot_model.hpp"
@@ -33,25 +34,24 @@ class PeriodicGait {
   std::string why_infeasible() const { return why_; }
 
   /// Touchdown phase of a leg in [0, 1).
-  double touchdown_phase(LegId leg) const { return phase_[static_cast<std::size_t>(index(leg))]; }
+  double touchdown_phase(LegId leg) const { return phase_[leg]; }
   /// First lift time ≥ t of a leg [s].
   double next_lift(LegId leg, double t) const;
   /// Foothold in W for a touchdown at time t: the front of the leg's chord at that pose.
   Vec2 foothold_at(LegId leg, double t_touchdown) const;
   /// The steady-state feet at t = 0 (phase 0: FL touching down, all feet on the ground).
-  std::array<Vec2, kLegCount> initial_feet() const;
+  PerLeg<Vec2> initial_feet() const;
 
   /// Top speed of the mode for a chord c: β = 3/4 in the relation above.
   static double top_speed(double chord, double foot_speed, double clearance);
 
  private:
-  const RobotModel& robot_;
   const MotionProfile& motion_;
   double beta_ = 0.75, period_ = 0.0, stride_ = 0.0, chord_ = 0.0;
   bool feasible_ = true;
   std::string why_;
-  std::array<double, kLegCount> phase_{};
-  std::array<Vec2, kLegCount> front_B_{};
+  PerLeg<double> phase_;
+  PerLeg<Vec2> front_B_;
 };
 
 /// Length of the chord of a convex polygon along the unit direction `u` through point `p`, and
