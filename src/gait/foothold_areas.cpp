@@ -22,12 +22,11 @@ BasicStepContext<FT> BasicStepContext<FT>::make(const BasicPathFrame<FT>& frame,
   c.safety_margin = r.safety_margin;
   bool first = true;
   for (LegId leg : kAllLegs) {
-    const auto i = static_cast<std::size_t>(index(leg));
-    c.feet[i] = point_of<FT>(feet_W[i]);
-    std::tie(c.km[i], c.km_upper[i]) = frame.km_bounds(leg, c.feet[i]);
+    c.feet[leg] = point_of<FT>(feet_W[static_cast<std::size_t>(index(leg))]);
+    std::tie(c.km[leg], c.km_upper[leg]) = frame.km_bounds(leg, c.feet[leg]);
     if (leg == lt) continue;
-    c.km_min = first ? c.km[i] : min_of(c.km_min, c.km[i]);
-    c.km_min_upper = first ? c.km_upper[i] : min_of(c.km_min_upper, c.km_upper[i]);
+    c.km_min = first ? c.km[leg] : min_of(c.km_min, c.km[leg]);
+    c.km_min_upper = first ? c.km_upper[leg] : min_of(c.km_min_upper, c.km_upper[leg]);
     first = false;
   }
   c.foot_per_td = FT(r.transfer.foot_speed) / FT(frame.motion().speed());
@@ -46,7 +45,7 @@ BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const std::array<Vec
   td_d = min_of(exit_sp, c.km_min);
   const FT r = c.foot_travel(td_d);
   if (!(r > 0)) return BasicConvexRegion<FT>();
-  return inscribed_disk(c.feet[static_cast<std::size_t>(index(c.lt))], r * r, n);
+  return inscribed_disk(c.feet[c.lt], r * r, n);
 }
 
 template <class FT>
@@ -65,8 +64,8 @@ std::array<LegId, 2> remaining_pair(LegId lt, LegId nlt) {
 template <class FT>
 std::vector<LiftInstant<FT>> lift_instants(const BasicStepContext<FT>& c, LegId nlt, int samples) {
   const auto pair = remaining_pair(c.lt, nlt);
-  FT hi = c.km[static_cast<std::size_t>(index(nlt))];
-  for (LegId leg : pair) hi = min_of(hi, c.km[static_cast<std::size_t>(index(leg))]);
+  FT hi = c.km[nlt];
+  for (LegId leg : pair) hi = min_of(hi, c.km[leg]);
   hi = hi - c.td_min;
   const FT lo = c.td_min;
   std::vector<LiftInstant<FT>> out;
@@ -112,12 +111,12 @@ BasicConvexRegion<FT> abc_piece(const BasicStepContext<FT>& c, LegId nlt, const 
     trace->nlt = nlt;
     trace->s_lift = s_lift;
     trace->area_a = trace->area_b = *window;
-    if (r > 0) trace->landed = inscribed_disk(c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
+    if (r > 0) trace->landed = inscribed_disk(c.feet[c.lt], r * r, disk_vertices);
     trace->area_c = o_span ? c.frame->area_over(c.lt, s_lift, c_end) : area_c;
   }
   const auto pair = remaining_pair(c.lt, nlt);
-  const Point& fa = c.feet[static_cast<std::size_t>(index(pair[0]))];
-  const Point& fb = c.feet[static_cast<std::size_t>(index(pair[1]))];
+  const Point& fa = c.feet[pair[0]];
+  const Point& fb = c.feet[pair[1]];
   std::vector<FT> sigmas{s_lift, s_lift + c.td_min};
   if (!c.frame->straight()) {
     const int n = std::max(1, static_cast<int>(std::ceil(settle(c.td_min) / arc_step)));
@@ -142,7 +141,7 @@ BasicConvexRegion<FT> abc_piece(const BasicStepContext<FT>& c, LegId nlt, const 
   }
   if (trace) trace->area_b = trace->area_b.intersected(trace->landed);
   if (piece.empty()) return piece;
-  return clip_to_disk(piece, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, disk_vertices);
+  return clip_to_disk(piece, c.feet[c.lt], r * r, disk_vertices);
 }
 
 template <class FT>
@@ -154,9 +153,7 @@ std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContex
   LegId other = LegId::LF;
   for (LegId leg : kAllLegs)
     if (leg != c.lt && leg != nlt && leg != nlt2) other = leg;
-  const auto i2 = static_cast<std::size_t>(index(nlt2));
-  const auto io = static_cast<std::size_t>(index(other));
-  FT s2 = min_of(c.km[i2], c.km[io]) - c.td_min;
+  FT s2 = min_of(c.km[nlt2], c.km[other]) - c.td_min;
   if (s2 < s_lift + c.td_min) return std::nullopt;
   s2 = s_lift + c.td_min + (s2 - (s_lift + c.td_min)) * FT(fraction);
   const Region reach = c.frame->area_at(nlt, s_lift);
@@ -175,7 +172,7 @@ std::optional<std::vector<BasicLine<FT>>> next_lift_wedges(const BasicStepContex
   const Point est = nominal + u * *t_exit;
   std::vector<BasicLine<FT>> lines;
   for (const Point& q : critical_points(c.frame->com_at(s2), c.safety_margin)) {
-    const auto wedge = lift_wedge(q, c.feet[io], est);
+    const auto wedge = lift_wedge(q, c.feet[other], est);
     if (!wedge) return std::nullopt;
     lines.push_back(wedge->first);
     lines.push_back(wedge->second);

@@ -95,7 +95,7 @@ LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const B
   std::vector<Ranked<FT>> left;
   for (int k = 1; k < kLegCount; ++k) {
     const LegId leg = seq[static_cast<std::size_t>((npos + k) % kLegCount)];
-    if (leg != lt) left.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, k});
+    if (leg != lt) left.push_back({c.km[leg], 0, k});
   }
   return seq[static_cast<std::size_t>((npos + rank_with_tolerance(left, params_.km_tolerance).front()) % kLegCount)];
 }
@@ -164,7 +164,7 @@ std::vector<AreaORing<FT>> od_rings(const BasicStepContext<FT>& c, const GaitPar
     if (trace) trace->O_rings.push_back(O);
     if (i == rings) d.o_vertices = static_cast<int>(O.vertices().size());
     if (O.empty()) continue;
-    auto piece = clip_to_disk(O, c.feet[static_cast<std::size_t>(index(c.lt))], r * r, params.disk_vertices);
+    auto piece = clip_to_disk(O, c.feet[c.lt], r * r, params.disk_vertices);
     if (piece.empty() || piece.measure() < FT(params.min_piece_area)) continue;
     d.od_vertices += static_cast<int>(piece.vertices().size());
     out.push_back({r, area_O_end(c, td, d.o_relaxed), std::move(piece)});
@@ -184,7 +184,7 @@ std::vector<LegId> GaitGenerator::nlt_preference(const BasicStepContext<FT>& c, 
   std::vector<Ranked<FT>> ranked;
   for (int p = 0; p < kLegCount; ++p) {
     const LegId leg = seq[static_cast<std::size_t>(p)];
-    if (leg != c.lt) ranked.push_back({c.km[static_cast<std::size_t>(index(leg))], 0, (p - static_cast<int>(pos) + 4) % 4});
+    if (leg != c.lt) ranked.push_back({c.km[leg], 0, (p - static_cast<int>(pos) + 4) % 4});
   }
   for (int k : rank_with_tolerance(ranked, params_.km_tolerance)) {
     const LegId leg = seq[(pos + static_cast<std::size_t>(k)) % 4];
@@ -208,7 +208,7 @@ std::vector<BasicConvexRegion<FT>> GaitGenerator::nlt_pieces(const BasicStepCont
   const LegId nlt2 = next_after(seq, c, lt, nlt);
   const bool next_lift = params_.next_lift_check && nlt2 != lt;
   const Vec2 nlt_line = line_origin_B(nlt, s);
-  const auto& f_lt = c.feet[static_cast<std::size_t>(index(lt))];
+  const auto& f_lt = c.feet[lt];
   for (const LiftInstant<FT>& lift : instants) {
     BasicPieceTrace<FT> pt;
     std::optional<std::optional<std::vector<BasicLine<FT>>>> wedges;  // next-lift half-planes, once per instant

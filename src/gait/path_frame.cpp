@@ -25,7 +25,7 @@ BasicConvexRegion<FT> polygon_of(const std::vector<Vec2>& pts) {
 
 template <class FT>
 BodyAreas<FT>::BodyAreas(const RobotModel& robot) {
-  for (LegId leg : kAllLegs) body[static_cast<std::size_t>(index(leg))] = polygon_of<FT>(robot.leg(leg).area.vertices_B());
+  for (LegId leg : kAllLegs) body[leg] = polygon_of<FT>(robot.leg(leg).area.vertices_B());
 }
 
 template <class FT>
@@ -38,10 +38,10 @@ BasicPathFrame<FT>::BasicPathFrame(const RobotModel& robot, const MotionProfile&
     const auto& area = robot.leg(leg).area;
     double rho = 0.0;
     for (const Vec2& v : area.vertices_B()) rho = std::max(rho, (v - robot.com_B).norm());
-    reach_radius_[static_cast<std::size_t>(index(leg))] = rho;
+    reach_radius_[leg] = rho;
     if (straight_) {
-      const Region body = areas ? areas->body[static_cast<std::size_t>(index(leg))] : polygon_of<FT>(area.vertices_B());
-      area0_[static_cast<std::size_t>(index(leg))] = body.translated(com0_ - point_of<FT>(robot.com_B));
+      const Region body = areas ? areas->body[leg] : polygon_of<FT>(area.vertices_B());
+      area0_[leg] = body.translated(com0_ - point_of<FT>(robot.com_B));
     }
   }
 }
@@ -59,7 +59,7 @@ Vec2 BasicPathFrame<FT>::com_at_double(double sigma) const {
 
 template <class FT>
 BasicConvexRegion<FT> BasicPathFrame<FT>::area_at(LegId leg, const FT& sigma) const {
-  if (straight_) return area0_[static_cast<std::size_t>(index(leg))].translated(u_ * sigma);
+  if (straight_) return area0_[leg].translated(u_ * sigma);
   const Pose2 pose = motion_.body_pose(s0_ + settle(sigma));
   const FT c(std::cos(pose.yaw)), s(std::sin(pose.yaw));
   const Point o = point_of<FT>(pose.origin_W);
@@ -75,7 +75,7 @@ template <class FT>
 BasicConvexRegion<FT> BasicPathFrame<FT>::area_over(LegId leg, const FT& sigma1, const FT& sigma2) const {
   if (straight_) {
     const FT lo = min_of(sigma1, sigma2), hi = max_of(sigma1, sigma2);
-    const Region& a0 = area0_[static_cast<std::size_t>(index(leg))];
+    const Region& a0 = area0_[leg];
     std::vector<BasicLine<FT>> lines;
     for (const BasicLine<FT>& l : a0.edge_lines()) {
       const FT k = l.a() * u_.x() + l.b() * u_.y();
@@ -97,7 +97,7 @@ BasicConvexRegion<FT> BasicPathFrame<FT>::area_over(LegId leg, const FT& sigma1,
   for (int k = 1; k < n && !r.empty(); ++k) r = r.intersected(area_at(leg, FT(a + delta * k)));
   if (!(b > a) || r.empty()) return r;
   const double slack =
-      0.5 * delta * (1.0 + reach_radius_[static_cast<std::size_t>(index(leg))] * std::abs(motion_.yaw_rate_per_length()));
+      0.5 * delta * (1.0 + reach_radius_[leg] * std::abs(motion_.yaw_rate_per_length()));
   return r.intersected(area_at(leg, sigma2)).eroded(slack);
 }
 
@@ -131,7 +131,7 @@ double BasicPathFrame<FT>::bracket_exit(const std::function<double(double)>& ins
 template <class FT>
 FT BasicPathFrame<FT>::km(LegId leg, const Point& p, const FT& sigma_from, bool upper) const {
   if (straight_) {
-    const Region& a0 = area0_[static_cast<std::size_t>(index(leg))];
+    const Region& a0 = area0_[leg];
     bool any = false;
     FT best = 0;
     for (const BasicLine<FT>& l : a0.edge_lines()) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "crawlsim/core/per_leg.hpp"
+
 #include <array>
 #include <vector>
 
@@ -19,9 +21,9 @@ struct BasicStepContext {
   using Region = BasicConvexRegion<FT>;
   const BasicPathFrame<FT>* frame = nullptr;
   LegId lt = LegId::LF;
-  std::array<Point, kLegCount> feet;
-  std::array<FT, kLegCount> km;        ///< lower bounds (exact on straight paths)
-  std::array<FT, kLegCount> km_upper;  ///< upper bounds (equal on straight paths)
+  PerLeg<Point> feet;
+  PerLeg<FT> km;        ///< lower bounds (exact on straight paths)
+  PerLeg<FT> km_upper;  ///< upper bounds (equal on straight paths)
   FT km_min, km_min_upper;             ///< over S, the legs other than LT
   FT foot_per_td;                      ///< v_f / v
   FT two_clearance;                    ///< 2h [m]

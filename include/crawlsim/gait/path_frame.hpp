@@ -4,6 +4,8 @@
 #include <functional>
 #include <map>
 
+#include "crawlsim/core/per_leg.hpp"
+
 #include "crawlsim/geometry/convex_region.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/robot_model.hpp"
@@ -14,7 +16,7 @@ namespace crawlsim {
 template <class FT>
 struct BodyAreas {
   explicit BodyAreas(const RobotModel& robot);
-  std::array<BasicConvexRegion<FT>, kLegCount> body;
+  PerLeg<BasicConvexRegion<FT>> body;
 };
 
 /// @brief The body areas for both kernels (geometry/exact.hpp).
@@ -83,8 +85,8 @@ class BasicPathFrame {
   bool straight_;
   Point com0_;
   BasicVector<FT> u_;
-  std::array<Region, kLegCount> area0_;
-  std::array<double, kLegCount> reach_radius_{};
+  PerLeg<Region> area0_;
+  PerLeg<double> reach_radius_;
 };
 
 using PathFrame = BasicPathFrame<exact::FT>;
