@@ -14,7 +14,7 @@ namespace crawlsim {
 
 template <class FT>
 BasicStepContext<FT> BasicStepContext<FT>::make(const BasicPathFrame<FT>& frame, LegId lt,
-                                                const std::array<Vec2, kLegCount>& feet_W) {
+                                                const PerLeg<Vec2>& feet_W) {
   BasicStepContext c;
   c.frame = &frame;
   c.lt = lt;
@@ -22,7 +22,7 @@ BasicStepContext<FT> BasicStepContext<FT>::make(const BasicPathFrame<FT>& frame,
   c.safety_margin = r.safety_margin;
   bool first = true;
   for (LegId leg : kAllLegs) {
-    c.feet[leg] = point_of<FT>(feet_W[static_cast<std::size_t>(index(leg))]);
+    c.feet[leg] = point_of<FT>(feet_W[leg]);
     std::tie(c.km[leg], c.km_upper[leg]) = frame.km_bounds(leg, c.feet[leg]);
     if (leg == lt) continue;
     c.km_min = first ? c.km[leg] : min_of(c.km_min, c.km[leg]);
@@ -36,11 +36,11 @@ BasicStepContext<FT> BasicStepContext<FT>::make(const BasicPathFrame<FT>& frame,
 }
 
 template <class FT>
-BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const std::array<Vec2, kLegCount>& feet_W, int n, FT& td_d,
+BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const PerLeg<Vec2>& feet_W, int n, FT& td_d,
                              FT& exit_sp) {
   std::vector<Vec2> support;
   for (LegId leg : kAllLegs)
-    if (leg != c.lt) support.push_back(feet_W[static_cast<std::size_t>(index(leg))]);
+    if (leg != c.lt) support.push_back(feet_W[leg]);
   exit_sp = c.frame->exit_distance(support_pattern<FT>(support, c.safety_margin));
   td_d = min_of(exit_sp, c.km_min);
   const FT r = c.foot_travel(td_d);
@@ -199,7 +199,7 @@ BasicConvexRegion<FT> clip_next_lift(const BasicStepContext<FT>& c, LegId nlt, L
 
 #define CRAWLSIM_INSTANTIATE(FT)                                                                                 \
   template struct BasicStepContext<FT>;                                                                          \
-  template BasicConvexRegion<FT> area_D(const BasicStepContext<FT>&, const std::array<Vec2, kLegCount>&, int, FT&, \
+  template BasicConvexRegion<FT> area_D(const BasicStepContext<FT>&, const PerLeg<Vec2>&, int, FT&, \
                                         FT&);                                                                    \
   template BasicConvexRegion<FT> area_O(const BasicStepContext<FT>&, const FT&, bool);                                 \
   template std::vector<LiftInstant<FT>> lift_instants(const BasicStepContext<FT>&, LegId, int);                  \

@@ -100,7 +100,7 @@ LegId GaitGenerator::next_after(const std::array<LegId, kLegCount>& seq, const B
   return seq[static_cast<std::size_t>((npos + rank_with_tolerance(left, params_.km_tolerance).front()) % kLegCount)];
 }
 
-FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+FootholdDecision GaitGenerator::calculate(double t, LegId lt, const PerLeg<Vec2>& feet_W,
                                           DecisionTrace* trace) const {
   return with_kernel(trace != nullptr, [&](const auto* ft) {
     using FT = std::remove_cv_t<std::remove_pointer_t<decltype(ft)>>;
@@ -110,7 +110,7 @@ FootholdDecision GaitGenerator::calculate(double t, LegId lt, const std::array<V
 }
 
 template <class FT>
-FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const PerLeg<Vec2>& feet_W,
                                              BasicDecisionTrace<FT>* trace) const {
   using Region = BasicConvexRegion<FT>;
   const double s = motion_.path_length(t);
@@ -127,7 +127,7 @@ FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const std::arra
   d.exit_sp = settle(exit_sp);
   d.d_vertices = static_cast<int>(D.vertices().size());
   if (trace) {
-    const Vec2 f = feet_W[static_cast<std::size_t>(index(lt))];
+    const Vec2 f = feet_W[lt];
     const double w = 1.2;
     trace->window = Region::from_ccw_points({point_of<FT>(f + Vec2(-w, -w)), point_of<FT>(f + Vec2(w, -w)),
                                              point_of<FT>(f + Vec2(w, w)), point_of<FT>(f + Vec2(-w, w))});

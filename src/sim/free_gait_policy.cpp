@@ -14,7 +14,7 @@ FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionProfile& mot
 GaitAction FreeGaitPolicy::act(const SimState& state) {
   GaitAction a;
   if (!state.tick_due || state.transfer) return a;
-  a.decisions = generator_.tick(state.t, state.feet_W.array());
+  a.decisions = generator_.tick(state.t, state.feet_W);
   if (!a.decisions.empty() && a.decisions.back().found)
     a.lift = LiftCommand{a.decisions.back().lt, a.decisions.back().foothold_W};
   return a;

@@ -30,7 +30,7 @@ struct BasicStepContext {
   FT td_min;                           ///< TD_min = v·2h/v_f [m]
   double safety_margin = 0.0;
 
-  static BasicStepContext make(const BasicPathFrame<FT>& frame, LegId lt, const std::array<Vec2, kLegCount>& feet_W);
+  static BasicStepContext make(const BasicPathFrame<FT>& frame, LegId lt, const PerLeg<Vec2>& feet_W);
   /// Largest foot travel |P − f_LT| for a transfer distance `td` [m] (may be negative).
   FT foot_travel(const FT& td) const { return foot_per_td * td - two_clearance; }
 };
@@ -38,7 +38,7 @@ struct BasicStepContext {
 /// Area D: TD(P) ≤ min(exit distance of the CoM from SP(S), KM_min) — an inscribed disk
 /// around f_LT. `td_d` receives that bound (the largest transfer distance D allows).
 template <class FT>
-BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const std::array<Vec2, kLegCount>& feet_W, int disk_vertices,
+BasicConvexRegion<FT> area_D(const BasicStepContext<FT>& c, const PerLeg<Vec2>& feet_W, int disk_vertices,
                              FT& td_d, FT& exit_sp);
 /// Where area O's span ends: KM_min + td, or only td when `relaxed` (the soft area O's second
 /// search, docs/model.md "O is soft").

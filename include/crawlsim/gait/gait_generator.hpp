@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/robot/crawl_sequence.hpp"
@@ -74,14 +75,14 @@ class GaitGenerator {
 
   /// One control tick in S0 with all feet on the ground at time t [s]: tries legs in order of
   /// preference; returns the S1 attempts made (the last one found a foothold when T12 fires).
-  std::vector<FootholdDecision> tick(double t, const std::array<Vec2, kLegCount>& feet_W);
+  std::vector<FootholdDecision> tick(double t, const PerLeg<Vec2>& feet_W);
   /// S1 for one leg (exposed for tests, `explain` and benchmarks).
   /// With `trace`, every area computed is also recorded (for `crawlsim explain`); a traced
   /// decision is always computed with the exact kernel (the trace holds exact regions).
-  FootholdDecision calculate(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+  FootholdDecision calculate(double t, LegId lt, const PerLeg<Vec2>& feet_W,
                              DecisionTrace* trace = nullptr) const;
   /// T01: the CoM is inside SP of the three other feet (exact, eroded by the safety margin).
-  bool can_lift(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W) const;
+  bool can_lift(double t, LegId lt, const PerLeg<Vec2>& feet_W) const;
   /// Crawl sequence FL–RR–FR–RL relabelled for the crawl sector of the crab angle at path
   /// length s (docs/model.md; sectors centred on 0, π/2, π, 3π/2 of sequence_angle(); a border
   /// angle, within 1e-9 of a quarter turn, belongs to the sector counter-clockwise of it).
@@ -93,20 +94,20 @@ class GaitGenerator {
   /// and go to liftable legs first, among those legs whose successor in the wave sequence is
   /// liftable too, then the foot farthest from the CoM path, then by position in the wave
   /// sequence (docs/model.md, "Ties").
-  std::vector<LegId> preference(double t, const std::array<Vec2, kLegCount>& feet_W) const {
+  std::vector<LegId> preference(double t, const PerLeg<Vec2>& feet_W) const {
     return leg_preference(motion_.path_length(t), feet_W, liftable(t, feet_W));
   }
 
  private:
   /// T01 for every leg at once.
-  std::array<bool, kLegCount> liftable(double t, const std::array<Vec2, kLegCount>& feet_W) const;
-  std::vector<LegId> leg_preference(double s, const std::array<Vec2, kLegCount>& feet_W,
-                                    const std::array<bool, kLegCount>& lift_ok) const;
+  PerLeg<bool> liftable(double t, const PerLeg<Vec2>& feet_W) const;
+  std::vector<LegId> leg_preference(double s, const PerLeg<Vec2>& feet_W,
+                                    const PerLeg<bool>& lift_ok) const;
   template <class FT>
-  std::vector<LegId> leg_preference_in(double s, const std::array<Vec2, kLegCount>& feet_W,
-                                       const std::array<bool, kLegCount>& lift_ok) const;
+  std::vector<LegId> leg_preference_in(double s, const PerLeg<Vec2>& feet_W,
+                                       const PerLeg<bool>& lift_ok) const;
   template <class FT>
-  FootholdDecision calculate_in(double t, LegId lt, const std::array<Vec2, kLegCount>& feet_W,
+  FootholdDecision calculate_in(double t, LegId lt, const PerLeg<Vec2>& feet_W,
                                 BasicDecisionTrace<FT>* trace) const;
   /// S1 after area D: O ∩ D (area O relaxed when d.o_relaxed), then for each NLT in preference
   /// order A ∩ B ∩ C, the terrain cut and the selection. Fills `d`; true when found.
