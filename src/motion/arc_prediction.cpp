@@ -9,11 +9,17 @@ namespace crawlsim {
 
 namespace {
 
+/// κ = (v × a)/|v|³ of the CoM path [1/m], positive to the left.
+double path_curvature(const BodyState& b) {
+  const Vec2 v(b.v_com_W.x(), b.v_com_W.y());
+  const double speed = v.norm();
+  return (v.x() * b.a_com_W.y() - v.y() * b.a_com_W.x()) / (speed * speed * speed);
+}
+
 MotionSpec arc_spec(const BodyState& b) {
   const Vec2 v(b.v_com_W.x(), b.v_com_W.y());
-  const Vec2 a(b.a_com_W.x(), b.a_com_W.y());
   const double speed = v.norm();
-  const double kappa = (v.x() * a.y() - v.y() * a.x()) / (speed * speed * speed);
+  const double kappa = path_curvature(b);
   MotionSpec spec;
   spec.speed = speed;
   spec.crab_angle = std::atan2(v.y(), v.x()) - b.yaw;
@@ -31,9 +37,8 @@ ArcPrediction::ArcPrediction(const BodyState& b, double t0, double s0, const Vec
     : MotionProfile(arc_spec(b), com_B), t0_(t0), s0_(s0), com0_W_(b.com_W.x(), b.com_W.y()),
       u0_W_(Vec2(b.v_com_W.x(), b.v_com_W.y()).normalized()), heading0_(std::atan2(u0_W_.y(), u0_W_.x())),
       yaw0_(b.yaw) {
-  const double v = spec_.speed;
-  kappa_ = (b.v_com_W.x() * b.a_com_W.y() - b.v_com_W.y() * b.a_com_W.x()) / (v * v * v);
-  yaw_per_m_ = b.yaw_rate / v;
+  kappa_ = path_curvature(b);
+  yaw_per_m_ = b.yaw_rate / spec_.speed;
 }
 
 Vec2 ArcPrediction::com_W(double s) const {
