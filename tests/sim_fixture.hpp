@@ -8,16 +8,23 @@
 
 namespace crawlsim::test {
 
-/// One run of the robot along a motion of `type` at `speed` [m/s] with gait `mode`: crab angle
-/// [rad], turn radius [m] and duration [s] as given, everything else at its defaults.
-inline RunResult run_motion(const RobotModel& robot, MotionType type, double speed, GaitMode mode, double crab_angle = 0.0,
-                            double radius = 2.0, double duration = 25.0, SimOptions options = {}) {
+/// A motion of `type` at `speed` [m/s]: crab angle [rad], turn radius [m] and duration [s] as
+/// given, everything else at its defaults.
+inline MotionSpec motion_spec(MotionType type, double speed, double crab_angle = 0.0, double radius = 2.0,
+                              double duration = 25.0) {
   MotionSpec m;
   m.type = type;
   m.speed = speed;
   m.crab_angle = crab_angle;
   m.radius = radius;
   m.duration = duration;
+  return m;
+}
+
+/// One run of the robot along motion_spec(type, speed, crab_angle, radius, duration) with gait `mode`.
+inline RunResult run_motion(const RobotModel& robot, MotionType type, double speed, GaitMode mode, double crab_angle = 0.0,
+                            double radius = 2.0, double duration = 25.0, SimOptions options = {}) {
+  const MotionSpec m = motion_spec(type, speed, crab_angle, radius, duration);
   GaitParams g;
   g.mode = mode;
   return Simulator(robot, m, g, std::move(options)).run();

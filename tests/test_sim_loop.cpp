@@ -11,19 +11,14 @@
 #include "crawlsim/sim/free_gait_policy.hpp"
 #include "crawlsim/sim/periodic_gait_policy.hpp"
 #include "crawlsim/sim/simulator.hpp"
+#include "sim_fixture.hpp"
 
 using namespace crawlsim;
 
 namespace {
 
 MotionSpec motion(MotionType type, double speed, double duration, double radius = 2.0, double crab_angle = 0.0) {
-  MotionSpec m;
-  m.type = type;
-  m.speed = speed;
-  m.duration = duration;
-  m.radius = radius;
-  m.crab_angle = crab_angle;
-  return m;
+  return test::motion_spec(type, speed, crab_angle, radius, duration);
 }
 
 GaitParams gait(GaitMode mode) {
