@@ -39,6 +39,50 @@ void require_same(const RunResult& a, const RunResult& b) {
 
 double angle_gap(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * kPi)); }
 
+/// A Fig. 12 motion that hides its future: the body follows the profile, but the gait gets
+/// only what a commanded source could give it, the ArcPrediction from the body state at the
+/// last instant the loop advanced to — and the source says its motion is known only up to
+/// the next control update (`update` [s] apart), as a moving mass under a held force.
+class HiddenFutureMotion final : public MotionSource {
+ public:
+  HiddenFutureMotion(const MotionSpec& spec, const RobotModel& robot, double update)
+      : known_(spec, robot.com_B, robot.body.com_height_m), com_B_(robot.com_B), update_(update) { reset(); }
+  void reset() override { predict(0.0); }
+  BodyState advance_to(double t) override {
+    REQUIRE(t >= now_);
+    REQUIRE(t <= horizon());
+    predict(t);
+    return known_.state_at(t);
+  }
+  double horizon() const override { return (std::floor(now_ / update_ + 1e-9) + 1.0) * update_; }
+  BodyState state_at(double t) const override { return known_.state_at(t); }
+  Pose2 pose_at(double t) const override { return known_.pose_at(t); }
+  Vec2 com_at(double t) const override { return known_.com_at(t); }
+  Vec2 heading_at(double t) const override { return known_.heading_at(t); }
+  double distance_at(double t) const override { return known_.distance_at(t); }
+  const MotionProfile& path_ahead() const override { return *ahead_; }
+  double start_crab_angle_B() const override { return known_.start_crab_angle_B(); }
+  int predictions = 0;
+
+ private:
+  void predict(double t) {
+    now_ = t;
+    ahead_ = std::make_unique<ArcPrediction>(known_.state_at(t), t, known_.distance_at(t), com_B_);
+    ++predictions;
+  }
+  PrescribedMotion known_;
+  Vec2 com_B_;
+  double update_, now_ = 0.0;
+  std::unique_ptr<ArcPrediction> ahead_;
+};
+
+std::vector<Vec2> footholds(const RunResult& r) {
+  std::vector<Vec2> out;
+  for (const nlohmann::json& e : r.events())
+    if (e.at("event") == "lift") out.emplace_back(e.at("to").at(0).get<double>(), e.at("to").at(1).get<double>());
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("a Simulator runs twice in one process with identical results", "[sim][loop]") {
@@ -86,10 +130,10 @@ TEST_CASE("run() is start() then plan() and advance() until the state is finishe
 
 TEST_CASE("the free and the periodic gaits are both gait policies of the loop", "[sim][policy]") {
   const RobotModel robot = default_robot().model;
-  const auto profile = make_motion(motion(MotionType::Crab, 0.1, 5.0), robot.com_B);
-  const auto wave = make_gait_policy(robot, *profile, gait(GaitMode::Wave), KernelKind::Filtered, nullptr);
-  const auto random = make_gait_policy(robot, *profile, gait(GaitMode::Random), KernelKind::Filtered, nullptr);
-  const auto periodic = make_gait_policy(robot, *profile, gait(GaitMode::Periodic), KernelKind::Filtered, nullptr);
+  const PrescribedMotion source(motion(MotionType::Crab, 0.1, 5.0), robot.com_B, robot.body.com_height_m);
+  const auto wave = make_gait_policy(robot, source, gait(GaitMode::Wave), KernelKind::Filtered, nullptr);
+  const auto random = make_gait_policy(robot, source, gait(GaitMode::Random), KernelKind::Filtered, nullptr);
+  const auto periodic = make_gait_policy(robot, source, gait(GaitMode::Periodic), KernelKind::Filtered, nullptr);
   CHECK(dynamic_cast<const FreeGaitPolicy*>(wave.get()) != nullptr);
   CHECK(dynamic_cast<const FreeGaitPolicy*>(random.get()) != nullptr);
   CHECK(dynamic_cast<const PeriodicGaitPolicy*>(periodic.get()) != nullptr);
@@ -152,6 +196,32 @@ TEST_CASE("the path predicted from the body state at any instant of a Fig. 12 mo
         const Vec2 foot = pose.to_world(robot.leg(leg).area.centroid_B());
         CHECK(from_state.km_double(leg, foot) == Approx(from_profile.km_double(leg, foot)).margin(1e-6));
       }
+    }
+  }
+}
+
+// Fig. 12's motions are constant-twist arcs, so the prediction from any instant is their future
+// (the test above): a gait that predicts from the state alone must make the profile's run.
+TEST_CASE("a source whose future is unknown drives the same gait: predicted arcs give the profile's run", "[sim][motion]") {
+  const RobotModel robot = default_robot().model;
+  const MotionSpec specs[] = {motion(MotionType::Crab, 0.3, 8.0, 2.0, 0.6), motion(MotionType::Turn, 0.2, 8.0, 1.5),
+                              motion(MotionType::CrabTurn, 0.1, 8.0, 2.0, 0.3)};
+  for (const MotionSpec& spec : specs) {
+    for (GaitMode mode : {GaitMode::Wave, GaitMode::Random}) {
+      const RunResult known = Simulator(robot, spec, gait(mode)).run();
+      // Updates 13 ms apart, off the 5-ms control clock: the loop must stop at each horizon.
+      HiddenFutureMotion hidden(spec, robot, 0.013);
+      const RunResult predicted = Simulator(robot, hidden, spec.duration, gait(mode)).run();
+      INFO(motion_type_name(spec.type) << " " << static_cast<int>(mode));
+      REQUIRE(known.success);
+      CHECK(predicted.success);
+      // The loop advanced the source at every control update at least: 8 s / 0.013 s.
+      CHECK(hidden.predictions >= 615);
+      CHECK(predicted.sequence == known.sequence);
+      const std::vector<Vec2> a = footholds(known), b = footholds(predicted);
+      REQUIRE(a.size() == b.size());
+      for (std::size_t k = 0; k < a.size(); ++k) CHECK((a[k] - b[k]).norm() < 1e-9);
+      CHECK(predicted.min_margin == Approx(known.min_margin).margin(1e-9));
     }
   }
 }

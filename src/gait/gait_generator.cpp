@@ -45,7 +45,7 @@ std::vector<BasicConvexRegion<FT>> keep_side(const BasicStepContext<FT>& c, cons
 GaitGenerator::GaitGenerator(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
                              KernelKind kernel, const Terrain* terrain)
     : robot_(robot),
-      motion_(motion),
+      motion_(&motion),
       params_(params),
       kernel_(kernel),
       terrain_(terrain && !terrain->empty() ? terrain : nullptr),
@@ -63,8 +63,8 @@ Vec2 GaitGenerator::line_origin_B(LegId leg, double s) const {
   const Vec2 c = area.centroid_B();
   const double e = params_.side_clearance;
   if (!(e > 0.0)) return c;
-  const Pose2 pose = motion_.body_pose(s);
-  const Vec2 u = pose.to_body(pose.origin_W + motion_.tangent_W(s)).normalized();
+  const Pose2 pose = motion_->body_pose(s);
+  const Vec2 u = pose.to_body(pose.origin_W + motion_->tangent_W(s)).normalized();
   const Vec2 n(-u.y(), u.x());
   const int side = crawl_side(leg, s);
   const double lateral = side * n.dot(c - robot_.com_B);
@@ -78,8 +78,8 @@ Vec2 GaitGenerator::nominal_B(LegId leg, double s) const {
   const auto& area = robot_.leg(leg).area;
   const Vec2 c = line_origin_B(leg, s);
   if (!params_.nominal_stroke_front) return c;
-  const Pose2 pose = motion_.body_pose(s);
-  const Vec2 u_B = pose.to_body(pose.origin_W + motion_.tangent_W(s));
+  const Pose2 pose = motion_->body_pose(s);
+  const Vec2 u_B = pose.to_body(pose.origin_W + motion_->tangent_W(s));
   const auto [lo, hi] = convex_line_interval(area.vertices_B(), c, u_B);
   return c + hi * u_B;
 }
@@ -113,8 +113,8 @@ template <class FT>
 FootholdDecision GaitGenerator::calculate_in(double t, LegId lt, const PerLeg<Vec2>& feet_W,
                                              BasicDecisionTrace<FT>* trace) const {
   using Region = BasicConvexRegion<FT>;
-  const double s = motion_.path_length(t);
-  const BasicPathFrame<FT> frame(robot_, motion_, s, params_.arc_sample_step, areas_->of<FT>());
+  const double s = motion_->path_length(t);
+  const BasicPathFrame<FT> frame(robot_, *motion_, s, params_.arc_sample_step, areas_->of<FT>());
   const auto c = BasicStepContext<FT>::make(frame, lt, feet_W);
   FootholdDecision d;
   d.t = t;
@@ -261,7 +261,7 @@ bool GaitGenerator::search_footholds(const BasicStepContext<FT>& c, double s, co
     return false;
   }
   const auto seq = wave_sequence(s);
-  const Vec2 nominal_W = motion_.body_pose(s).to_world(nominal_B(c.lt, s));
+  const Vec2 nominal_W = motion_->body_pose(s).to_world(nominal_B(c.lt, s));
   int forbidden_only = 0;  // NLT attempts whose pieces all lay on forbidden ground
   for (LegId nlt : nlt_preference(c, seq)) {
     NltAttempt a;

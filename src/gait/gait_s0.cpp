@@ -14,7 +14,7 @@ namespace crawlsim {
 
 std::array<LegId, kLegCount> GaitGenerator::wave_sequence(double s) const {
   static constexpr std::array<LegId, kLegCount> ccw{LegId::LF, LegId::LR, LegId::RR, LegId::RF};
-  const auto k = static_cast<std::size_t>(crawl_sector(robot_, motion_.crab_angle_B(s)));
+  const auto k = static_cast<std::size_t>(crawl_sector(robot_, motion_->crab_angle_B(s)));
   const LegId front_left = ccw[k], rear_left = ccw[(k + 1) % 4], rear_right = ccw[(k + 2) % 4],
               front_right = ccw[(k + 3) % 4];
   return {front_left, rear_right, front_right, rear_left};
@@ -24,7 +24,7 @@ bool GaitGenerator::can_lift(double t, LegId lt, const PerLeg<Vec2>& feet_W) con
   std::vector<Vec2> others;
   for (LegId leg : kAllLegs)
     if (leg != lt) others.push_back(feet_W[leg]);
-  return supports(others, motion_.com_W(motion_.path_length(t)), robot_.safety_margin);
+  return supports(others, motion_->com_W(motion_->path_length(t)), robot_.safety_margin);
 }
 
 PerLeg<bool> GaitGenerator::liftable(double t, const PerLeg<Vec2>& feet_W) const {
@@ -44,11 +44,11 @@ std::vector<LegId> GaitGenerator::leg_preference(double s, const PerLeg<Vec2>& f
 template <class FT>
 std::vector<LegId> GaitGenerator::leg_preference_in(double s, const PerLeg<Vec2>& feet_W,
                                                     const PerLeg<bool>& lift_ok) const {
-  const BasicPathFrame<FT> frame(robot_, motion_, s, params_.arc_sample_step, areas_->of<FT>());
+  const BasicPathFrame<FT> frame(robot_, *motion_, s, params_.arc_sample_step, areas_->of<FT>());
   const auto seq = wave_sequence(s);
   std::vector<Ranked<FT>> ranked;
   const auto ok = [&](LegId leg) { return lift_ok[leg]; };
-  const Vec2 o = motion_.com_W(s), u = motion_.tangent_W(s);
+  const Vec2 o = motion_->com_W(s), u = motion_->tangent_W(s);
   const int first = priority_ ? static_cast<int>(std::find(seq.begin(), seq.end(), *priority_) - seq.begin()) : 0;
   for (int k = 0; k < kLegCount; ++k) {
     const LegId leg = seq[static_cast<std::size_t>((first + k) % kLegCount)];
@@ -68,7 +68,7 @@ std::vector<LegId> GaitGenerator::leg_preference_in(double s, const PerLeg<Vec2>
 }
 
 std::vector<FootholdDecision> GaitGenerator::tick(double t, const PerLeg<Vec2>& feet_W) {
-  const double s = motion_.path_length(t);
+  const double s = motion_->path_length(t);
   std::vector<FootholdDecision> out;
   if (params_.mode == GaitMode::Wave && priority_) {
     if (can_lift(t, *priority_, feet_W)) {

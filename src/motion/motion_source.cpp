@@ -6,6 +6,6 @@ namespace crawlsim {
 PrescribedMotion::PrescribedMotion(const MotionSpec& spec, const Vec2& com_B, double com_height_m)
     : profile_(make_motion(spec, com_B)), com_height_m_(com_height_m) {}
 
-BodyState PrescribedMotion::advance_to(double t) { return body_state(*profile_, t, com_height_m_); }
+BodyState PrescribedMotion::state_at(double t) const { return body_state(*profile_, t, com_height_m_); }
 
 }  // namespace crawlsim

@@ -7,14 +7,15 @@
 
 namespace crawlsim {
 
-FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params,
+FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionSource& motion, const GaitParams& params,
                                KernelKind kernel, const Terrain* terrain)
-    : generator_(robot, motion, params, kernel, terrain), control_period_(params.control_period) {}
+    : motion_(motion), generator_(robot, motion.path_ahead(), params, kernel, terrain),
+      control_period_(params.control_period) {}
 
 GaitAction FreeGaitPolicy::act(const SimState& state) {
   GaitAction a;
   if (!state.tick_due || state.transfer) return a;
-  a.decisions = generator_.tick(state.t, state.feet_W);
+  a.decisions = generator_.tick(state.t, state.feet_W, motion_.path_ahead());
   if (!a.decisions.empty() && a.decisions.back().found)
     a.lift = LiftCommand{a.decisions.back().lt, a.decisions.back().foothold_W};
   return a;
@@ -24,9 +25,9 @@ Wakeup FreeGaitPolicy::next_wakeup(const SimState& state, double horizon) const 
   return Wakeup{std::min(tick_instant(state.tick, control_period_), horizon), std::nullopt};
 }
 
-std::unique_ptr<GaitPolicy> make_gait_policy(const RobotModel& robot, const MotionProfile& motion,
+std::unique_ptr<GaitPolicy> make_gait_policy(const RobotModel& robot, const MotionSource& motion,
                                              const GaitParams& params, KernelKind kernel, const Terrain* terrain) {
-  if (params.mode == GaitMode::Periodic) return std::make_unique<PeriodicGaitPolicy>(robot, motion, params, terrain);
+  if (params.mode == GaitMode::Periodic) return std::make_unique<PeriodicGaitPolicy>(robot, motion.path_ahead(), params, terrain);
   return std::make_unique<FreeGaitPolicy>(robot, motion, params, kernel, terrain);
 }
 

@@ -23,7 +23,7 @@ void EventLog::on_event(const RunEvent& event) {
   check_readable(bytes_, "events.jsonl", "shorten the run or lengthen the control period");
 }
 
-TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionProfile& motion,
+TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionSource& motion,
                                    const StabilityMonitor& monitor, std::shared_ptr<const KernelAreas> areas,
                                    double arc_sample_step, const ActuatorSampler* actuators,
                                    std::size_t expected_rows)
@@ -39,16 +39,17 @@ TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionProfile&
 
 void TimelineRecorder::on_sample(const RunSample& sample) {
   const SimState& st = sample.state;
-  const double s = motion_.path_length(sample.t);
   TimelineRow row;
   row.t = sample.t;
   if (st.transfer) row.transfer_leg = st.transfer->leg;
-  row.com_W = motion_.com_W(s);
-  row.yaw = motion_.yaw(s);
+  row.com_W = motion_.com_at(sample.t);
+  row.yaw = motion_.pose_at(sample.t).yaw;
   row.feet_W = st.feet_at(sample.t, robot_.transfer.clearance, robot_.transfer.foot_speed);
   row.contact = st.contact;
   row.stability_margin = monitor_.margin(st, sample.t);
-  const BasicPathFrame<filtered::FT> frame(robot_, motion_, s, arc_sample_step_, &areas_->filtered_areas);
+  const MotionProfile& path = motion_.path_ahead();
+  const BasicPathFrame<filtered::FT> frame(robot_, path, path.path_length(sample.t), arc_sample_step_,
+                                           &areas_->filtered_areas);
   for (LegId leg : kAllLegs)
     if (st.in_contact(leg)) row.km[leg] = frame.km_double(leg, st.foot_W(leg));
   append_timeline_row(csv_, row);

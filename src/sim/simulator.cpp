@@ -24,12 +24,21 @@ struct Simulator::Run {
 };
 
 Simulator::Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options)
-    : robot_(robot), spec_(motion), gait_(gait), options_(std::move(options)),
-      source_(motion, robot.com_B, robot.body.com_height_m), motion_(&source_.path_ahead()), areas_(std::make_shared<KernelAreas>(robot)),
-      monitor_(robot, *motion_, options_.terrain.get()) {
+    : Simulator(robot, std::make_unique<PrescribedMotion>(motion, robot.com_B, robot.body.com_height_m), nullptr,
+                motion.duration, gait, std::move(options)) {}
+
+Simulator::Simulator(const RobotModel& robot, MotionSource& motion, double duration, const GaitParams& gait,
+                     SimOptions options)
+    : Simulator(robot, nullptr, &motion, duration, gait, std::move(options)) {}
+
+Simulator::Simulator(const RobotModel& robot, std::unique_ptr<PrescribedMotion> owned, MotionSource* motion,
+                     double duration, const GaitParams& gait, SimOptions options)
+    : robot_(robot), owned_source_(std::move(owned)), source_(motion ? *motion : *owned_source_), duration_(duration),
+      gait_(gait), options_(std::move(options)), areas_(std::make_shared<KernelAreas>(robot)),
+      monitor_(robot, source_, options_.terrain.get()) {
   const bool forces = robot.body.mass_kg.has_value();
   if (options_.actuators && (forces || (options_.record && robot.has_three_dof_legs())))
-    actuators_ = std::make_unique<ActuatorSampler>(robot, *motion_);
+    actuators_ = std::make_unique<ActuatorSampler>(robot, source_);
 }
 
 Simulator::~Simulator() = default;
@@ -53,7 +62,8 @@ PerLeg<FootInput> Simulator::foot_inputs(const SimState& s, double t) const {
 SimState Simulator::start() {
   run_ = std::make_unique<Run>();
   Run& r = *run_;
-  r.policy = make_gait_policy(robot_, *motion_, gait_, options_.kernel, options_.terrain.get());
+  source_.reset();
+  r.policy = make_gait_policy(robot_, source_, gait_, options_.kernel, options_.terrain.get());
   if (actuators_) {
     r.actuators = std::make_unique<ActuatorRecorder>(
         ActuatorPeaks(actuators_->has_forces(), actuators_->has_joints(), robot_.body.mass_kg.value_or(0.0),
@@ -62,17 +72,16 @@ SimState Simulator::start() {
     r.observers.push_back(r.actuators.get());
   }
   if (options_.record) {
-    const double rows = spec_.duration / options_.sample_period + 2.0;
-    r.timeline = std::make_unique<TimelineRecorder>(robot_, *motion_, monitor_, areas_, gait_.arc_sample_step,
+    const double rows = duration_ / options_.sample_period + 2.0;
+    r.timeline = std::make_unique<TimelineRecorder>(robot_, source_, monitor_, areas_, gait_.arc_sample_step,
                                                     actuators_.get(), static_cast<std::size_t>(rows));
     r.events = std::make_unique<EventLog>();
     r.observers.push_back(r.timeline.get());
     r.observers.push_back(r.events.get());
   }
   SimState s;
-  source_.reset();
   s.body = source_.advance_to(0.0);
-  s.feet_W = robot_.initial_feet_B(motion_->crab_angle_B(0.0));
+  s.feet_W = robot_.initial_feet_B(source_.start_crab_angle_B());
   for (LegId leg : kAllLegs) s.contact[leg] = true;
   r.out.periodic = r.policy->summary();
   r.out.min_margin = std::numeric_limits<double>::infinity();
@@ -132,7 +141,7 @@ void Simulator::advance(SimState& s) {
     return;
   }
   r.out.min_margin = std::min(r.out.min_margin, monitor_.margin(s, t));
-  const Wakeup w = r.policy->next_wakeup(s, spec_.duration);
+  const Wakeup w = r.policy->next_wakeup(s, std::min(duration_, source_.horizon()));
   double t_end = w.t;
   std::optional<LegId> lift_leg = w.leg;
   const bool touchdown = s.transfer && s.transfer->t_touchdown <= t_end + r.policy->touchdown_slack();
@@ -153,8 +162,8 @@ void Simulator::advance(SimState& s) {
     land(s);
     if (s.finished) return;
   }
-  if (lift_leg && s.t < spec_.duration) s.scheduled_lift = lift_leg;
-  if (s.t >= spec_.duration) {
+  if (lift_leg && s.t < duration_) s.scheduled_lift = lift_leg;
+  if (s.t >= duration_) {
     succeed(s);
     return;
   }
@@ -188,7 +197,7 @@ void Simulator::sample_until(const SimState& s, double t_end) {
   Run& r = *run_;
   if (r.observers.empty()) return;
   const auto next = [&] { return static_cast<double>(r.sample_index) * options_.sample_period; };
-  while (next() <= t_end + kSampleTimeSlack && next() <= spec_.duration + kSampleTimeSlack) {
+  while (next() <= t_end + kSampleTimeSlack && next() <= duration_ + kSampleTimeSlack) {
     const double t = next();
     std::optional<ActuatorSample> a;
     if (actuators_) a = actuators_->sample(t, foot_inputs(s, t));
@@ -213,20 +222,20 @@ void Simulator::fail(SimState& s, double t, Failure f) {
   r.out.failure_kind = f.kind;
   r.out.failure_leg = f.leg;
   emit(EndEvent{t, false, r.out.failure_reason, f.leg});
-  r.out.distance = motion_->path_length(t);
-  r.out.mean_speed = t > 0.0 ? motion_->speed() : 0.0;
+  r.out.distance = source_.distance_at(t);
+  r.out.mean_speed = source_.mean_speed(t);
   s.finished = true;
 }
 
 void Simulator::succeed(SimState& s) {
   Run& r = *run_;
-  sample_until(s, spec_.duration);
+  sample_until(s, duration_);
   r.out.kernel = r.policy->stats();
   r.out.success = true;
-  r.out.end_time = spec_.duration;
-  r.out.distance = motion_->path_length(spec_.duration);
-  r.out.mean_speed = spec_.duration > 0.0 ? motion_->speed() : 0.0;
-  emit(EndEvent{spec_.duration, true, {}, std::nullopt});
+  r.out.end_time = duration_;
+  r.out.distance = source_.distance_at(duration_);
+  r.out.mean_speed = source_.mean_speed(duration_);
+  emit(EndEvent{duration_, true, {}, std::nullopt});
   s.finished = true;
 }
 

@@ -7,12 +7,11 @@
 
 namespace crawlsim {
 
-StabilityMonitor::StabilityMonitor(const RobotModel& robot, const MotionProfile& motion, const Terrain* terrain)
+StabilityMonitor::StabilityMonitor(const RobotModel& robot, const MotionSource& motion, const Terrain* terrain)
     : robot_(robot), motion_(motion), terrain_(terrain) {}
 
 std::optional<Failure> StabilityMonitor::violation(const SimState& st, double t) const {
-  const double s = motion_.path_length(t);
-  const Pose2 pose = motion_.body_pose(s);
+  const Pose2 pose = motion_.pose_at(t);
   std::vector<Vec2> stance;
   for (LegId leg : kAllLegs) {
     if (!st.in_contact(leg)) continue;
@@ -20,7 +19,7 @@ std::optional<Failure> StabilityMonitor::violation(const SimState& st, double t)
     if (!robot_.leg(leg).area.contains_B(pose.to_body(st.foot_W(leg))))
       return Failure{FailureKind::StanceOutOfReach, leg, {}, false};
   }
-  if (!supports(stance, motion_.com_W(s), robot_.safety_margin))
+  if (!supports(stance, motion_.com_at(t), robot_.safety_margin))
     return Failure{FailureKind::ComOutsideSupport, std::nullopt, {}, false};
   return std::nullopt;
 }
@@ -45,18 +44,17 @@ const std::vector<Vec2>& StabilityMonitor::hull(const SimState& s) const {
 }
 
 double StabilityMonitor::margin(const SimState& s, double t) const {
-  return hull_margin(hull(s), motion_.com_W(motion_.path_length(t))) - robot_.safety_margin;
+  return hull_margin(hull(s), motion_.com_at(t)) - robot_.safety_margin;
 }
 
 double StabilityMonitor::longitudinal_margin(const SimState& s, double t) const {
-  const double path = motion_.path_length(t);
-  return hull_longitudinal_margin(hull(s), motion_.com_W(path), motion_.tangent_W(path));
+  return hull_longitudinal_margin(hull(s), motion_.com_at(t), motion_.heading_at(t));
 }
 
 bool StabilityMonitor::forbidden(const Vec2& p_W) const { return terrain_ && terrain_->forbidden(p_W); }
 
 std::optional<Failure> StabilityMonitor::landing(const Transfer& tr, double t, FailureKind forbidden_kind) const {
-  const Pose2 pose = motion_.body_pose(motion_.path_length(t));
+  const Pose2 pose = motion_.pose_at(t);
   if (!robot_.leg(tr.leg).area.contains_B(pose.to_body(tr.to_W)))
     return Failure{FailureKind::LandedOutOfReach, tr.leg, {}, false};
   if (forbidden(tr.to_W)) return Failure{forbidden_kind, tr.leg, {}, false};

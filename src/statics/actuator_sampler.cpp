@@ -16,7 +16,7 @@ std::string num(double v) {
 }
 }  // namespace
 
-ActuatorSampler::ActuatorSampler(const RobotModel& robot, const MotionProfile& motion) : robot_(robot), motion_(motion) {
+ActuatorSampler::ActuatorSampler(const RobotModel& robot, const MotionSource& motion) : robot_(robot), motion_(motion) {
   for (LegId leg : kAllLegs) {
     const LegModel& m = robot.leg(leg);
     if (auto model = m.joint_model()) joints_[leg].emplace(std::move(model), m.pivot_B);
@@ -26,7 +26,7 @@ ActuatorSampler::ActuatorSampler(const RobotModel& robot, const MotionProfile& m
 ActuatorSample ActuatorSampler::sample(double t, const PerLeg<FootInput>& feet) const {
   ActuatorSample out;
   out.t = t;
-  out.body = body_state(motion_, t, robot_.body.com_height_m);
+  out.body = motion_.state_at(t);
   if (has_forces()) {
     std::vector<Eigen::Vector3d> rel;
     for (const FootInput& f : feet)
@@ -36,7 +36,7 @@ ActuatorSample ActuatorSampler::sample(double t, const PerLeg<FootInput>& feet) 
     for (LegId leg : kAllLegs)
       if (feet[leg].contact) out.legs[leg].force_W = forces[k++];
   }
-  const Vec2 origin_W = motion_.body_pose(motion_.path_length(t)).origin_W;
+  const Vec2 origin_W = motion_.pose_at(t).origin_W;
   for (LegId leg : kAllLegs) {
     const FootInput& f = feet[leg];
     LegSample& l = out.legs[leg];

@@ -76,6 +76,12 @@ class GaitGenerator {
   /// One control tick in S0 with all feet on the ground at time t [s]: tries legs in order of
   /// preference; returns the S1 attempts made (the last one found a foothold when T12 fires).
   std::vector<FootholdDecision> tick(double t, const PerLeg<Vec2>& feet_W);
+  /// The same tick along `path_ahead`, the path predicted now (a motion source's; it must stay
+  /// valid until the next tick): this and later calls predict from it.
+  std::vector<FootholdDecision> tick(double t, const PerLeg<Vec2>& feet_W, const MotionProfile& path_ahead) {
+    motion_ = &path_ahead;
+    return tick(t, feet_W);
+  }
   /// S1 for one leg (exposed for tests, `explain` and benchmarks).
   /// With `trace`, every area computed is also recorded (for `crawlsim explain`); a traced
   /// decision is always computed with the exact kernel (the trace holds exact regions).
@@ -95,7 +101,7 @@ class GaitGenerator {
   /// liftable too, then the foot farthest from the CoM path, then by position in the wave
   /// sequence (docs/model.md, "Ties").
   std::vector<LegId> preference(double t, const PerLeg<Vec2>& feet_W) const {
-    return leg_preference(motion_.path_length(t), feet_W, liftable(t, feet_W));
+    return leg_preference(motion_->path_length(t), feet_W, liftable(t, feet_W));
   }
 
  private:
@@ -143,7 +149,7 @@ class GaitGenerator {
   LegId next_after(const std::array<LegId, kLegCount>& seq, const BasicStepContext<FT>& c, LegId lt, LegId nlt) const;
 
   const RobotModel& robot_;
-  const MotionProfile& motion_;
+  const MotionProfile* motion_;  ///< the path ahead: the constructor's, or the last tick's
   GaitParams params_;
   KernelKind kernel_;
   const Terrain* terrain_;

@@ -7,10 +7,11 @@ namespace crawlsim {
 
 /// @brief The free crab gait (paper Sec. 3.1) as a gait policy: every control period with all
 /// feet down, S0 ranks the legs and S1 searches LT's foothold (GaitGenerator::tick); S2, the
-/// transfer, is the simulator's. The generator keeps the priority leg between ticks.
+/// transfer, is the simulator's. The generator keeps the priority leg between ticks and
+/// predicts from the source's path ahead at each one.
 class FreeGaitPolicy final : public GaitPolicy {
  public:
-  FreeGaitPolicy(const RobotModel& robot, const MotionProfile& motion, const GaitParams& params, KernelKind kernel,
+  FreeGaitPolicy(const RobotModel& robot, const MotionSource& motion, const GaitParams& params, KernelKind kernel,
                  const Terrain* terrain);
   std::optional<Failure> start(SimState&) override { return std::nullopt; }
   /// S0/S1 when a control tick is due and no leg is in the air.
@@ -20,6 +21,7 @@ class FreeGaitPolicy final : public GaitPolicy {
   KernelStats stats() const override { return generator_.stats(); }
 
  private:
+  const MotionSource& motion_;
   GaitGenerator generator_;
   double control_period_;
 };

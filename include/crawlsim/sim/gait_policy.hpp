@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/motion/motion_source.hpp"
 #include "crawlsim/sim/failure.hpp"
 #include "crawlsim/sim/sim_state.hpp"
 
@@ -62,8 +63,10 @@ class GaitPolicy {
   virtual KernelStats stats() const { return {}; }
 };
 
-/// The policy of a gait mode (free crab gait for wave and random, periodic otherwise).
-std::unique_ptr<GaitPolicy> make_gait_policy(const RobotModel& robot, const MotionProfile& motion,
+/// The policy of a gait mode (free crab gait for wave and random, periodic otherwise). The free
+/// gaits predict from the source's path ahead at every tick; the periodic gait plans its
+/// schedule once, along the path ahead at the start. The source must outlive the policy.
+std::unique_ptr<GaitPolicy> make_gait_policy(const RobotModel& robot, const MotionSource& motion,
                                              const GaitParams& params, KernelKind kernel, const Terrain* terrain);
 
 }  // namespace crawlsim

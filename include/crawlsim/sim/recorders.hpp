@@ -37,7 +37,7 @@ class EventLog final : public RunObserver {
 /// buffer is reserved for `expected_rows` (address space only: pages are touched as it fills).
 class TimelineRecorder final : public RunObserver {
  public:
-  TimelineRecorder(const RobotModel& robot, const MotionProfile& motion, const StabilityMonitor& monitor,
+  TimelineRecorder(const RobotModel& robot, const MotionSource& motion, const StabilityMonitor& monitor,
                    std::shared_ptr<const KernelAreas> areas, double arc_sample_step, const ActuatorSampler* actuators,
                    std::size_t expected_rows);
   void on_sample(const RunSample& sample) override;
@@ -45,7 +45,7 @@ class TimelineRecorder final : public RunObserver {
 
  private:
   const RobotModel& robot_;
-  const MotionProfile& motion_;
+  const MotionSource& motion_;
   const StabilityMonitor& monitor_;
   std::shared_ptr<const KernelAreas> areas_;
   double arc_sample_step_;

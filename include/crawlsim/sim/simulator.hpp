@@ -79,9 +79,14 @@ struct RunResult {
 /// any number of times, with identical results.
 class Simulator {
  public:
-  /// The robot must outlive the simulator (it is not copied).
+  /// One of the paper's prescribed motions (a PrescribedMotion the simulator owns) for
+  /// motion.duration. The robot must outlive the simulator (it is not copied).
   Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options = {});
+  /// Any motion source for `duration` [s]; the robot and the source must outlive the simulator.
+  Simulator(const RobotModel& robot, MotionSource& motion, double duration, const GaitParams& gait,
+            SimOptions options = {});
   Simulator(RobotModel&&, const MotionSpec&, const GaitParams&, SimOptions = {}) = delete;
+  Simulator(RobotModel&&, MotionSource&, double, const GaitParams&, SimOptions = {}) = delete;
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -105,6 +110,8 @@ class Simulator {
 
  private:
   struct Run;
+  Simulator(const RobotModel& robot, std::unique_ptr<PrescribedMotion> owned, MotionSource* motion, double duration,
+            const GaitParams& gait, SimOptions options);
   Run& current();
   void lift(SimState& s, const LiftCommand& cmd);
   void land(SimState& s);
@@ -115,11 +122,11 @@ class Simulator {
   PerLeg<FootInput> foot_inputs(const SimState& s, double t) const;
 
   const RobotModel& robot_;
-  MotionSpec spec_;
+  std::unique_ptr<PrescribedMotion> owned_source_;  ///< the MotionSpec constructor's
+  MotionSource& source_;
+  double duration_;  ///< [s]
   GaitParams gait_;
   SimOptions options_;
-  PrescribedMotion source_;
-  const MotionProfile* motion_;  ///< the source's path ahead (its profile: the future is known)
   std::shared_ptr<const KernelAreas> areas_;
   StabilityMonitor monitor_;
   std::unique_ptr<ActuatorSampler> actuators_;

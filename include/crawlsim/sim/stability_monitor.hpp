@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/motion/motion_source.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/sim/failure.hpp"
 #include "crawlsim/sim/sim_state.hpp"
@@ -20,7 +20,7 @@ class Terrain;
 class StabilityMonitor {
  public:
   /// `terrain` may be null (all ground allowed); it must outlive the monitor.
-  StabilityMonitor(const RobotModel& robot, const MotionProfile& motion, const Terrain* terrain);
+  StabilityMonitor(const RobotModel& robot, const MotionSource& motion, const Terrain* terrain);
 
   /// The first check that fails at time t [s] for the stance of `s` (reach in leg order, then support).
   std::optional<Failure> violation(const SimState& s, double t) const;
@@ -43,7 +43,7 @@ class StabilityMonitor {
   const std::vector<Vec2>& hull(const SimState& s) const;
 
   const RobotModel& robot_;
-  const MotionProfile& motion_;
+  const MotionSource& motion_;
   const Terrain* terrain_;
   mutable std::vector<Vec2> stance_W_, hull_W_;
   mutable bool hull_valid_ = false;

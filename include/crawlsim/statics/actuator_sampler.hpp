@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "crawlsim/core/per_leg.hpp"
-#include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/motion/motion_source.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/statics/body_wrench.hpp"
 #include "crawlsim/statics/leg_joints.hpp"
@@ -44,7 +44,7 @@ struct ActuatorSample {
 /// Forces need `body.mass`; joints need legs with a joint model (LegModel::joint_model).
 class ActuatorSampler {
  public:
-  ActuatorSampler(const RobotModel& robot, const MotionProfile& motion);
+  ActuatorSampler(const RobotModel& robot, const MotionSource& motion);
 
   bool has_forces() const { return robot_.body.mass_kg.has_value(); }
   bool has_joints() const { return robot_.has_leg_kinematics(); }
@@ -59,7 +59,7 @@ class ActuatorSampler {
 
  private:
   const RobotModel& robot_;
-  const MotionProfile& motion_;
+  const MotionSource& motion_;
   PerLeg<std::optional<LegJoints>> joints_;
 };
 
