@@ -72,6 +72,9 @@ add_library(crawlsim_core STATIC
   src/motion/body_state.cpp
   src/motion/motion_source.cpp
   src/motion/arc_prediction.cpp
+  src/motion/moving_mass.cpp
+  src/motion/impedance_controller.cpp
+  src/motion/commanded_motion.cpp
   src/gait/gait_params.cpp
   src/gait/path_frame.cpp
   src/gait/foothold_areas.cpp

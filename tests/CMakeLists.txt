@@ -14,6 +14,7 @@ add_executable(crawlsim_tests
   test_starts.cpp
   test_terrain.cpp
   test_sim_loop.cpp
+  test_moving_mass.cpp
   test_leg_kinematics.cpp
   sim_fixture.hpp
   timeline_table.hpp

@@ -12,6 +12,18 @@
 
 namespace crawlsim {
 
+double RobotModel::moving_mass_kg() const {
+  if (moving_mass.mass_kg) return *moving_mass.mass_kg;
+  return body.mass_kg.value_or(1.0);
+}
+
+double RobotModel::moving_mass_yaw_inertia() const {
+  if (moving_mass.yaw_inertia_kgm2) return *moving_mass.yaw_inertia_kgm2;
+  double r2 = 0.0;
+  for (const LegModel& l : legs) r2 += (l.pivot_B - com_B).squaredNorm();
+  return moving_mass_kg() * r2 / (3.0 * kLegCount);
+}
+
 double RobotModel::stroke_x() const {
   double s = std::numeric_limits<double>::infinity();
   for (const LegModel& l : legs) s = std::min(s, l.area.extent_along(Vec2::UnitX()));

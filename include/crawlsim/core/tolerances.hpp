@@ -41,4 +41,18 @@ inline constexpr double kAxisTickSlack = 1e-9;
 /// An event this close after an asked instant [s] is at it (explain --time).
 inline constexpr double kEventTimeSlack = 1e-12;
 
+/// A commanded body slower than this [m/s] is at rest: its heading is the last direction it
+/// moved in, and the gait predicts it creeping on at kCreepSpeed along it.
+inline constexpr double kRestSpeed = 1e-6;
+/// The speed [m/s] of the path the gait predicts for a body at rest (its KMs then last
+/// kilometres of time, and no leg is pressed to lift).
+inline constexpr double kCreepSpeed = 1e-3;
+/// Path curvatures and yaw rates per metre below this [1/m] (a radius of 10⁶ m) are predicted
+/// as a straight walk, above kMaxPredictedCurvature (0.05 m) they are cut to it.
+inline constexpr double kStraightCurvature = 1e-6;
+inline constexpr double kMaxPredictedCurvature = 20.0;
+/// A commanded source may be advanced this far past its horizon [s] (the loop's event instants
+/// are sums of periods, rounded).
+inline constexpr double kHorizonSlack = 1e-9;
+
 }  // namespace crawlsim

@@ -24,7 +24,8 @@ class ArcPrediction final : public MotionProfile {
   Vec2 tangent_W(double s) const override;
   double yaw(double s) const override;
   double yaw_rate_per_length() const override { return yaw_per_m_; }
-  bool straight() const override { return kappa_ == 0.0; }
+  /// A line walked without turning (a body turning on a line is no translate).
+  bool straight() const override { return kappa_ == 0.0 && yaw_per_m_ == 0.0; }
   double crab_angle_B(double s) const override;
   double path_length(double t) const override { return s0_ + speed() * (t - t0_); }
   double curvature() const { return kappa_; }  ///< κ [1/m], positive to the left

@@ -9,6 +9,7 @@
 
 #include "crawlsim/core/leg_id.hpp"
 #include "crawlsim/robot/leg_kinematics.hpp"
+#include "crawlsim/robot/moving_mass_params.hpp"
 #include "crawlsim/robot/reachable_area.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
 
@@ -64,6 +65,8 @@ struct RobotModel {
   TransferProfile transfer;
   double safety_margin = 0.0;  ///< erodes every support polygon [m]
   BodyMass body;
+  MovingMassParams moving_mass;  ///< commanded motions: the body as a planar rigid body
+  ImpedanceParams controller;    ///< commanded motions: the controller that drives it
 
   /// Fig. 14's initial condition read in the motion frame (`initial_stance.frame: "motion"`,
   /// docs/model.md "Initial stance"): when set, a run starts from the area centres shifted so
@@ -89,6 +92,13 @@ struct RobotModel {
   /// The same for the CoM over forward-stance feet: the support margin around com_B − o less |o|
   /// and the safety margin; ≥ 0 iff the CoM is supported for every direction.
   double turned_support_slack(const std::vector<Vec2>& feet_B) const;
+
+  /// The moving mass [kg]: moving_mass.mass_kg, else body.mass, else 1 kg (the commanded
+  /// motion does not depend on it: the controller's gains and limits scale with it).
+  double moving_mass_kg() const;
+  /// Its yaw inertia [kg·m²]: as given, else m·ρ² with ρ² the mean squared distance of the leg
+  /// pivots from the CoM over 3 (a uniform plate whose corners are the pivots).
+  double moving_mass_yaw_inertia() const;
 
   const LegModel& leg(LegId id) const { return legs[static_cast<std::size_t>(index(id))]; }
   /// Stroke: the reachable area's extent along body x [m] (l_step of eq. 2–5; same for all legs
