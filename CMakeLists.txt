@@ -100,6 +100,7 @@ add_library(crawlsim_core STATIC
   src/core/errors.cpp
   src/io/json_reader.cpp
   src/io/robot_config.cpp
+  src/io/moving_mass_config.cpp
   src/io/motion_config.cpp
   src/io/gait_config.cpp
   src/io/atomic_file.cpp

@@ -179,3 +179,23 @@ TEST_CASE("the 3-DOF leg's derived polygon lies inside the true reachable area",
     }
   CHECK(inside > 500);
 }
+
+TEST_CASE("a robot's moving mass and controller are read with their defaults where absent", "[config][commanded]") {
+  auto doc = nlohmann::json::parse(embedded_default_robot_json());
+  const RobotModel plain = parse_robot(doc, "r.json").model;
+  CHECK(plain.moving_mass_kg() == 10.0);  // body.mass
+  // The pivots at (±0.5, ±0.25) around a CoM at the origin: ρ² = (0.25 + 0.0625)/3.
+  CHECK(plain.moving_mass_yaw_inertia() == Approx(10.0 * (0.25 + 0.0625) / 3.0));
+  doc["body"].erase("mass");
+  CHECK(parse_robot(doc, "r.json").model.moving_mass_kg() == 1.0);
+  CHECK(plain.controller.natural_frequency_rad_s == ImpedanceParams{}.natural_frequency_rad_s);
+  doc["moving_mass"] = {{"mass", 12.0}, {"damping", 3.0}};
+  doc["controller"] = {{"max_acceleration", 0.4}, {"period", 0.02}};
+  const RobotModel set = parse_robot(doc, "r.json").model;
+  CHECK(set.moving_mass_kg() == 12.0);
+  CHECK(set.moving_mass_yaw_inertia() == Approx(12.0 * (0.25 + 0.0625) / 3.0));
+  CHECK(set.moving_mass.damping_Ns_per_m == 3.0);
+  CHECK(set.controller.max_acceleration_mps2 == 0.4);
+  CHECK(set.controller.period_s == 0.02);
+  CHECK(set.controller.damping_ratio == 1.0);
+}

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/io/moving_mass_config.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -201,7 +202,8 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
 RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
-  root.allow_only({"$schema", "name", "description", "legs", "body", "transfer", "safety_margin", "initial_stance"});
+  root.allow_only({"$schema", "name", "description", "legs", "body", "transfer", "safety_margin", "initial_stance",
+                   "moving_mass", "controller"});
   if (root.has("$schema")) root.string("$schema");
   if (root.has("description")) root.string("description");
   RobotConfig cfg;
@@ -227,6 +229,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   }
   r.safety_margin = length_or(root, "safety_margin", 0.0, NumberRule::NonNegative);
   read_body(root, r);
+  read_moving_mass(root, r);
   read_initial_stance(root, r);
   std::vector<Vec2> feet;
   for (const LegModel& m : r.legs) feet.push_back(m.initial_foot_B);
