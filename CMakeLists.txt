@@ -72,6 +72,10 @@ add_library(crawlsim_core STATIC
   src/motion/body_state.cpp
   src/motion/motion_source.cpp
   src/motion/arc_prediction.cpp
+  src/motion/command_spec.cpp
+  src/motion/twist_piece.cpp
+  src/motion/motion_reference.cpp
+  src/motion/joystick_stream.cpp
   src/gait/gait_params.cpp
   src/gait/path_frame.cpp
   src/gait/foothold_areas.cpp
@@ -98,6 +102,7 @@ add_library(crawlsim_core STATIC
   src/io/json_reader.cpp
   src/io/robot_config.cpp
   src/io/motion_config.cpp
+  src/io/command_config.cpp
   src/io/gait_config.cpp
   src/io/atomic_file.cpp
   src/io/run_writer.cpp
@@ -148,6 +153,7 @@ add_executable(crawlsim
   src/cli/cli_common.cpp
   src/cli/cmd_vmax.cpp
   src/cli/cmd_terrain.cpp
+  src/cli/cmd_commands.cpp
   src/cli/cmd_simulate.cpp
   src/cli/sweep_options.cpp
   src/cli/cmd_sweep.cpp

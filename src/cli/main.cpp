@@ -29,7 +29,8 @@ void print_usage() {
                "  draw       draw a simulate folder: run.svg (top view) and gait.svg (gait diagram)\n"
                "  report     render report.html / report.md with SVG figures from sweep results\n"
                "  actuators  one run's actuator requirements: leg forces, joint torques, speeds, power\n"
-               "  terrain    write a terrain of random forbidden cells (for --terrain)\n\n"
+               "  terrain    write a terrain of random forbidden cells (for --terrain)\n"
+               "  commands   write a seeded joystick-like command stream (CSV), or check a commanded motion file\n\n"
                "options: --help, --version\n"
             << crawlsim::cli::kExitCodesHelp;
 }
@@ -59,6 +60,7 @@ int run_command(const std::string& command, const std::vector<std::string>& args
   if (command == "draw") return cli::cmd_draw(args);
   if (command == "actuators") return cli::cmd_actuators(args);
   if (command == "terrain") return cli::cmd_terrain(args);
+  if (command == "commands") return cli::cmd_commands(args);
   std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
   return cli::kExitBadInput;
 }

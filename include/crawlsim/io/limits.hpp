@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "crawlsim/core/leg_id.hpp"
@@ -59,6 +60,14 @@ inline constexpr int kMaxTerrainZones = 10000;
 inline constexpr int kMaxZoneHoles = 16;
 inline constexpr int kMaxTerrainSeeds = 1000;        ///< --terrain-seeds
 inline constexpr int kMaxStarts = 10000;             ///< --starts: starts per sweep cell
+inline constexpr double kMaxCommandSpeed = 2.0;      ///< commanded motion: speed, |v| of a stream row [m/s]
+inline constexpr double kMaxCommandYawRate = 2.0;    ///< commanded |yaw rate| [rad/s]
+inline constexpr double kMinCommandRadius = 0.05;    ///< segment radius_m [m]
+inline constexpr double kMinCommandAccel = 1e-3;     ///< accel_mps2 [m/s²]
+inline constexpr double kMaxCommandAccel = 100.0;
+inline constexpr double kMinCommandYawAccel = 1e-3;  ///< yaw_accel_deg_s2, as [rad/s²]
+inline constexpr double kMaxCommandYawAccel = 100.0;
+inline constexpr std::size_t kMaxCommandItems = 10000;  ///< segments, waypoints or stream rows
 inline constexpr double kMaxSeed = 9007199254740991.0;  ///< --seed: 0 … 2^53 − 1 (exact in JSON)
 
 /// A point [x, y] in W with both coordinates within ±kMaxWorldCoordinate (ConfigError otherwise).

@@ -20,6 +20,7 @@ class CsvTable {
   static CsvTable parse(const std::string& text, const std::string& file);
 
   std::size_t rows() const { return lines_.size(); }
+  std::size_t columns() const { return header_.size(); }
   bool has_column(const std::string& name) const;
   /// Index of a header column (ConfigError naming line 1 when missing).
   std::size_t column(const std::string& name) const;
