@@ -53,7 +53,7 @@ double segment_yaw_rate(const JsonNode& s, double speed) {
   const double sign = s.one_of("direction", {"left", "right"}, std::string("left")) == "left" ? 1.0 : -1.0;
   const double rate = speed / radius;
   if (rate > limits::kMaxCommandYawRate)
-    s.at("radius_m").fail("speed / radius_m = " + format_shortest(rate) + " rad/s exceeds the yaw rate bound of " +
+    s.at("radius_m").fail("speed / radius_m = " + format_double(rate, "%.6g") + " rad/s exceeds the yaw rate bound of " +
                           format_shortest(limits::kMaxCommandYawRate) + " rad/s");
   return sign * rate;
 }
@@ -74,7 +74,7 @@ CommandSegment parse_segment(const JsonNode& s) {
     seg.duration = d.as_number(NumberRule::Positive) / seg.speed;
     if (seg.duration > limits::kMaxDuration)
       d.fail("distance_m / speed must be at most " + format_shortest(limits::kMaxDuration) + " s, found " +
-             format_shortest(seg.duration) + " s");
+             format_double(seg.duration, "%.6g") + " s");
   }
   seg.stop = s.number_in_or("stop_s", 0.0, 0.0, limits::kMaxDuration);
   return seg;
@@ -151,7 +151,7 @@ CommandSpec parse_command_stream(const std::string& text, const std::string& fil
     const double vmax = limits::kMaxCommandSpeed;
     row.v_B = Vec2(csv.number_in(i, 1, -vmax, vmax, "m/s"), csv.number_in(i, 2, -vmax, vmax, "m/s"));
     if (row.v_B.norm() > vmax)
-      csv.fail(i, 2, "the speed |(vx, vy)| = " + format_shortest(row.v_B.norm()) + " m/s exceeds " + format_shortest(vmax) + " m/s");
+      csv.fail(i, 2, "the speed |(vx, vy)| = " + format_double(row.v_B.norm(), "%.6g") + " m/s exceeds " + format_shortest(vmax) + " m/s");
     row.omega = csv.number_in(i, 3, -limits::kMaxCommandYawRate, limits::kMaxCommandYawRate, "rad/s");
     stream.rows.push_back(row);
   }
