@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-45}
 bin=build/sanitize/fuzz
-targets=${FUZZ_TARGETS:-fuzz_robot fuzz_motion fuzz_gait fuzz_sweep_spec fuzz_csv fuzz_events fuzz_terrain}
+targets=${FUZZ_TARGETS:-fuzz_robot fuzz_motion fuzz_gait fuzz_sweep_spec fuzz_csv fuzz_events fuzz_terrain fuzz_commands}
 crashes=build/sanitize/fuzz-crashes
 mkdir -p "$crashes"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -23,6 +23,7 @@ seeds() {  # seeds TARGET DIR: the seed corpus of one target (file names prefixe
     fuzz_csv) files=(tests/data/fuzz-seeds/*.csv tests/data/bad/max_velocity/*.csv tests/data/bad/success_rate/*.csv
               tests/data/bad/timeline/*.csv) ;;
     fuzz_terrain) files=(configs/terrains/*.json tests/data/fuzz-seeds/terrain-cells.json tests/data/bad/terrain/*.json) ;;
+    fuzz_commands) files=(configs/motions/mission.json configs/motions/*.csv tests/data/bad/commands/*.json tests/data/bad/commands/*.csv) ;;
     fuzz_events) files=(tests/data/fuzz-seeds/events.jsonl tests/data/bad/events/*.jsonl) ;;
   esac
   for f in "${files[@]}"; do cp "$f" "$2/$(basename "$(dirname "$f")")-$(basename "$f")"; done

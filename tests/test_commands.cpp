@@ -217,3 +217,18 @@ TEST_CASE("the joystick stream is deterministic, within its documented ranges an
   CHECK(std::get<StreamCommand>(read.kind).rows.size() == a.rows.size());
   CHECK(make_reference(read, Vec2(0, 0), 0)->end_time() == 120.0);
 }
+
+TEST_CASE("every commanded-motion file of the bad-input corpus is refused with its expected message", "[commands][bad-input]") {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(CRAWLSIM_SOURCE_DIR "/tests/data/bad/commands")) {
+    if (entry.path().extension() == ".expect") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    std::ifstream in(entry.path().parent_path() / (entry.path().stem().string() + ".expect"));
+    std::string expect;
+    std::getline(in, expect);
+    INFO(path);
+    CHECK_THROWS_WITH(load_command_file(path), Catch::Contains(expect));
+  }
+  CHECK(files >= 10);
+}

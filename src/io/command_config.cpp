@@ -102,6 +102,8 @@ PathCommand parse_path(const JsonNode& root) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 p = limits::world_point(list.at(i));
     if (i > 0 && p == cmd.waypoints_W.back()) list.at(i).fail("repeats the waypoint before it (consecutive waypoints must differ)");
+    if (i > 0 && (p - cmd.waypoints_W.back()).norm() / cmd.speed > limits::kMaxDuration)
+      list.at(i).fail("the leg to this waypoint takes more than " + format_shortest(limits::kMaxDuration) + " s at the speed");
     cmd.waypoints_W.push_back(p);
   }
   if (root.has("headings_deg")) {
