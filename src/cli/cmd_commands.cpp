@@ -22,7 +22,12 @@ std::size_t item_count(const CommandSpec& spec) {
 }
 
 int check_file(const std::string& path) {
-  const CommandSpec spec = load_command_file(path);
+  const auto any = load_any_motion_file(path);
+  if (const auto* fig12 = std::get_if<MotionSpec>(&any)) {
+    std::cout << path << ": a Fig. 12 motion (" << motion_type_name(fig12->type) << "), not a commanded one\n";
+    return kExitOk;
+  }
+  const CommandSpec& spec = std::get<CommandSpec>(any);
   const auto reference = make_reference(spec, Vec2(0.0, 0.0), 0.0);
   const double end = reference->end_time();
   const ReferenceSample last = reference->at(std::isfinite(end) ? end : 0.0);
