@@ -8,7 +8,9 @@ namespace crawlsim {
 
 namespace {
 
-double sinc(double y) { return std::abs(y) < 1e-8 ? 1.0 - y * y / 6.0 : std::sin(y) / y; }
+constexpr double kSincSeriesBelow = 1e-8;  // |y| below which sin(y)/y = 1 − y²/6 to the last bit
+
+double sinc(double y) { return std::abs(y) < kSincSeriesBelow ? 1.0 - y * y / 6.0 : std::sin(y) / y; }
 
 Vec2 rotate(double yaw, const Vec2& v) {
   const double c = std::cos(yaw), s = std::sin(yaw);

@@ -91,6 +91,10 @@ case_ 2 "unrecognised option '--dur' (options are not abbreviated: did you mean 
 case_ 2 "unrecognised option '--ter' (options are not abbreviated: did you mean --terrain" sweep --motion crab --ter x --out OUT
 case_ 2 "unrecognised option '--spe'" reproduce --spe 0.1:0.2:0.1 --out OUT
 case_ 2 "unrecognised option '--dens'" terrain --dens 0.1 --out OUT/t.json
+case_ 2 "--duration must be between 0.001 and 3600" commands --duration 1e300 --out OUT/s.csv
+case_ 2 "--seed" commands --seed -1 --out OUT/s.csv
+case_ 2 "--out FILE.csv is required" commands --seed 1
+case_ 2 "--check reads a file; drop --out" commands --check "$src/configs/motions/mission.json" --out OUT/s.csv
 case_ 2 "--perturb must be more than 0 and at most 100 m" sweep --motion crab --starts 2 --perturb 0 --out OUT
 case_ 2 "--perturb must be more than 0 and at most 100 m" simulate --start 1 --perturb 0 --out OUT
 case_ 2 "--perturb must be more than 0 and at most 100 m" simulate --start 1 --perturb -1 --out OUT
