@@ -16,6 +16,7 @@ add_executable(crawlsim_tests
   test_sim_loop.cpp
   test_moving_mass.cpp
   test_leg_kinematics.cpp
+  test_commands.cpp
   sim_fixture.hpp
   timeline_table.hpp
 )
