@@ -139,9 +139,12 @@ TEST_CASE("a run with two-joint legs names its joints in the actuator JSON, the 
     lift_events += joint == "lift";
   }
   CHECK(lift_events > 0);
-  // The sweep's envelope keeps three torque slots: the third joint does not exist, so 0.
-  CHECK(r.actuators->envelope().peak_torque_Nm[2] == 0.0);
-  CHECK(r.actuators->envelope().peak_torque_Nm[1] == Approx(a["joints"]["lift"]["peak_abs_torque_Nm"]["value"].get<double>()));
+  // The sweep's envelope has one torque per joint of the robot, in the robot's order.
+  REQUIRE(envelope_joint_names(robot) == std::vector<std::string>{"swivel", "lift"});
+  const ActuatorEnvelope e = r.actuators->envelope(envelope_joint_names(robot));
+  REQUIRE(e.peak_torque_Nm.size() == 2);
+  CHECK(e.peak_torque_Nm[0] == a["joints"]["swivel"]["peak_abs_torque_Nm"]["value"].get<double>());
+  CHECK(e.peak_torque_Nm[1] == a["joints"]["lift"]["peak_abs_torque_Nm"]["value"].get<double>());
 }
 
 TEST_CASE("the two-joint leg's torques are J^T of the foot force, each joint from its own Jacobian column",

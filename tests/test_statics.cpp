@@ -285,7 +285,7 @@ TEST_CASE("the summary's peaks are the largest values of the timeline", "[static
   const RobotModel robot = three_dof_robot().model;
   const Run run = simulate(robot, motion(MotionType::Crab, 0.3, 5.0));
   REQUIRE(run.result.actuators.has_value());
-  const ActuatorEnvelope e = run.result.actuators->envelope();
+  const ActuatorEnvelope e = run.result.actuators->envelope(envelope_joint_names(robot));
   double fz = 0.0, knee = 0.0, speed = 0.0;
   for (std::size_t r = 0; r < run.table.rows.size(); ++r)
     for (LegId leg : kAllLegs) {
@@ -364,7 +364,7 @@ TEST_CASE("on a turn the feet need friction for the centripetal force", "[static
   const Run run = simulate(robot, motion(MotionType::Turn, 0.1, 4.0));
   REQUIRE(run.result.actuators.has_value());
   // Σ f_t = m v²/r while Σ f_n = m g, so some foot needs at least μ = v²/(r g).
-  CHECK(run.result.actuators->envelope().max_friction_coefficient >= 0.1 * 0.1 / (2.0 * g0) * (1 - 1e-9));
+  CHECK(run.result.actuators->envelope(envelope_joint_names(robot)).max_friction_coefficient >= 0.1 * 0.1 / (2.0 * g0) * (1 - 1e-9));
 }
 
 TEST_CASE("body.com_height is required with a mass when no leg is three-dof", "[statics][config]") {

@@ -57,8 +57,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
     if (!r.success) std::cout << " — " << r.failure_reason << (r.failure_leg ? " (" + std::string(leg_name(*r.failure_leg)) + ")" : "");
     std::cout << "\nwrote " << vm["out"].as<std::string>() << "/{timeline.csv,events.jsonl,summary.json"
               << (vm.count("svg") ? ",run.svg,gait.svg" : "") << "}\n";
-    if (r.actuators && r.actuators->envelope().limit_excursions > 0)
-      std::cerr << "crawlsim: warning: " << r.actuators->envelope().limit_excursions
+    if (r.actuators && r.actuators->limit_excursions() > 0)
+      std::cerr << "crawlsim: warning: " << r.actuators->limit_excursions()
                 << " joint-limit excursions of the feet (joint_limit events in events.jsonl)\n";
   }
   return r.success ? kExitOk : kExitFailed;

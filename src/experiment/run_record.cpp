@@ -76,8 +76,9 @@ std::optional<RunRecord> RunRecord::from_line(const std::string& line) {
       e.peak_normal_force_N = a.number_in("peak_normal_force_N", 0.0, big);
       e.max_friction_coefficient = a.number_in("max_friction_coefficient", 0.0, big);
       const JsonNode tau = a.at("peak_torque_Nm");
-      if (tau.array_size() != 3) tau.fail("expected 3 numbers");
-      for (std::size_t i = 0; i < 3; ++i) e.peak_torque_Nm[i] = tau.at(i).as_number_in(0.0, big);
+      if (tau.array_size() > static_cast<std::size_t>(limits::kMaxJointNames))
+        tau.fail("expected at most " + std::to_string(limits::kMaxJointNames) + " numbers");
+      for (std::size_t i = 0; i < tau.array_size(); ++i) e.peak_torque_Nm.push_back(tau.at(i).as_number_in(0.0, big));
       e.peak_joint_speed_rad_s = a.number_in("peak_joint_speed_rad_s", 0.0, big);
       e.peak_power_W = a.number_in("peak_power_W", 0.0, big);
       e.limit_excursions = a.at("limit_excursions").as_integer_in(0, 1 << 30);

@@ -84,7 +84,7 @@ RunRecord execute_run(const RobotModel& robot, const SweepSpec& spec, const RunS
   rec.transfers = r.transfers;
   rec.distance = r.distance;
   rec.min_margin = std::isfinite(r.min_margin) ? r.min_margin : 0.0;
-  if (r.actuators) rec.actuators = r.actuators->envelope();
+  if (r.actuators) rec.actuators = r.actuators->envelope(envelope_joint_names(robot));
   rec.kernel = kernel_name(kernel);
   rec.kernel_decisions = r.kernel.decisions;
   rec.kernel_fallbacks = r.kernel.fallbacks;

@@ -118,7 +118,7 @@ void write_outputs(const std::string& dir, const SweepSpec& spec, const std::vec
   std::vector<std::optional<double>> vmax_alpha;
   if (spec.motion == MotionType::Crab)
     for (double alpha : spec.params) vmax_alpha.push_back(directional_vmax(robot, alpha).vmax);
-  files.emplace_back(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, vmax, vmax_alpha));
+  files.emplace_back(dir + "/max_velocity.csv", max_velocity_csv(spec, runs, records, envelope_joint_names(robot), vmax, vmax_alpha));
   files.emplace_back(dir + "/success_rate.csv", success_rate_csv(spec, runs, records));
   files.emplace_back(dir + "/starts.csv", starts_csv(stances));
   nlohmann::json sweep{{"crawlsim_version", std::string(version())},

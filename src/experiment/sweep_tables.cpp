@@ -20,14 +20,19 @@ std::string csv_text(const std::string& s) {
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-std::string actuator_columns(const RunRecord* r) {
-  if (!r || !r->actuators) return std::string(7, ',');
+std::string actuator_columns(const RunRecord* r, std::size_t joints) {
+  if (!r || !r->actuators) return std::string(4 + joints, ',');
   const ActuatorEnvelope& a = *r->actuators;
   const bool f = a.forces, j = a.joints, fj = a.forces && a.joints;
   auto col = [](bool on, double v) { return "," + (on ? fmt(v) : std::string()); };
-  return col(f, a.peak_normal_force_N) + col(f, a.max_friction_coefficient) + col(fj, a.peak_torque_Nm[0]) +
-         col(fj, a.peak_torque_Nm[1]) + col(fj, a.peak_torque_Nm[2]) + col(j, a.peak_joint_speed_rad_s) +
-         col(fj, a.peak_power_W);
+  std::string out = col(f, a.peak_normal_force_N) + col(f, a.max_friction_coefficient);
+  for (std::size_t k = 0; k < joints; ++k) out += k < a.peak_torque_Nm.size() ? col(fj, a.peak_torque_Nm[k]) : ",";
+  return out + col(j, a.peak_joint_speed_rad_s) + col(fj, a.peak_power_W);
+}
+std::string actuator_header(const std::vector<std::string>& joint_names) {
+  std::string out = ",peak_normal_force_N,max_friction_coefficient";
+  for (const std::string& name : joint_names) out += ",peak_torque_" + name + "_Nm";
+  return out + ",peak_joint_speed_rad_s,peak_power_W";
 }
 }  // namespace
 
@@ -132,14 +137,13 @@ double quantile(std::vector<double> values, double p) {
 }
 
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, std::optional<double> vmax,
-                             const std::vector<std::optional<double>>& vmax_alpha) {
+                             const std::vector<RunRecord>& records, const std::vector<std::string>& joint_names,
+                             std::optional<double> vmax, const std::vector<std::optional<double>>& vmax_alpha) {
   const bool many = spec.starts.count > 1 || (spec.terrain.generated() && spec.terrain.seeds > 1);
   std::string out = cell_header(spec) +
                     ",max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
                     "ratio_to_vmax,vmax_eq4_mps" + std::string(vmax_alpha.empty() ? "" : ",vmax_alpha_mps") +
-                    ",peak_normal_force_N,max_friction_coefficient,peak_torque_hip_yaw_Nm,"
-                    "peak_torque_hip_pitch_Nm,peak_torque_knee_Nm,peak_joint_speed_rad_s,peak_power_W" +
+                    actuator_header(joint_names) +
                     std::string(many ? ",samples,max_success_speed_min_mps,max_success_speed_q1_mps,"
                                        "max_success_speed_median_mps,max_success_speed_q3_mps,max_success_speed_max_mps"
                                      : "") + "\n";
@@ -155,7 +159,7 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
     }
     out += cell_columns(spec, key) + "," + fmt(c.best) + "," + fmt(c.contiguous) + "," +
            (c.any_fail ? fmt(c.first_fail) : std::string()) + "," + csv_text(c.first_reason) + "," + ratio + "," +
-           (vmax ? fmt(*vmax) : std::string()) + alpha_col + actuator_columns(c.fastest);
+           (vmax ? fmt(*vmax) : std::string()) + alpha_col + actuator_columns(c.fastest, joint_names.size());
     if (many) {
       out += "," + std::to_string(bests.size());
       for (double p : {0.0, 0.25, 0.5, 0.75, 1.0}) out += "," + fmt(quantile(bests, p));

@@ -25,9 +25,27 @@ constexpr double kMaxReportVmax = 1e6;
 constexpr double kMaxActuatorValue = 1e12;
 constexpr std::size_t kMaxCurvePoints = 3600;
 
-constexpr std::array<const char*, 7> kActuatorColumns{
-    "peak_normal_force_N",   "max_friction_coefficient", "peak_torque_hip_yaw_Nm", "peak_torque_hip_pitch_Nm",
-    "peak_torque_knee_Nm",   "peak_joint_speed_rad_s",   "peak_power_W"};
+constexpr const char* kTorquePrefix = "peak_torque_";
+constexpr const char* kTorqueSuffix = "_Nm";
+
+/// The joints of the peak_torque_<joint>_Nm columns, in their order.
+std::vector<std::string> torque_joints(const CsvTable& csv) {
+  const std::string prefix(kTorquePrefix), suffix(kTorqueSuffix);
+  std::vector<std::string> joints;
+  for (const std::string& c : csv.header())
+    if (c.size() > prefix.size() + suffix.size() && c.compare(0, prefix.size(), prefix) == 0 &&
+        c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0)
+      joints.push_back(c.substr(prefix.size(), c.size() - prefix.size() - suffix.size()));
+  return joints;
+}
+
+/// The actuator columns of max_velocity.csv: force, friction, a torque per joint, speed, power.
+std::vector<std::string> actuator_columns(const std::vector<std::string>& joints) {
+  std::vector<std::string> columns{"peak_normal_force_N", "max_friction_coefficient"};
+  for (const std::string& j : joints) columns.push_back(kTorquePrefix + j + kTorqueSuffix);
+  columns.insert(columns.end(), {"peak_joint_speed_rad_s", "peak_power_W"});
+  return columns;
+}
 
 std::string gait_cell(const CsvTable& csv, std::size_t row, std::size_t col) {
   const std::string& g = csv.text(row, col);
@@ -46,9 +64,11 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
                     c_motion = csv.column("motion"), c_vmax = csv.column("vmax_eq4_mps");
   std::optional<std::size_t> c_alpha;
   if (csv.has_column("vmax_alpha_mps")) c_alpha = csv.column("vmax_alpha_mps");
-  std::array<std::optional<std::size_t>, kActuatorColumns.size()> c_act;
-  for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-    if (csv.has_column(kActuatorColumns[k])) c_act[k] = csv.column(kActuatorColumns[k]);
+  const std::vector<std::string> joints = torque_joints(csv);
+  const std::vector<std::string> act_columns = actuator_columns(joints);
+  std::vector<std::optional<std::size_t>> c_act(act_columns.size());
+  for (std::size_t k = 0; k < act_columns.size(); ++k)
+    if (csv.has_column(act_columns[k])) c_act[k] = csv.column(act_columns[k]);
   constexpr std::array<const char*, 5> kSpread{"max_success_speed_min_mps", "max_success_speed_q1_mps",
                                                 "max_success_speed_median_mps", "max_success_speed_q3_mps",
                                                 "max_success_speed_max_mps"};
@@ -82,8 +102,9 @@ std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std
     r.vmax = csv.number_in_or_empty(i, c_vmax, 0.0, kMaxReportVmax).value_or(0.0);
     if (c_alpha)
       r.vmax_alpha = csv.number_in_or_empty(i, *c_alpha, 0.0, kMaxReportVmax);
-    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-      r.actuators[k] = c_act[k] ? csv.number_in_or_empty(i, *c_act[k], 0.0, kMaxActuatorValue).value_or(std::nan("")) : std::nan("");
+    r.torque_joints = joints;
+    for (const auto& c : c_act)
+      r.actuators.push_back(c ? csv.number_in_or_empty(i, *c, 0.0, kMaxActuatorValue).value_or(std::nan("")) : std::nan(""));
     if (has_density) r.density = csv.number_in(i, c_density, 0.0, limits::kMaxTerrainDensity);
     if (spread) {
       const double n = csv.number_in(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));

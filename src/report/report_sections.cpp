@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/report/report_sections.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -104,41 +105,67 @@ std::string provenance_section(const std::string& dir) {
          "| sweep | command | wall time [s] | kernel | decisions |\n|---|---|---|---|---|\n" + rows + "\n";
 }
 
-std::string actuator_section(const std::string& motion, const std::vector<MaxVelocityRow>& rows) {
-  std::string out;
-  for (const std::string gait : {"wave", "random", "periodic"}) {
-    std::array<double, 7> env;
-    env.fill(std::nan(""));
-    int curves = 0;
-    double fastest = 0.0, fastest_param = 0.0;
-    for (const auto& r : rows) {
-      if (r.gait != gait || std::isnan(r.actuators[0])) continue;
-      ++curves;
-      if (r.max_success > fastest) {
-        fastest = r.max_success;
-        fastest_param = r.param;
-      }
-      for (std::size_t k = 0; k < env.size(); ++k)
-        if (!std::isnan(r.actuators[k]) && !(r.actuators[k] <= env[k])) env[k] = r.actuators[k];
-    }
-    if (curves == 0) continue;
-    auto cell = [&](std::size_t k, const char* fmt) { return std::isnan(env[k]) ? std::string("—") : format_double(env[k], fmt); };
-    const std::string param = motion == "crab" ? f2(fastest_param * 180.0 / kPi) + "°" : "r = " + f2(fastest_param) + " m";
-    out += "| " + gait + " | " + std::to_string(curves) + " | " + f2(fastest) + " m/s (" + param + ") | " + cell(0, "%.1f") +
-           " | " + cell(1, "%.3f") + " | " + cell(2, "%.2f") + " | " + cell(3, "%.2f") + " | " + cell(4, "%.2f") + " | " +
-           cell(5, "%.2f") + " | " + cell(6, "%.1f") + " |\n";
+namespace {
+
+/// The cell formats of max_velocity.csv's actuator columns (force, friction, a torque per joint,
+/// speed, power).
+std::vector<const char*> actuator_formats(std::size_t joints) {
+  std::vector<const char*> formats{"%.1f", "%.3f"};
+  formats.insert(formats.end(), joints, "%.2f");
+  formats.insert(formats.end(), {"%.2f", "%.1f"});
+  return formats;
+}
+
+std::string actuator_header(const std::vector<std::string>& joints) {
+  std::string torques, rule = "|---|---|---|---|---|";
+  for (std::string words : joints) {
+    std::replace(words.begin(), words.end(), '_', '-');
+    torques += "peak " + words + " torque [N·m] | ";
+    rule += "---|";
   }
+  return "| gait | curves with a success | fastest run | peak normal force [N] | friction coefficient needed | " + torques +
+         "peak joint speed [rad/s] | peak joint power [W] |\n" + rule + "---|---|\n";
+}
+
+/// The row of one gait: its curves with actuator peaks, the fastest run and the largest peaks; "" without curves.
+std::string actuator_row(const std::string& motion, const std::string& gait, const std::vector<MaxVelocityRow>& rows) {
+  const std::size_t joints = rows.front().torque_joints.size();
+  std::vector<double> env(rows.front().actuators.size(), std::nan(""));
+  int curves = 0;
+  double fastest = 0.0, fastest_param = 0.0;
+  for (const auto& r : rows) {
+    if (r.gait != gait || r.actuators.size() != env.size() || std::isnan(r.actuators[0])) continue;
+    ++curves;
+    if (r.max_success > fastest) {
+      fastest = r.max_success;
+      fastest_param = r.param;
+    }
+    for (std::size_t k = 0; k < env.size(); ++k)
+      if (!std::isnan(r.actuators[k]) && !(r.actuators[k] <= env[k])) env[k] = r.actuators[k];
+  }
+  if (curves == 0) return "";
+  const std::string param = motion == "crab" ? f2(fastest_param * 180.0 / kPi) + "°" : "r = " + f2(fastest_param) + " m";
+  std::string out = "| " + gait + " | " + std::to_string(curves) + " | " + f2(fastest) + " m/s (" + param + ") |";
+  const std::vector<const char*> formats = actuator_formats(joints);
+  for (std::size_t k = 0; k < env.size() && k < formats.size(); ++k)
+    out += " " + (std::isnan(env[k]) ? std::string("—") : format_double(env[k], formats[k])) + " |";
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string actuator_section(const std::string& motion, const std::vector<MaxVelocityRow>& rows) {
+  if (rows.empty()) return "";
+  std::string out;
+  for (const std::string gait : {"wave", "random", "periodic"}) out += actuator_row(motion, gait, rows);
   if (out.empty()) return out;
   return "\n## Actuator requirements — " + motion +
          "\n\nLargest value over the fastest successful run of every curve (crab angle or radius; with starts, of start 0) of the sweep; the "
          "robot's body.mass is an example value unless the robot file says otherwise. Torques need three-dof legs. The friction "
          "coefficient is the largest |f_t|/f_n of a stance foot; the four-foot force split (docs/model.md, \"Actuator requirements\") leaves "
          "a foot about to be lifted almost no normal force but its share of the horizontal force, so the value grows "
-         "without bound near lift-offs: a large one describes that split, not a ground the robot needs.\n\n"
-         "| gait | curves with a success | fastest run | peak normal force [N] | friction coefficient needed | peak hip-yaw torque [N·m] | "
-         "peak hip-pitch torque [N·m] | peak knee torque [N·m] | peak joint speed [rad/s] | peak joint power [W] |\n"
-         "|---|---|---|---|---|---|---|---|---|---|\n" +
-         out;
+         "without bound near lift-offs: a large one describes that split, not a ground the robot needs.\n\n" +
+         actuator_header(rows.front().torque_joints) + out;
 }
 
 std::string files_section(const std::string& dir, const ReportFiles& files) {

@@ -7,6 +7,9 @@
 namespace crawlsim {
 
 namespace {
+/// A normal force within this fraction of the body weight of 0 is neither negative nor a
+/// friction denominator (the force split rounds at ~1e-15 of the weight).
+constexpr double kZeroForceFraction = 1e-9;
 double tie_band(double peak) { return kPeakTieTolerance * std::abs(peak); }
 }  // namespace
 
@@ -63,7 +66,7 @@ std::vector<nlohmann::json> ActuatorPeaks::add(const ActuatorSample& s) {
   std::vector<nlohmann::json> events;
   std::vector<JointLimitExcursion> started;
   ++samples_;
-  const double eps = 1e-9 * mass_kg_ * kGravity;
+  const double eps = kZeroForceFraction * mass_kg_ * kGravity;
   bool any_outside = false;
   for (LegId leg : kAllLegs) {
     const LegSample& l = s.legs[leg];
@@ -127,8 +130,15 @@ std::vector<nlohmann::json> ActuatorPeaks::add(const ActuatorSample& s) {
   return events;
 }
 
-ActuatorEnvelope ActuatorPeaks::envelope() const {
+std::vector<std::string> envelope_joint_names(const RobotModel& robot) {
+  std::vector<std::string> names = robot.joint_names();
+  if (names.empty()) names = ThreeDofLeg(ThreeDofLegParams{}).joint_names();
+  return names;
+}
+
+ActuatorEnvelope ActuatorPeaks::envelope(const std::vector<std::string>& joint_names) const {
   ActuatorEnvelope e;
+  e.peak_torque_Nm.assign(joint_names.size(), 0.0);
   e.forces = forces_;
   e.joints = joints_;
   e.peak_normal_force_N = normal_force_.value;
@@ -136,12 +146,15 @@ ActuatorEnvelope ActuatorPeaks::envelope() const {
   for (const LegJointPeaks& leg : legs_)
     for (std::size_t k = 0; k < leg.names.size(); ++k) {
       const JointPeaks& p = leg.joints[k];
-      const std::size_t slot = joint_slot(leg.names[k]);
-      if (slot < e.peak_torque_Nm.size()) e.peak_torque_Nm[slot] = std::max(e.peak_torque_Nm[slot], p.torque.value);
+      const auto at = std::find(joint_names.begin(), joint_names.end(), leg.names[k]);
+      if (at != joint_names.end()) {
+        double& torque = e.peak_torque_Nm[static_cast<std::size_t>(at - joint_names.begin())];
+        torque = std::max(torque, p.torque.value);
+      }
       e.peak_joint_speed_rad_s = std::max(e.peak_joint_speed_rad_s, p.speed.value);
       e.peak_power_W = std::max(e.peak_power_W, p.power.value);
     }
-  e.limit_excursions = static_cast<int>(excursions_.size());
+  e.limit_excursions = limit_excursions();
   return e;
 }
 

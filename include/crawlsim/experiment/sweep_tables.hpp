@@ -21,7 +21,8 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
 /// max_velocity.csv: per gait and parameter, the highest successful speed, the highest speed
 /// below which every grid speed succeeds, the first failure and the ratio to eq. (4)'s V_max,
 /// then (crab sweeps) V_max(α), then the actuator peaks of the fastest successful run (empty
-/// without a body mass). `vmax_alpha` holds V_max(α) per crab angle of spec.params (empty for
+/// without a body mass): a torque column peak_torque_<joint>_Nm per name of `joint_names`
+/// (envelope_joint_names of the robot, the order of the records' peak_torque_Nm). `vmax_alpha` holds V_max(α) per crab angle of spec.params (empty for
 /// turns; nullopt where the theory does not apply); the ratio is taken to it for crab sweeps.
 /// `vmax` (eq. 4) is nullopt when the robot breaks the theory's assumptions: its column and the
 /// turn ratio are then empty.
@@ -29,8 +30,8 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
 /// number of starts and the min, quartiles (linear interpolation, quantile()), median and max over
 /// starts of each start's highest successful speed.
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, std::optional<double> vmax,
-                             const std::vector<std::optional<double>>& vmax_alpha = {});
+                             const std::vector<RunRecord>& records, const std::vector<std::string>& joint_names,
+                             std::optional<double> vmax, const std::vector<std::optional<double>>& vmax_alpha = {});
 /// success_rate.csv: per gait, parameter, direction and grid speed, the number of starts run, of
 /// those that succeeded, and their ratio.
 std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records);

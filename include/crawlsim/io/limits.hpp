@@ -42,6 +42,7 @@ inline constexpr int kMaxLiftSamples = 64;
 inline constexpr int kMaxORings = 32;
 inline constexpr int kMaxLiftRingWork = 256;         ///< lift_samples × o_rings
 inline constexpr int kMaxLookahead = 16;
+inline constexpr int kMaxJointNames = 64;            ///< joint names of a robot's legs together (a checkpoint's torques)
 inline constexpr double kMinArcStep = 1e-3;          ///< arc_sample_step [m]
 inline constexpr double kMaxArcStep = 1.0;
 inline constexpr double kMaxPieceArea = 1.0;         ///< min_piece_area [m²]

@@ -21,6 +21,8 @@ class CsvTable {
 
   std::size_t rows() const { return lines_.size(); }
   bool has_column(const std::string& name) const;
+  /// The header's column names, in their order.
+  const std::vector<std::string>& header() const { return header_; }
   /// Index of a header column (ConfigError naming line 1 when missing).
   std::size_t column(const std::string& name) const;
   std::string text(std::size_t row, std::size_t col) const;

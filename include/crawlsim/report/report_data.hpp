@@ -19,9 +19,11 @@ struct MaxVelocityRow {
   double vmax = 0.0;  ///< eq. (4) [m/s]; 0 where the theory does not apply (empty cell)
   std::optional<double> vmax_alpha;  ///< crab sweeps: V_max(α) when the theory applies
   /// Actuator peaks of the curve's fastest successful run (NaN when not computed): peak normal
-  /// force [N], friction coefficient needed, peak |τ| hip yaw, hip pitch, knee [N·m], peak |q̇|
-  /// [rad/s], peak |τ·q̇| [W].
-  std::array<double, 7> actuators{};
+  /// force [N], friction coefficient needed, peak |τ| per joint of `torque_joints` [N·m], peak
+  /// |q̇| [rad/s], peak |τ·q̇| [W].
+  std::vector<double> actuators;
+  /// The joints of the file's peak_torque_<joint>_Nm columns, in their order.
+  std::vector<std::string> torque_joints;
   /// With starts: their number and, over starts, the highest successful speed's min, first
   /// quartile, median, third quartile and max [m/s]. max_success etc. are then start 0's.
   int starts = 1;

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/statics/actuator_sampler.hpp"
 
 namespace crawlsim {
@@ -45,14 +45,19 @@ struct JointLimitExcursion {
   nlohmann::json to_json() const;  ///< the `joint_limit` event of events.jsonl
 };
 
+/// The joints of a sweep's torque columns (max_velocity.csv, the checkpoint's peak_torque_Nm),
+/// in their order: the robot's joint names (RobotModel::joint_names); a robot without joint
+/// models keeps the three-dof leg's names, its columns empty, so its tables have their layout.
+std::vector<std::string> envelope_joint_names(const RobotModel& robot);
+
 /// @brief The few figures a sweep keeps per run: envelopes over legs [N], [-], [N·m], [rad/s],
-/// [W]. peak_torque_Nm holds the first three joints of the robot's joint_names (the sweep's
-/// hip_yaw, hip_pitch and knee columns for three-dof legs), 0 for a joint it lacks.
+/// [W]. peak_torque_Nm holds one peak per joint of the names the envelope was taken for
+/// (envelope_joint_names), in their order, 0 for a joint no leg has.
 struct ActuatorEnvelope {
   bool forces = false, joints = false;
   double peak_normal_force_N = 0.0;
   double max_friction_coefficient = 0.0;
-  std::array<double, 3> peak_torque_Nm{0.0, 0.0, 0.0};
+  std::vector<double> peak_torque_Nm;
   double peak_joint_speed_rad_s = 0.0;
   double peak_power_W = 0.0;
   int limit_excursions = 0;
@@ -71,7 +76,10 @@ class ActuatorPeaks {
   /// have to be pulled by the ground).
   std::vector<nlohmann::json> add(const ActuatorSample& s);
 
-  ActuatorEnvelope envelope() const;
+  /// The envelope with one torque peak per name of `joint_names`, in that order.
+  ActuatorEnvelope envelope(const std::vector<std::string>& joint_names) const;
+  /// How many joint-limit excursions started over the run.
+  int limit_excursions() const { return static_cast<int>(excursions_.size()); }
   /// The `actuators` object of summary.json (docs/outputs.md).
   nlohmann::json to_json() const;
 
