@@ -2,6 +2,7 @@
 #include "run_options.hpp"
 
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/motion_config.hpp"
@@ -12,11 +13,8 @@ namespace crawlsim::cli {
 nlohmann::json RunInputs::config() const {
   nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
                    {"gait", gait_to_json(gait, true)}, {"sample_period", options.sample_period}};
-  const auto feet = robot.model.initial_feet_B(motion.crab_angle);
-  for (LegId leg : kAllLegs) {
-    const Vec2& f = feet[static_cast<std::size_t>(index(leg))];
-    j["initial_feet_B"][std::string(leg_name(leg))] = {f.x(), f.y()};
-  }
+  const PerLeg<Vec2> feet_B = robot.model.initial_feet_B(motion.crab_angle);
+  for (LegId leg : kAllLegs) j["initial_feet_B"][std::string(leg_name(leg))] = {feet_B[leg].x(), feet_B[leg].y()};
   if (!terrain_source.is_null()) {
     j["terrain"] = terrain_source;
     j["terrain_file"] = terrain_file;

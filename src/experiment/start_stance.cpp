@@ -11,6 +11,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/counter_random.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/core/errors.hpp"
 
@@ -72,17 +73,17 @@ double StartRandom::uniform() {
 
 nlohmann::json StartStance::to_json() const {
   nlohmann::json feet = nlohmann::json::object();
-  for (LegId leg : kAllLegs) {
-    const Vec2& f = feet_B[static_cast<std::size_t>(index(leg))];
-    feet[std::string(leg_name(leg))] = {f.x(), f.y()};
-  }
+  const PerLeg<Vec2> foot_B(feet_B);
+  for (LegId leg : kAllLegs) feet[std::string(leg_name(leg))] = {foot_B[leg].x(), foot_B[leg].y()};
   return {{"start", start}, {"kind", kind}, {"draws", draws}, {"feet_B", feet}};
 }
 
 StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int start, const Terrain* terrain) {
   StartStance s;
   s.start = start;
-  for (LegId leg : kAllLegs) s.feet_B[static_cast<std::size_t>(index(leg))] = robot.leg(leg).initial_foot_B;
+  PerLeg<Vec2> config_B;
+  for (LegId leg : kAllLegs) config_B[leg] = robot.leg(leg).initial_foot_B;
+  s.feet_B = config_B.array();
   if (start == 0) {
     s.kind = "config";
     return s;
@@ -92,7 +93,7 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
   StartRandom rng(spec.seed, start);
   int budget = kMaxStanceDraws;
   for (s.draws = 1; budget > 0; ++s.draws) {
-    std::array<Vec2, kLegCount> feet{};
+    PerLeg<Vec2> feet;
     bool found = true;
     for (LegId leg : kAllLegs) {
       const auto foot = draw_foot(robot, leg, spec, turns, terrain, rng, budget);
@@ -100,13 +101,13 @@ StartStance start_stance(const RobotModel& robot, const StartSpec& spec, int sta
         found = false;
         break;
       }
-      feet[static_cast<std::size_t>(index(leg))] = *foot;
+      feet[leg] = *foot;
     }
     if (!found) break;
     const bool supported = turns ? robot.turned_support_slack({feet.begin(), feet.end()}) >= 0.0
                                  : supports({feet.begin(), feet.end()}, robot.com_B, robot.safety_margin);
     if (supported) {
-      s.feet_B = feet;
+      s.feet_B = feet.array();
       return s;
     }
   }
@@ -144,11 +145,11 @@ StanceProgress stderr_stance_progress(const std::string& label) {
 
 RobotModel with_stance(RobotModel robot, const StartStance& stance) {
   if (stance.kind == "random") robot.start_com_offset_motion.reset();
-  for (LegId leg : kAllLegs) {
-    const auto i = static_cast<std::size_t>(index(leg));
-    robot.legs[i].initial_foot_B = stance.feet_B[i];
+  const PerLeg<Vec2> feet_B(stance.feet_B);
+  for (LegModel& leg : robot.legs) {
+    leg.initial_foot_B = feet_B[leg.id];
     if (stance.kind == "perturbed" && robot.start_com_offset_motion)
-      robot.legs[i].start_pivot_B = stance.feet_B[i] + *robot.start_com_offset_motion;
+      leg.start_pivot_B = feet_B[leg.id] + *robot.start_com_offset_motion;
   }
   return robot;
 }

@@ -10,6 +10,7 @@
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -211,13 +212,15 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   r.name = root.string_or("name", "robot");
   const JsonNode legs = root.at("legs");
   if (legs.array_size() != 4) legs.fail("expected exactly 4 legs (LF, RF, RR, LR), found " + std::to_string(legs.array_size()));
-  std::array<bool, kLegCount> seen{};
+  PerLeg<bool> seen;
+  PerLeg<LegModel> by_id;
   for (std::size_t i = 0; i < 4; ++i) {
     LegModel m = read_leg(legs.at(i));
-    if (seen[static_cast<std::size_t>(index(m.id))]) legs.at(i).at("name").fail("leg listed twice");
-    seen[static_cast<std::size_t>(index(m.id))] = true;
-    r.legs[static_cast<std::size_t>(index(m.id))] = m;
+    if (seen[m.id]) legs.at(i).at("name").fail("leg listed twice");
+    seen[m.id] = true;
+    by_id[m.id] = m;
   }
+  r.legs = by_id.array();
   if (root.has("transfer")) {
     const JsonNode t = root.at("transfer");
     t.allow_only({"foot_speed", "clearance", "theory_t_step"});

@@ -6,6 +6,7 @@
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 
@@ -148,9 +149,9 @@ void check_terrain_for_robot(const Terrain& terrain, const RobotModel& robot, co
                                       " is on forbidden ground (the stance must start on allowed ground)");
   if (!robot.start_com_offset_motion) return;
   for (double direction : start_directions) {
-    const auto feet = robot.initial_feet_B(direction);
+    const PerLeg<Vec2> feet_B = robot.initial_feet_B(direction);
     for (const LegModel& leg : robot.legs)
-      if (terrain.forbidden(feet[static_cast<std::size_t>(index(leg.id))]))
+      if (terrain.forbidden(feet_B[leg.id]))
         throw ConfigError(file, "", "the initial foot of " + std::string(leg_name(leg.id)) + " is on forbidden ground when the stance turns to " +
                                         format_double(direction * 180.0 / kPi, "%g") + " deg (the stance must start on allowed ground)");
   }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
@@ -62,8 +63,8 @@ nlohmann::json explain_json(const ExplainInput& in, const ExplainOutput& out) {
   j["td_d"] = d.td_d;
   j["area_o"] = d.o_relaxed ? "relaxed" : "strict";
   nlohmann::json feet;
-  for (LegId leg : kAllLegs)
-    feet[std::string(leg_name(leg))] = {in.feet_W[static_cast<std::size_t>(index(leg))].x(), in.feet_W[static_cast<std::size_t>(index(leg))].y()};
+  const PerLeg<Vec2> feet_W(in.feet_W);
+  for (LegId leg : kAllLegs) feet[std::string(leg_name(leg))] = {feet_W[leg].x(), feet_W[leg].y()};
   j["feet"] = feet;
   j["areas"]["D"] = region_json(tr.D);
   for (const auto& r : tr.O_rings) j["areas"]["O_rings"].push_back(region_json(r));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/gait/decision_trace.hpp"
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
@@ -67,18 +68,19 @@ struct Scene {
   double s = 0.0;
   Pose2 pose;
   View view;
-  std::array<Vec2, kLegCount> km_end{};
-  std::array<double, kLegCount> km{};
-  std::array<LabelSpot, kLegCount> km_label{}, foot_label{};
+  PerLeg<Vec2> feet_W;
+  PerLeg<Vec2> km_end;
+  PerLeg<double> km;
+  PerLeg<LabelSpot> km_label, foot_label;
   LabelSpot chosen_label;
-  Vec2 foot(LegId leg) const { return in.feet_W[static_cast<std::size_t>(index(leg))]; }
+  Vec2 foot(LegId leg) const { return feet_W[leg]; }
 };
 
 std::string foot_text(const Scene& sc, LegId leg) {
   return std::string(leg_name(leg)) + (leg == sc.d.lt ? " (LT)" : sc.d.nlt && leg == *sc.d.nlt ? " (NLT)" : "");
 }
 
-std::string km_text(const Scene& sc, std::size_t k) { return "KM " + f3(sc.km[k]); }
+std::string km_text(const Scene& sc, LegId leg) { return "KM " + f3(sc.km[leg]); }
 std::string chosen_text(const Scene& sc) { return "P, KM = " + f3(sc.d.km_lt) + " m"; }
 
 LabelBox square(double x, double y, double half) { return {x - half, y - half, x + half, y + half}; }
@@ -94,7 +96,7 @@ void place_labels(Scene& sc) {
   if (sc.d.found) placer.block(square(px, py, kCrossHalf + kCrossStroke / 2));
   for (LegId leg : kAllLegs) {
     const auto [x, y] = v(sc.foot(leg));
-    sc.foot_label[static_cast<std::size_t>(index(leg))] = placer.place(
+    sc.foot_label[leg] = placer.place(
         {{x + 10, y - 8, "start"}, {x + 10, y + 20, "start"}, {x - 10, y - 8, "end"}, {x - 10, y + 20, "end"}},
         foot_text(sc, leg), kFootLabelSize, true);
   }
@@ -103,27 +105,26 @@ void place_labels(Scene& sc) {
                                     {px - 12, py - 8, "end"}},
                                    chosen_text(sc), kChosenSize, true);
   for (LegId leg : kAllLegs) {
-    const auto k = static_cast<std::size_t>(index(leg));
     const auto [x1, y1] = v(sc.foot(leg));
-    const auto [x2, y2] = v(sc.km_end[k]);
+    const auto [x2, y2] = v(sc.km_end[leg]);
     const double below = y2 + 14, above = y2 - 6;
-    sc.km_label[k] = placer.place({{x2, y2 > y1 ? below : above, "middle"}, {x2, y2 > y1 ? above : below, "middle"},
-                                   {x2 - 6, y2 + 4, "end"}, {x2 + 6, y2 + 4, "start"}},
-                                  km_text(sc, k), kKmSize, false);
+    sc.km_label[leg] = placer.place({{x2, y2 > y1 ? below : above, "middle"}, {x2, y2 > y1 ? above : below, "middle"},
+                                     {x2 - 6, y2 + 4, "end"}, {x2 + 6, y2 + 4, "start"}},
+                                    km_text(sc, leg), kKmSize, false);
   }
 }
 
 Scene make_scene(const ExplainInput& in, const ExplainOutput& out) {
-  Scene sc{in, out.decision, *out.trace, make_motion(in.motion, in.robot.model.com_B), 0.0, {}, {}, {}, {}, {}, {}, {}};
+  Scene sc{in, out.decision, *out.trace, make_motion(in.motion, in.robot.model.com_B), 0.0, {}, {}, {}, {}, {}, {}, {}, {}};
+  sc.feet_W = in.feet_W;
   sc.s = sc.motion->path_length(in.t);
   sc.pose = sc.motion->body_pose(sc.s);
   sc.view.centre = sc.motion->com_W(sc.s);
   const PathFrame frame(in.robot.model, *sc.motion, sc.s);
   const Vec2 back = -sc.motion->tangent_W(sc.s);
   for (LegId leg : kAllLegs) {
-    const auto k = static_cast<std::size_t>(index(leg));
-    sc.km[k] = std::max(0.0, frame.km_double(leg, sc.foot(leg)));
-    sc.km_end[k] = sc.foot(leg) + sc.km[k] * back;
+    sc.km[leg] = std::max(0.0, frame.km_double(leg, sc.foot(leg)));
+    sc.km_end[leg] = sc.foot(leg) + sc.km[leg] * back;
   }
   place_labels(sc);
   return sc;
@@ -204,19 +205,19 @@ void draw_support_and_body(SvgWriter& svg, const Scene& sc) {
 void draw_feet(SvgWriter& svg, const Scene& sc) {
   svg.begin_group("km");
   for (LegId leg : kAllLegs) {
-    const auto k = static_cast<std::size_t>(index(leg));
     const auto [x1, y1] = sc.view(sc.foot(leg));
-    const auto [x2, y2] = sc.view(sc.km_end[k]);
+    const auto [x2, y2] = sc.view(sc.km_end[leg]);
+    const LabelSpot& at = sc.km_label[leg];
     svg.begin_group("km-" + std::string(leg_name(leg)));
     svg.line(x1, y1, x2, y2, "#555", 2.0);
-    svg.text(sc.km_label[k].x, sc.km_label[k].y, km_text(sc, k), kKmSize, sc.km_label[k].anchor, "#555");
+    svg.text(at.x, at.y, km_text(sc, leg), kKmSize, at.anchor, "#555");
     svg.end_group();
   }
   svg.end_group();
   svg.begin_group("feet");
   for (LegId leg : kAllLegs) {
     const auto [x, y] = sc.view(sc.foot(leg));
-    const LabelSpot& at = sc.foot_label[static_cast<std::size_t>(index(leg))];
+    const LabelSpot& at = sc.foot_label[leg];
     svg.begin_group("foot-" + std::string(leg_name(leg)));
     svg.circle(x, y, kFootRadius, "#111", leg == sc.d.lt ? "white" : "#111", kFootStroke);
     svg.text(at.x, at.y, foot_text(sc, leg), kFootLabelSize, at.anchor, "#111", true);
