@@ -40,8 +40,8 @@ int cmd_actuators(const std::vector<std::string>& args) {
     throw UsageError("--format: expected text, markdown or json, got '" + format + "'");
   RunInputs in = read_run_inputs(vm, "crawlsim actuators");
   double mass = 0.0, height = 0.0;
-  bounded_option(vm, "mass", 1e-6, 1e6, mass);
-  bounded_option(vm, "com-height", 1e-6, limits::kMaxLength, height);
+  bounded_option(vm, "mass", limits::kMinBodyMass, limits::kMaxBodyMass, mass);
+  bounded_option(vm, "com-height", limits::kMinComHeight, limits::kMaxLength, height);
   if (vm.count("mass")) {
     in.robot.model.body.mass_kg = mass;
     in.robot.source["body"]["mass"] = mass;

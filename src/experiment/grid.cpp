@@ -16,6 +16,9 @@
 namespace crawlsim {
 
 namespace {
+/// An angle STEP up to this much [rad] above a full turn (360 deg converted to rad) is a full turn.
+constexpr double kFullTurnSlack = 1e-12;
+
 /// Decimal places of a number's spelling ("0.05" 2, "2.5e-3" 4, "10" 0), at most 20.
 int decimals_of(const std::string& text) {
   const auto e = text.find_first_of("eE");
@@ -26,7 +29,7 @@ int decimals_of(const std::string& text) {
   return static_cast<int>(std::clamp(places - exponent, 0L, 20L));
 }
 
-/// Whether direction x [rad] repeats one in `seen` (within 1e-9 rad, modulo a full turn); adds it if not.
+/// Whether direction x [rad] repeats one in `seen` (within kGridTolerance [rad], modulo a full turn); adds it if not.
 bool repeats_direction(std::set<double>& seen, double x) {
   const double turn = 2.0 * kPi;
   double d = std::fmod(x, turn);
@@ -97,7 +100,7 @@ Grid Grid::parse(const std::string& text, bool angles, const std::string& option
   const auto spelling = [&](const std::string& p) { return degrees ? p.substr(0, p.size() - 3) : p; };
   if (snap) g.decimals = std::max(decimals_of(spelling(parts[0])), decimals_of(spelling(parts[2])));
   if (!(g.step > 0.0)) throw UsageError("--" + option + ": STEP must be positive");
-  if (angles && g.in_unit(g.step) > 2.0 * kPi + 1e-12) throw UsageError("--" + option + ": STEP must be at most 360 deg");
+  if (angles && g.in_unit(g.step) > 2.0 * kPi + kFullTurnSlack) throw UsageError("--" + option + ": STEP must be at most 360 deg");
   if (g.to < g.from) throw UsageError("--" + option + ": TO must not be below FROM");
   if (!((g.to - g.from) / g.step < static_cast<double>(limits::kMaxGridValues)))
     throw UsageError("--" + option + ": more than " + std::to_string(limits::kMaxGridValues) + " grid values");

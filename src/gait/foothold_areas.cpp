@@ -80,10 +80,14 @@ std::vector<LiftInstant<FT>> lift_instants(const BasicStepContext<FT>& c, LegId 
 }
 
 namespace {
+/// The octagon of critical points circumscribes the margin's circle enlarged by this fraction,
+/// so that rounding of its vertices cannot cut into the circle.
+constexpr double kCriticalRadiusInflation = 1e-9;
+
 template <class FT>
 std::vector<BasicPoint<FT>> critical_points(const BasicPoint<FT>& com, double margin) {
   if (margin <= 0.0) return {com};
-  const double r = margin / std::cos(kPi / 8.0) * (1.0 + 1e-9);
+  const double r = margin / std::cos(kPi / 8.0) * (1.0 + kCriticalRadiusInflation);
   std::vector<BasicPoint<FT>> pts;
   for (int k = 0; k < 8; ++k) {
     const double phi = kPi * k / 4.0;

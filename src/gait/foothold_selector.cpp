@@ -2,6 +2,7 @@
 #include "crawlsim/gait/foothold_selector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace crawlsim {
@@ -60,6 +61,10 @@ constexpr double kFlatEdge = 1e-12;
 /// above the filtered kernel's error radii, ~1e-12 m², so that it decides).
 constexpr double kNearTie2 = 1e-9;
 
+/// A foothold that rounds to a point outside its piece is moved these fractions of the way to
+/// the piece's vertex mean, the smallest first, until it rounds to a point inside.
+constexpr std::array<double, 3> kSettleSteps{1e-9, 1e-6, 1e-3};
+
 /// The first of the points whose squared distance to q is within kNearTie2 of the smallest.
 template <class FT>
 std::optional<std::size_t> first_nearest(const std::vector<BasicPoint<FT>>& pts, const BasicPoint<FT>& q) {
@@ -115,7 +120,7 @@ std::optional<Vec2> settled_inside(const BasicConvexRegion<FT>& piece, const Bas
   const Vec2 d = settle(p);
   if (piece.contains(point_of<FT>(d))) return d;
   const BasicVector<FT> to_centre = piece.vertex_mean() - p;
-  for (double lambda : {1e-9, 1e-6, 1e-3}) {
+  for (double lambda : kSettleSteps) {
     const Vec2 q = settle(p + to_centre * FT(lambda));
     if (piece.contains(point_of<FT>(q))) return q;
   }

@@ -13,6 +13,11 @@ namespace {
 constexpr double kMinStep = 1e-4;
 constexpr double kRotationSlack = 1e-12;
 constexpr double kKmUpperSlack = 2e-9;
+/// The exit distance σ [m] is bisected to this width.
+constexpr double kExitResolution = 1e-15;
+/// The bisected exit [m] is moved this far to the side asked for, so that an upper bound lies
+/// past the true exit and a lower bound before it despite the doubles' rounding.
+constexpr double kExitBracketSlack = 1e-9;
 
 template <class FT>
 BasicConvexRegion<FT> polygon_of(const std::vector<Vec2>& pts) {
@@ -121,11 +126,11 @@ double BasicPathFrame<FT>::bracket_exit(const std::function<double(double)>& ins
     }
   }
   if (!found) return from + kKmHorizon;
-  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+  for (int i = 0; i < 60 && hi - lo > kExitResolution; ++i) {
     const double mid = 0.5 * (lo + hi);
     (inside(mid) < 0.0 ? hi : lo) = mid;
   }
-  return upper ? hi + 1e-9 : std::max(from, lo - 1e-9);
+  return upper ? hi + kExitBracketSlack : std::max(from, lo - kExitBracketSlack);
 }
 
 template <class FT>

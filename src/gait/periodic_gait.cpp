@@ -15,6 +15,9 @@ namespace {
 /// The stroke stays this far inside both ends of the chord [m], so rounding of the double
 /// foot positions cannot put a foot outside its area at the instant the gait lifts it.
 constexpr double kEdgeGuard = 1e-12;
+/// An instant within this many periods after a lift is that lift's (not the next period's): the
+/// schedule's t / period rounds.
+constexpr double kLiftPhaseSlack = 1e-12;
 }  // namespace
 
 double chord_through(const std::vector<Vec2>& poly, const Vec2& p, const Vec2& u, Vec2* front) {
@@ -57,7 +60,7 @@ PeriodicGait::PeriodicGait(const RobotModel& robot, const MotionProfile& motion,
 
 double PeriodicGait::next_lift(LegId leg, double t) const {
   const double lift_phase = touchdown_phase(leg) + beta_;
-  const double k = std::ceil((t / period_ - lift_phase) - 1e-12);
+  const double k = std::ceil((t / period_ - lift_phase) - kLiftPhaseSlack);
   return (lift_phase + k) * period_;
 }
 

@@ -5,6 +5,12 @@
 
 namespace crawlsim {
 
+namespace {
+/// An inward shift of an edge is rounded up by this relative amount, so an erosion never erodes
+/// less than asked.
+constexpr double kShiftRoundUp = 1e-9;
+}  // namespace
+
 template <class FT>
 BasicConvexRegion<FT> BasicConvexRegion<FT>::from_ccw_points(const std::vector<Point>& points) {
   const std::size_t n = points.size();
@@ -117,7 +123,7 @@ BasicLine<FT> shifted_inward(const BasicLine<FT>& l, double margin) {
   if (margin <= 0.0) return l;
   const auto above = [](double v) { return std::abs(v) * (1.0 + 0x1p-19) + 0x1p-40; };  // |x| ≤ this
   const double norm = std::hypot(above(settle(l.a(), 20)), above(settle(l.b(), 20)));
-  const FT shift = upper_bound<FT>(norm * margin, 1e-9);
+  const FT shift = upper_bound<FT>(norm * margin, kShiftRoundUp);
   return BasicLine<FT>(l.a(), l.b(), l.c() - shift);
 }
 

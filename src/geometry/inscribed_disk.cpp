@@ -7,6 +7,12 @@
 
 namespace crawlsim {
 
+namespace {
+/// A vertex that rounds to a point outside the disk is pulled in by this fraction of the radius
+/// at a time.
+constexpr double kPullInStep = 1e-12;
+}  // namespace
+
 template <class FT>
 BasicConvexRegion<FT> inscribed_disk(const BasicPoint<FT>& centre, const FT& radius_squared, int n) {
   if (!(radius_squared > 0) || n < 3) return BasicConvexRegion<FT>();
@@ -22,7 +28,7 @@ BasicConvexRegion<FT> inscribed_disk(const BasicPoint<FT>& centre, const FT& rad
         pts.push_back(centre + d);
         break;
       }
-      scale *= 1.0 - 1e-12;
+      scale *= 1.0 - kPullInStep;
       if (scale < 0.999) scale *= 0.5;
     }
   }

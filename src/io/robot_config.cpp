@@ -114,7 +114,7 @@ void read_body(const JsonNode& root, RobotModel& r) {
   const JsonNode body = root.at("body");
   body.allow_only({"com", "mass", "com_height"});
   if (body.has("com")) r.com_B = bounded_point(body.at("com"));
-  if (body.has("mass")) r.body.mass_kg = body.number_in("mass", 1e-6, 1e6);
+  if (body.has("mass")) r.body.mass_kg = body.number_in("mass", limits::kMinBodyMass, limits::kMaxBodyMass);
   if (body.has("com_height")) r.body.com_height_m = length_or(body, "com_height", std::nullopt, NumberRule::Positive);
   else if (r.body.mass_kg && n == 0)
     throw ConfigError(body.file(), body.pointer() + "/com_height",

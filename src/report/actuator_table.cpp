@@ -7,13 +7,17 @@ namespace crawlsim {
 
 namespace {
 
+/// A peak at most this (a joint that never moves or loads, up to rounding) is shown without the
+/// leg and instant where it occurred.
+constexpr double kUnplacedPeak = 1e-9;
+
 std::string value(const nlohmann::json& peak, const char* fmt) {
   if (!peak.is_object()) return "-";
   return format_double(peak.at("value").get<double>(), fmt);
 }
 
 std::string where(const nlohmann::json& peak) {
-  if (!peak.is_object() || !(peak.at("value").get<double>() > 1e-9)) return "";
+  if (!peak.is_object() || !(peak.at("value").get<double>() > kUnplacedPeak)) return "";
   std::string s = peak.contains("leg") ? peak["leg"].get<std::string>() + ", " : std::string();
   return "(" + s + "t = " + format_double(peak.at("t").get<double>(), "%.2f") + " s)";
 }

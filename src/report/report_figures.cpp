@@ -14,6 +14,10 @@ namespace crawlsim {
 
 namespace {
 
+/// An axis ends at the next tenth above its largest value; a value this close above a tenth
+/// [the axis' unit] (a density read back from a table) ends it there.
+constexpr double kAxisEndSlack = 1e-9;
+
 double axis_step(double top, double base) { return base * std::max(1.0, std::ceil(top / (10.0 * base))); }
 
 std::string f2(double v) { return format_double(v, "%.2f"); }
@@ -126,7 +130,7 @@ std::string terrain_speed_figure(const std::vector<MaxVelocityRow>& rows, const 
     vtop = std::max(vtop, r.spread ? (*r.spread)[4] : r.max_success);
   }
   for (const auto& s : success) vmin = std::min(vmin, s.speed);
-  dtop = std::ceil(dtop * 10.0 - 1e-9) / 10.0;
+  dtop = std::ceil(dtop * 10.0 - kAxisEndSlack) / 10.0;
   vtop = std::ceil(vtop * 4.0 + 0.01) / 4.0;
   const PlotArea left{70, y0, pw, ph, dtop, vtop}, right{590, y0, pw, ph, dtop, 1.0};
   SvgWriter svg(W, H, "max stable speed and success rate against forbidden-ground density");

@@ -16,7 +16,12 @@ namespace {
 
 const std::string kBestAngle = paper::kBestCrabAngleName;
 
+/// A crab angle read from max_velocity.csv (10 significant digits) is a paper angle [rad] when
+/// this close to it.
+constexpr double kTableAngleTolerance = 1e-6;
+
 std::string f2(double v) { return format_double(v, "%.2f"); }
+
 std::string g(double v) { return format_double(v, "%g"); }
 
 double best_speed(const std::vector<MaxVelocityRow>& rows, const std::string& gait, double* at = nullptr) {
@@ -31,7 +36,7 @@ double best_speed(const std::vector<MaxVelocityRow>& rows, const std::string& ga
 
 std::string speed_at_angle(const std::vector<MaxVelocityRow>& rows, const std::string& gait, double deg) {
   for (const auto& r : rows)
-    if (r.gait == gait && std::abs(r.param - deg * kPi / 180.0) < 1e-6) return f2(r.max_success) + " m/s";
+    if (r.gait == gait && std::abs(r.param - deg * kPi / 180.0) < kTableAngleTolerance) return f2(r.max_success) + " m/s";
   return std::string("(not swept)");
 }
 
@@ -146,10 +151,10 @@ std::string starts_table(const std::vector<MaxVelocityRow>& crab, const std::vec
     for (const std::string gait : {"wave", "random"}) {
       const MaxVelocityRow* row = nullptr;
       for (const auto& r : crab)
-        if (r.gait == gait && r.direction == "left" && std::abs(r.param - a) < 1e-6 && r.spread) row = &r;
+        if (r.gait == gait && r.direction == "left" && std::abs(r.param - a) < kTableAngleTolerance && r.spread) row = &r;
       std::string reach = "(" + g(paper::kBestCrabSpeed) + " m/s not swept)";
       for (const auto& s : success)
-        if (s.gait == gait && s.direction == "left" && std::abs(s.param - a) < 1e-6 && std::abs(s.speed - paper::kBestCrabSpeed) < 1e-9)
+        if (s.gait == gait && s.direction == "left" && std::abs(s.param - a) < kTableAngleTolerance && std::abs(s.speed - paper::kBestCrabSpeed) < kGridTolerance)
           reach = std::to_string(s.successes) + "/" + std::to_string(s.starts) + " (" +
                   format_double(100.0 * s.successes / s.starts, "%.0f") + " %)";
       out += row ? " | " + f2((*row->spread)[2]) + " m/s (" + f2((*row->spread)[1]) + "–" + f2((*row->spread)[3]) + ") | " + reach +

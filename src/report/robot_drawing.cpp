@@ -9,6 +9,11 @@
 
 namespace crawlsim {
 
+namespace {
+/// The drawing's scale spans at least this [m], so a robot of one point still has one.
+constexpr double kMinDrawingSpan = 1e-6;
+}  // namespace
+
 std::string robot_top_view(const RobotModel& robot, const std::string& title,
                            const std::vector<std::array<Vec2, kLegCount>>& other_stances) {
   double xmin = robot.com_B.x(), xmax = xmin, ymin = robot.com_B.y(), ymax = ymin;
@@ -20,7 +25,7 @@ std::string robot_top_view(const RobotModel& robot, const std::string& title,
     for (const Vec2& v : leg.area.vertices_B()) grow(v);
   }
   const double W = 560, H = 520, pad = 50;
-  const double span = std::max({xmax - xmin, ymax - ymin, 1e-6});
+  const double span = std::max({xmax - xmin, ymax - ymin, kMinDrawingSpan});
   const double scale = std::min(W - 2 * pad, H - 2 * pad - 40) / span;
   const double ox = W / 2 - scale * (xmin + xmax) / 2, oy = (H + 30) / 2 + scale * (ymin + ymax) / 2;
   auto X = [&](const Vec2& p) { return ox + scale * p.x(); };

@@ -143,7 +143,10 @@ struct GaitPanel {
 
 constexpr double kGaitWidth = 900, kGaitX0 = 70, kGaitPlotWidth = 780;
 
-double time_x(double t, double t_end) { return kGaitX0 + kGaitPlotWidth * t / std::max(t_end, 1e-9); }
+/// The time axis spans at least this [s], so a run ending at t = 0 still has one.
+constexpr double kMinTimeSpan = 1e-9;
+
+double time_x(double t, double t_end) { return kGaitX0 + kGaitPlotWidth * t / std::max(t_end, kMinTimeSpan); }
 
 void plot_panel(SvgWriter& g, const std::vector<TimelineSample>& samples, double t_end, const GaitPanel& p,
                 const std::function<double(const TimelineSample&, int)>& value) {

@@ -9,6 +9,11 @@
 
 namespace crawlsim {
 
+namespace {
+/// The figure's scale spans at least this [m] along x, so an empty box still has one.
+constexpr double kMinTerrainSpan = 1e-9;
+}  // namespace
+
 void draw_terrain(SvgWriter& svg, const Terrain& terrain, const Vec2& lo_W, const Vec2& hi_W, const SvgMap& to_svg) {
   std::vector<ForbiddenPart> parts;
   terrain.parts_in_box(lo_W, hi_W, parts);
@@ -24,7 +29,7 @@ void draw_terrain(SvgWriter& svg, const Terrain& terrain, const Vec2& lo_W, cons
 std::string terrain_figure(const Terrain& terrain, const Vec2& lo_W, const Vec2& hi_W, const std::string& title) {
   const double W = 1000, margin = 40, top = 50;
   const Vec2 span = hi_W - lo_W;
-  const double scale = (W - 2 * margin) / std::max(span.x(), 1e-9);
+  const double scale = (W - 2 * margin) / std::max(span.x(), kMinTerrainSpan);
   const double H = top + span.y() * scale + 50;
   const SvgMap map = [&](const Vec2& p) {
     return std::make_pair(margin + (p.x() - lo_W.x()) * scale, top + (hi_W.y() - p.y()) * scale);

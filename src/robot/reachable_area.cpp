@@ -11,6 +11,10 @@
 namespace crawlsim {
 
 namespace {
+/// A point farther than this [m] inside or outside the boundary is decided in doubles (their
+/// inner distance rounds far below it); nearer ones in exact arithmetic.
+constexpr double kCertainInnerDistance = 1e-12;
+
 double signed_area(const std::vector<Vec2>& v) {
   double a = 0.0;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -59,8 +63,8 @@ double ReachableArea::extent_along(const Vec2& d) const { return max_along(d) - 
 
 bool ReachableArea::contains_B(const Vec2& p_B) const {
   const double d = inner_distance_B(p_B);
-  if (d > 1e-12) return true;
-  if (d < -1e-12) return false;
+  if (d > kCertainInnerDistance) return true;
+  if (d < -kCertainInnerDistance) return false;
   std::vector<exact::Point> pts;
   for (const Vec2& v : vertices_B_) pts.push_back(exact::to_exact(v));
   return ConvexRegion::from_ccw_points(pts).contains(exact::to_exact(p_B));

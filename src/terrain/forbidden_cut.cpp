@@ -9,6 +9,9 @@
 namespace crawlsim {
 
 namespace {
+/// Zones are looked up this far [m] beyond the clearance, so that one at exactly the clearance
+/// is found despite rounding.
+constexpr double kZoneLookupSlack = 1e-6;
 
 double approx(const exact::FT& x) { return exact::to_double(x); }
 double approx(const filtered::FT& x) { return x.mid(); }
@@ -70,7 +73,7 @@ struct Cutting {
 template <class FT>
 std::vector<BasicConvexRegion<FT>> cut_forbidden(const std::vector<BasicConvexRegion<FT>>& pieces, const Terrain& terrain,
                                                  double min_piece_area) {
-  const double reach = terrain.clearance + 1e-6;
+  const double reach = terrain.clearance + kZoneLookupSlack;
   const Vec2 pad(reach, reach);
   std::vector<BasicConvexRegion<FT>> out;
   std::vector<ForbiddenPart> parts;

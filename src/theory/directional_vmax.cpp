@@ -8,6 +8,7 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/robot/crawl_sequence.hpp"
 #include "crawlsim/geometry/polygon_measure.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -66,7 +67,7 @@ DirectionalVmax directional_vmax(const RobotModel& robot, double crab_angle) {
   const double quarter = sequence_angle(robot, crab_angle) / (0.5 * kPi) + 0.5;
   const int k = crawl_sector(robot, crab_angle);
   DirectionalVmax best = for_sector(robot, crab_angle, k);
-  if (std::abs(quarter - std::round(quarter)) <= 1e-9) {
+  if (std::abs(quarter - std::round(quarter)) <= kSectorBorder) {
     DirectionalVmax other = for_sector(robot, crab_angle, (k + 3) % 4);
     if (other.vmax && (!best.vmax || *other.vmax > *best.vmax)) best = other;
   }

@@ -82,10 +82,14 @@ Vec2 settle(const BasicPoint<FT>& p) {
 /// the exact value).
 double round_to_settled(double x, int bits = 32);
 
+/// upper_bound's relative margin unless told: far above a double's rounding (~1e-16), far below
+/// any length the gait resolves.
+inline constexpr double kUpperBoundMargin = 1e-12;
+
 /// A number not smaller than the non-negative double `x` times (1 + rel) — used where a
 /// conservative upper bound of an inexact quantity (a norm, a rotation error) is needed.
 template <class FT>
-FT upper_bound(double x, double rel = 1e-12) {
+FT upper_bound(double x, double rel = kUpperBoundMargin) {
   require_finite(x, rel, "bound");
   const double up = std::nextafter(x * (1.0 + rel), HUGE_VAL) + 1e-300;
   require_finite(up, 0.0, "bound");
@@ -100,7 +104,7 @@ inline Vector to_exact_vector(const Vec2& v) { return vector_of<FT>(v); }
 /// Nearest-ish doubles, for drawings and reports only (decisions use settle()).
 Vec2 to_double(const Point& p);
 double to_double(const FT& x);
-inline FT upper_bound(double x, double rel = 1e-12) { return crawlsim::upper_bound<FT>(x, rel); }
+inline FT upper_bound(double x, double rel = kUpperBoundMargin) { return crawlsim::upper_bound<FT>(x, rel); }
 /// The exact rational as a string "p/q" (for reports that must show exact values).
 std::string to_rational_string(const FT& x);
 }  // namespace exact
