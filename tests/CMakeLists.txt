@@ -17,6 +17,7 @@ add_executable(crawlsim_tests
   test_moving_mass.cpp
   test_leg_kinematics.cpp
   test_commands.cpp
+  test_joint_columns.cpp
   sim_fixture.hpp
   timeline_table.hpp
 )
