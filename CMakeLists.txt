@@ -100,6 +100,7 @@ add_library(crawlsim_core STATIC
   src/sim/run_events.cpp
   src/sim/timeline_record.cpp
   src/sim/recorders.cpp
+  src/sim/command_recorder.cpp
   src/sim/simulator.cpp
   src/core/errors.cpp
   src/io/json_reader.cpp

@@ -137,12 +137,10 @@ void exclusive(const po::variables_map& vm, const char* a, const char* b) {
     throw UsageError(std::string("--") + a + " and --" + b + " are alternatives: give one of them");
 }
 
-namespace {
 bool looks_like_file(const std::string& text) {
   std::error_code ec;
   return std::filesystem::exists(text, ec) || text.find('/') != std::string::npos || text.find('.') != std::string::npos;
 }
-}  // namespace
 
 MotionSpec motion_name_or_file(const std::string& text) {
   MotionSpec m;

@@ -44,6 +44,8 @@ bool given(const po::variables_map& vm, const char* name);
 /// UsageError when both options are given.
 void exclusive(const po::variables_map& vm, const char* a, const char* b);
 /// --motion NAME or file: a motion name, else an existing file (a mistyped name lists the names).
+/// True when `text` names a file rather than a motion or gait name (it exists, or has a / or .).
+bool looks_like_file(const std::string& text);
 MotionSpec motion_name_or_file(const std::string& text);
 /// --gait NAME or file (as motion_name_or_file); `extra` lists more accepted names for the message.
 GaitParams gait_name_or_file(const std::string& text, const std::string& extra = "");

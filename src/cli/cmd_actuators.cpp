@@ -56,7 +56,7 @@ int cmd_actuators(const std::vector<std::string>& args) {
     throw UsageError("crawlsim actuators: the CoM height is unknown (no three-dof legs): give body.com_height or --com-height M");
   const bool write = vm.count("out") > 0;
   in.options.record = write;
-  const RunResult r = Simulator(in.robot.model, in.motion, in.gait, in.options).run();
+  const RunResult r = run_inputs(in);
   if (write) {
     write_run(vm["out"].as<std::string>(), r, in.config());
     draw_run(vm["out"].as<std::string>());
@@ -65,8 +65,9 @@ int cmd_actuators(const std::vector<std::string>& args) {
   if (format == "json") {
     std::cout << nlohmann::json{{"success", r.success}, {"end_time", r.end_time}, {"actuators", a}}.dump(2) << "\n";
   } else {
-    const std::string title = "Actuator requirements — " + in.robot.model.name + ", " + motion_type_name(in.motion.type) +
-                              " at " + format_double(in.motion.speed, "%.2f") + " m/s, " + gait_mode_name(in.gait.mode) +
+    const std::string title = "Actuator requirements — " + in.robot.model.name + ", " + (in.command ? motion_label(in) : motion_type_name(in.motion.type) + " at " +
+                                                                              format_double(in.motion.speed, "%.2f") + " m/s") +
+                              ", " + gait_mode_name(in.gait.mode) +
                               " gait: " + (r.success ? "success" : "failure") + " after " +
                               format_double(r.end_time, "%.2f") + " s";
     std::cout << actuator_table(a, title, format == "markdown" ? TableFormat::Markdown : TableFormat::Text,

@@ -38,9 +38,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   }
   if (!vm.count("out")) throw UsageError("crawlsim simulate: --out DIR is required (see --help)");
   const RunInputs in = read_run_inputs(vm, "crawlsim simulate");
-  const MotionSpec& motion = in.motion;
-  Simulator sim(in.robot.model, motion, in.gait, in.options);
-  RunResult r = sim.run();
+  RunResult r = run_inputs(in);
   const nlohmann::json config = in.config();
   const std::string out = vm["out"].as<std::string>();
   auto files = take_run_files(out, r, config);
@@ -52,8 +50,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   write_files_atomic(files);
   if (!vm.count("svg")) remove_run_drawings(out);
   if (!vm.count("quiet")) {
-    std::cout << (r.success ? "success" : "failure") << ": " << motion_type_name(motion.type) << " at " << motion.speed
-              << " m/s, " << r.transfers << " transfers, " << r.end_time << " s";
+    std::cout << (r.success ? "success" : "failure") << ": " << motion_label(in) << ", " << r.transfers << " transfers, " << r.end_time << " s";
     if (!r.success) std::cout << " — " << r.failure_reason << (r.failure_leg ? " (" + std::string(leg_name(*r.failure_leg)) + ")" : "");
     std::cout << "\nwrote " << vm["out"].as<std::string>() << "/{timeline.csv,events.jsonl,summary.json"
               << (vm.count("svg") ? ",run.svg,gait.svg" : "") << "}\n";

@@ -1,19 +1,29 @@
 // SPDX-License-Identifier: MIT
 #include "run_options.hpp"
 
+#include <cmath>
+
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
+#include "crawlsim/io/command_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
+#include "crawlsim/motion/commanded_motion.hpp"
+#include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/io/terrain_config.hpp"
 
 namespace crawlsim::cli {
 
 nlohmann::json RunInputs::config() const {
-  nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", motion_to_json(motion)},
+  const nlohmann::json m = command ? nlohmann::json{{"type", command_type_name(*command)},
+                                                    {"file", command->file},
+                                                    {"duration", motion.duration}}
+                                    : motion_to_json(motion);
+  nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", m},
                    {"gait", gait_to_json(gait, true)}, {"sample_period", options.sample_period}};
-  const PerLeg<Vec2> feet_B = robot.model.initial_feet_B(motion.crab_angle);
+  const PerLeg<Vec2> feet_B = robot.model.initial_feet_B(start_crab_angle);
   for (LegId leg : kAllLegs) j["initial_feet_B"][std::string(leg_name(leg))] = {feet_B[leg].x(), feet_B[leg].y()};
   if (!terrain_source.is_null()) {
     j["terrain"] = terrain_source;
@@ -44,9 +54,20 @@ void add_run_options(po::options_description& desc) {
   add_start_options(desc, false);
 }
 
-RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
-  RunInputs in{load_robot_option(vm), motion_name_or_file(vm["motion"].as<std::string>()),
-               gait_name_or_file(vm["gait"].as<std::string>()), {}, std::nullopt, {}, {}, {}};
+namespace {
+
+void read_motion_option(const po::variables_map& vm, RunInputs& in) {
+  const std::string text = vm["motion"].as<std::string>();
+  if (parse_motion_type(text) || !looks_like_file(text)) {
+    in.motion = motion_name_or_file(text);
+    return;
+  }
+  auto any = load_any_motion_file(text);
+  if (auto* c = std::get_if<CommandSpec>(&any)) in.command = std::move(*c);
+  else in.motion = std::get<MotionSpec>(any);
+}
+
+void read_fig12_options(const po::variables_map& vm, RunInputs& in) {
   if (in.motion.type == MotionType::Crab)
     for (const char* o : {"radius", "direction"})
       if (vm.count(o)) throw UsageError(std::string("--") + o + " applies to turns (turn, crab-turn); a crab motion has none");
@@ -60,12 +81,43 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
     if (d != "left" && d != "right") throw UsageError("--direction: expected left or right, got '" + d + "'");
     in.motion.direction = d == "left" ? 1 : -1;
   }
+  in.start_crab_angle = in.motion.crab_angle;
+}
+
+/// A commanded run lasts --duration, else until its reference has come to rest plus this [s].
+constexpr double kSettleTime = 2.0;
+
+void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
+  for (const char* o : {"speed", "crab-angle", "radius", "direction"})
+    if (vm.count(o))
+      throw UsageError(std::string("--") + o + " applies to Fig. 12's motions (crab, turn, crab-turn); " + in.command->file +
+                       " is a commanded motion, which gives its own");
+  if (in.gait.mode == GaitMode::Periodic)
+    throw UsageError("the periodic gait's schedule needs a motion known in advance: " + in.command->file +
+                     " is commanded (use --gait wave or random)");
+  const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
+  const double end = reference->end_time();
+  in.motion.duration = std::isfinite(end) ? std::min(end + kSettleTime, limits::kMaxDuration) : paper::kRunDuration;
+  if (vm.count("duration")) {
+    positive_option(vm, "duration", in.motion.duration);
+    bounded_option(vm, "duration", limits::kMinDuration, limits::kMaxDuration, in.motion.duration);
+  }
+  in.start_crab_angle = CommandedMotion(in.robot.model, *reference).start_crab_angle_B();
+}
+
+}  // namespace
+
+RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command) {
+  RunInputs in{load_robot_option(vm), {}, gait_name_or_file(vm["gait"].as<std::string>()), {}, std::nullopt, {}, {}, {}};
+  read_motion_option(vm, in);
+  if (in.command) read_commanded_options(vm, in);
+  else read_fig12_options(vm, in);
   bounded_option(vm, "sample-period", limits::kMinPeriod, limits::kMaxSamplePeriod, in.options.sample_period);
   in.options.kernel = kernel_option(vm);
   in.start_spec = start_options(vm);
   if (vm.count("terrain")) {
     TerrainConfig t = load_terrain_file(vm["terrain"].as<std::string>());
-    check_terrain_for_robot(t.terrain, in.robot.model, t.file, {in.motion.crab_angle});
+    check_terrain_for_robot(t.terrain, in.robot.model, t.file, {in.start_crab_angle});
     in.terrain_source = t.source;
     in.terrain_file = t.file;
     in.options.terrain = std::make_shared<const Terrain>(std::move(t.terrain));
@@ -77,12 +129,30 @@ RunInputs read_run_inputs(const po::variables_map& vm, const std::string& comman
       throw UsageError("--start does not apply to the periodic gait: its schedule places the feet");
     in.start = start_stance(in.robot.model, in.start_spec, k, in.options.terrain.get());
     in.robot.model = with_stance(in.robot.model, *in.start);
-    if (in.options.terrain) check_terrain_for_robot(*in.options.terrain, in.robot.model, in.terrain_file, {in.motion.crab_angle});
+    if (in.options.terrain) check_terrain_for_robot(*in.options.terrain, in.robot.model, in.terrain_file, {in.start_crab_angle});
   } else if (given(vm, "seed") || vm.count("perturb") || given(vm, "start-margin")) {
     throw UsageError("--seed, --perturb and --start-margin choose the stance of a start: give --start K");
   }
   limits::check_run_work(in.motion, in.gait, in.options.sample_period, command);
   return in;
+}
+
+RunResult run_inputs(const RunInputs& in) {
+  if (!in.command) return Simulator(in.robot.model, in.motion, in.gait, in.options).run();
+  const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
+  CommandedMotion source(in.robot.model, *reference);
+  CommandRecorder recorder(source);
+  SimOptions options = in.options;
+  options.observers.push_back(&recorder);
+  if (options.record) options.timeline_columns.push_back(&recorder);
+  RunResult r = Simulator(in.robot.model, source, in.motion.duration, in.gait, options).run();
+  r.command = recorder.summary(r);
+  return r;
+}
+
+std::string motion_label(const RunInputs& in) {
+  if (in.command) return "commanded " + command_type_name(*in.command) + " (" + in.command->file + ")";
+  return motion_type_name(in.motion.type) + " at " + format_double(in.motion.speed, "%g") + " m/s";
 }
 
 }  // namespace crawlsim::cli

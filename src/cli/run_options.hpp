@@ -8,6 +8,7 @@
 #include "cli_common.hpp"
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/motion/command_spec.hpp"
 #include "crawlsim/sim/simulator.hpp"
 
 namespace crawlsim::cli {
@@ -24,9 +25,20 @@ struct RunInputs {
   /// --terrain T.json (its document for summary.json; the terrain is options.terrain).
   nlohmann::json terrain_source;
   std::string terrain_file;
+  /// --motion FILE of a commanded type (segments, path, a .csv stream): the run is paper
+  /// Fig. 1's loop from rest (`motion` then holds only the run's duration).
+  std::optional<CommandSpec> command;
+  /// The direction of motion in B the start stance is laid out for [rad].
+  double start_crab_angle = 0.0;
   /// The `config` object of summary.json.
   nlohmann::json config() const;
 };
+
+/// Runs the inputs as `simulate` does: a Fig. 12 motion, or a commanded one through the moving
+/// mass (its `command` block in the result).
+RunResult run_inputs(const RunInputs& in);
+/// "crab at 0.3 m/s" or "commanded segments (mission.json)", for messages.
+std::string motion_label(const RunInputs& in);
 
 /// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period,
 /// --kernel, --start with --seed, --perturb, --start-margin, --terrain.

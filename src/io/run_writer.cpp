@@ -27,6 +27,7 @@ nlohmann::json run_summary(const RunResult& r, const nlohmann::json& config) {
   j["min_stability_margin"] = r.min_margin;
   j["min_longitudinal_margin"] = std::isfinite(r.min_longitudinal_margin) ? r.min_longitudinal_margin : 0.0;
   if (!r.periodic.is_null()) j["periodic"] = r.periodic;
+  if (!r.command.is_null()) j["command"] = r.command;
   if (r.actuators) j["actuators"] = r.actuators->to_json();
   j["config"] = config;
   return j;

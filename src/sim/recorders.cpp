@@ -26,11 +26,12 @@ void EventLog::on_event(const RunEvent& event) {
 TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionSource& motion,
                                    const StabilityMonitor& monitor, std::shared_ptr<const KernelAreas> areas,
                                    double arc_sample_step, const ActuatorSampler* actuators,
-                                   std::size_t expected_rows)
+                                   std::vector<const TimelineColumns*> columns, std::size_t expected_rows)
     : robot_(robot), motion_(motion), monitor_(monitor), areas_(std::move(areas)), arc_sample_step_(arc_sample_step),
-      actuators_(actuators) {
+      actuators_(actuators), columns_(std::move(columns)) {
   csv_ = timeline_header();
   if (actuators_) csv_ += actuators_->csv_header();
+  for (const TimelineColumns* c : columns_) csv_ += c->csv_header();
   csv_ += '\n';
   constexpr std::size_t kBytesPerCell = 24;
   const auto cells = static_cast<std::size_t>(std::count(csv_.begin(), csv_.end(), ',')) + 1;
@@ -54,6 +55,7 @@ void TimelineRecorder::on_sample(const RunSample& sample) {
     if (st.in_contact(leg)) row.km[leg] = frame.km_double(leg, st.foot_W(leg));
   append_timeline_row(csv_, row);
   if (actuators_ && sample.actuators) csv_ += actuators_->csv_fields(*sample.actuators);
+  for (const TimelineColumns* c : columns_) c->append_fields(csv_, sample);
   csv_ += '\n';
   check_readable(csv_.size(), "timeline.csv", "sample less often (--sample-period) or shorten the run");
 }

@@ -74,11 +74,13 @@ SimState Simulator::start() {
   if (options_.record) {
     const double rows = duration_ / options_.sample_period + 2.0;
     r.timeline = std::make_unique<TimelineRecorder>(robot_, source_, monitor_, areas_, gait_.arc_sample_step,
-                                                    actuators_.get(), static_cast<std::size_t>(rows));
+                                                    actuators_.get(), options_.timeline_columns,
+                                                    static_cast<std::size_t>(rows));
     r.events = std::make_unique<EventLog>();
     r.observers.push_back(r.timeline.get());
     r.observers.push_back(r.events.get());
   }
+  for (RunObserver* o : options_.observers) r.observers.push_back(o);
   SimState s;
   s.body = source_.advance_to(0.0);
   s.feet_W = robot_.initial_feet_B(source_.start_crab_angle_B());

@@ -39,7 +39,7 @@ class TimelineRecorder final : public RunObserver {
  public:
   TimelineRecorder(const RobotModel& robot, const MotionSource& motion, const StabilityMonitor& monitor,
                    std::shared_ptr<const KernelAreas> areas, double arc_sample_step, const ActuatorSampler* actuators,
-                   std::size_t expected_rows);
+                   std::vector<const TimelineColumns*> columns, std::size_t expected_rows);
   void on_sample(const RunSample& sample) override;
   std::string take_csv() { return std::move(csv_); }
 
@@ -50,6 +50,7 @@ class TimelineRecorder final : public RunObserver {
   std::shared_ptr<const KernelAreas> areas_;
   double arc_sample_step_;
   const ActuatorSampler* actuators_;
+  std::vector<const TimelineColumns*> columns_;
   std::string csv_;
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <string>
+
 #include "crawlsim/sim/run_events.hpp"
 #include "crawlsim/sim/sim_state.hpp"
 
@@ -25,6 +27,16 @@ class RunObserver {
   virtual ~RunObserver() = default;
   virtual void on_sample(const RunSample&) {}
   virtual void on_event(const RunEvent&) {}
+};
+
+/// @brief Columns a caller's observer adds to timeline.csv, after the statics layer's.
+class TimelineColumns {
+ public:
+  virtual ~TimelineColumns() = default;
+  /// The header's cells, each preceded by a comma.
+  virtual std::string csv_header() const = 0;
+  /// The sample's cells, each preceded by a comma.
+  virtual void append_fields(std::string& out, const RunSample& sample) const = 0;
 };
 
 }  // namespace crawlsim

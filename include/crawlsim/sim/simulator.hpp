@@ -13,6 +13,7 @@
 #include "crawlsim/sim/failure.hpp"
 #include "crawlsim/sim/gait_policy.hpp"
 #include "crawlsim/sim/run_events.hpp"
+#include "crawlsim/sim/run_observer.hpp"
 #include "crawlsim/sim/sim_state.hpp"
 #include "crawlsim/sim/stability_monitor.hpp"
 #include "crawlsim/statics/actuator_peaks.hpp"
@@ -34,6 +35,10 @@ struct SimOptions {
   /// Forbidden ground (nullptr or empty: all ground allowed). The free gaits choose footholds
   /// off it; a foot landing on it (the periodic gait's schedule) ends the run.
   std::shared_ptr<const Terrain> terrain;
+  /// The caller's own observers (they must outlive the run), told after the simulator's, and
+  /// the timeline columns they add (recorded runs only).
+  std::vector<RunObserver*> observers;
+  std::vector<const TimelineColumns*> timeline_columns;
 };
 
 /// @brief How a run ended and what happened in it.
@@ -61,6 +66,7 @@ struct RunResult {
   /// event, where it is extremal) of the CoM's distance to the support boundary along the motion [m].
   double min_longitudinal_margin = 0.0;
   nlohmann::json periodic;          ///< periodic mode: duty factor, period, stride, stroke, chord
+  nlohmann::json command;           ///< commanded motions: summary.json's `command` block (set by the caller)
   std::optional<ActuatorPeaks> actuators;  ///< when SimOptions::actuators applied
   KernelStats kernel;               ///< decisions and exact fallbacks (not part of any output file)
 };

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/command_recorder.hpp"
+
+#include <algorithm>
+
+#include "crawlsim/core/format.hpp"
+#include "crawlsim/sim/simulator.hpp"
+
+namespace crawlsim {
+
+void CommandRecorder::on_sample(const RunSample& sample) {
+  const ReferenceSample ref = source_.reference_at(sample.t);
+  const BodyState b = source_.state_at(sample.t);
+  const double ref_speed = ref.v_W.norm(), speed = Vec2(b.v_com_W.x(), b.v_com_W.y()).norm();
+  max_error_ = std::max(max_error_, (source_.com_at(sample.t) - ref.com_W).norm());
+  if (started_) {
+    const double dt = sample.t - last_t_;
+    ref_distance_ += 0.5 * dt * (ref_speed + last_ref_speed_);
+    if (speed < kStoppedSpeed && last_speed_ < kStoppedSpeed) stopped_ += dt;
+  }
+  started_ = true;
+  last_t_ = sample.t;
+  last_ref_speed_ = ref_speed;
+  last_speed_ = speed;
+}
+
+std::string CommandRecorder::csv_header() const {
+  return ",ref_x,ref_y,ref_yaw,ref_vx,ref_vy,ref_omega,vx,vy,omega,fx,fy,tau";
+}
+
+void CommandRecorder::append_fields(std::string& out, const RunSample& sample) const {
+  const ReferenceSample ref = source_.reference_at(sample.t);
+  const BodyState b = source_.state_at(sample.t);
+  const PlanarWrench& w = source_.control().wrench;
+  for (double v : {ref.com_W.x(), ref.com_W.y(), ref.yaw, ref.v_W.x(), ref.v_W.y(), ref.yaw_rate, b.v_com_W.x(),
+                   b.v_com_W.y(), b.yaw_rate, w.force_W.x(), w.force_W.y(), w.torque}) {
+    out += ',';
+    append_g17(out, v);
+  }
+}
+
+nlohmann::json CommandRecorder::summary(const RunResult& r) const {
+  const double t = r.end_time;
+  return nlohmann::json{{"distance_m", r.distance},
+                        {"mean_speed_mps", t > 0.0 ? r.distance / t : 0.0},
+                        {"commanded_distance_m", ref_distance_},
+                        {"commanded_mean_speed_mps", t > 0.0 ? ref_distance_ / t : 0.0},
+                        {"max_tracking_error_m", max_error_},
+                        {"time_stopped_s", stopped_},
+                        {"controller_limited_periods", source_.limited_periods()},
+                        {"body_shifts", 0},
+                        {"clamps", 0}};
+}
+
+}  // namespace crawlsim
