@@ -67,6 +67,7 @@ add_library(crawlsim_core STATIC
   src/robot/leg_kinematics.cpp
   src/robot/three_dof_leg.cpp
   src/robot/robot_model.cpp
+  src/robot/eroded_reach.cpp
   src/robot/crawl_sequence.cpp
   src/motion/motion_profile.cpp
   src/motion/body_state.cpp
@@ -101,6 +102,7 @@ add_library(crawlsim_core STATIC
   src/sim/timeline_record.cpp
   src/sim/recorders.cpp
   src/sim/command_recorder.cpp
+  src/sim/motion_guard.cpp
   src/sim/simulator.cpp
   src/core/errors.cpp
   src/io/json_reader.cpp

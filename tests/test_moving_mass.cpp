@@ -7,6 +7,8 @@
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/motion/moving_mass.hpp"
+#include "crawlsim/io/command_config.hpp"
+#include "crawlsim/sim/motion_guard.hpp"
 #include "crawlsim/sim/simulator.hpp"
 
 using namespace crawlsim;
@@ -140,4 +142,57 @@ TEST_CASE("a commanded run from rest walks: the gait follows whatever velocity t
   CHECK(r.success);
   CHECK(r.distance == Approx(0.3 * 20.0).margin(0.3));
   CHECK(r.transfers > 8);
+}
+
+namespace {
+
+struct GuardedRun {
+  RunResult result;
+  std::vector<nlohmann::json> events;
+};
+
+GuardedRun guarded_mission(GaitMode mode, bool guard) {
+  const RobotModel robot = default_robot().model;
+  const auto reference = make_reference(load_command_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/motions/mission.json"),
+                                        robot.com_B, 0.0);
+  CommandedMotion source(robot, *reference);
+  MotionGuard planner(robot, source, GaitParams{});
+  GaitParams g;
+  g.mode = mode;
+  SimOptions o;
+  if (guard) o.planner = &planner;
+  o.gait_reach_margin = transfer_deviation_bound(robot);
+  GuardedRun out{Simulator(robot, source, 25.0, g, o).run(), {}};
+  out.events = out.result.events();
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the guard stops a commanded body before a margin runs out, and resumes only after a landing", "[sim][guard]") {
+  for (GaitMode mode : {GaitMode::Wave, GaitMode::Random}) {
+    const GuardedRun run = guarded_mission(mode, true);
+    INFO(static_cast<int>(mode) << ": " << run.result.failure_reason << " at " << run.result.end_time);
+    CHECK(run.result.success);  // no fall: every stance check of the monitor held for 25 s
+    int stops = 0;
+    bool stopped = false, landed = false;
+    for (const nlohmann::json& e : run.events) {
+      if (e.at("event") == "touchdown" && stopped) landed = true;
+      if (e.at("event") != "planner") continue;
+      if (e.at("action") == "stop") {
+        CHECK_FALSE(stopped);
+        stopped = true;
+        landed = false;
+        ++stops;
+      } else {
+        CHECK(e.at("action") == "resume");
+        CHECK(stopped);
+        CHECK(landed);  // a stop is followed by a landing before the body moves on
+        stopped = false;
+      }
+    }
+    CHECK(stops > 0);
+  }
+  // Without the guard the same command makes the random gait fall (the planner's worth).
+  CHECK_FALSE(guarded_mission(GaitMode::Random, false).result.success);
 }

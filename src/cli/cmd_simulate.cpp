@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/io/run_writer.hpp"
 #include "run_options.hpp"
@@ -51,6 +52,9 @@ int cmd_simulate(const std::vector<std::string>& args) {
   if (!vm.count("svg")) remove_run_drawings(out);
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_label(in) << ", " << r.transfers << " transfers, " << r.end_time << " s";
+    if (!r.command.is_null() && !r.command.value("reached_end", false))
+      std::cout << "; the command did not reach its end (reference clock at "
+                << format_double(r.command.value("reference_clock_s", 0.0), "%.2f") << " s)";
     if (!r.success) std::cout << " — " << r.failure_reason << (r.failure_leg ? " (" + std::string(leg_name(*r.failure_leg)) + ")" : "");
     std::cout << "\nwrote " << vm["out"].as<std::string>() << "/{timeline.csv,events.jsonl,summary.json"
               << (vm.count("svg") ? ",run.svg,gait.svg" : "") << "}\n";

@@ -12,6 +12,7 @@
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/sim/command_recorder.hpp"
+#include "crawlsim/sim/motion_guard.hpp"
 #include "crawlsim/io/terrain_config.hpp"
 
 namespace crawlsim::cli {
@@ -19,7 +20,8 @@ namespace crawlsim::cli {
 nlohmann::json RunInputs::config() const {
   const nlohmann::json m = command ? nlohmann::json{{"type", command_type_name(*command)},
                                                     {"file", command->file},
-                                                    {"duration", motion.duration}}
+                                                    {"duration", motion.duration},
+                                                    {"planner", guard ? "guard" : "none"}}
                                     : motion_to_json(motion);
   nlohmann::json j{{"robot", robot.source}, {"robot_file", robot.file}, {"motion", m},
                    {"gait", gait_to_json(gait, true)}, {"sample_period", options.sample_period}};
@@ -50,7 +52,8 @@ void add_run_options(po::options_description& desc) {
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)")
-      ("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones the feet must avoid (crawlsim terrain)");
+      ("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones the feet must avoid (crawlsim terrain)")
+      ("planner", po::value<std::string>(), "commanded motions: guard (default: stop the body before a margin runs out) | none");
   add_start_options(desc, false);
 }
 
@@ -68,6 +71,9 @@ void read_motion_option(const po::variables_map& vm, RunInputs& in) {
 }
 
 void read_fig12_options(const po::variables_map& vm, RunInputs& in) {
+  if (vm.count("planner"))
+    throw UsageError("--planner applies to commanded motions (segments, path, a .csv stream): Fig. 12's motions keep the "
+                     "paper's experiment, at full speed from t = 0");
   if (in.motion.type == MotionType::Crab)
     for (const char* o : {"radius", "direction"})
       if (vm.count(o)) throw UsageError(std::string("--") + o + " applies to turns (turn, crab-turn); a crab motion has none");
@@ -88,6 +94,11 @@ void read_fig12_options(const po::variables_map& vm, RunInputs& in) {
 constexpr double kSettleTime = 2.0;
 
 void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
+  if (vm.count("planner")) {
+    const std::string p = vm["planner"].as<std::string>();
+    if (p != "guard" && p != "none") throw UsageError("--planner: expected guard or none, got '" + p + "'");
+    in.guard = p == "guard";
+  }
   for (const char* o : {"speed", "crab-angle", "radius", "direction"})
     if (vm.count(o))
       throw UsageError(std::string("--") + o + " applies to Fig. 12's motions (crab, turn, crab-turn); " + in.command->file +
@@ -142,7 +153,10 @@ RunResult run_inputs(const RunInputs& in) {
   const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
   CommandedMotion source(in.robot.model, *reference);
   CommandRecorder recorder(source);
+  MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get());
   SimOptions options = in.options;
+  if (in.guard) options.planner = &guard;
+  options.gait_reach_margin = transfer_deviation_bound(in.robot.model);
   options.observers.push_back(&recorder);
   if (options.record) options.timeline_columns.push_back(&recorder);
   RunResult r = Simulator(in.robot.model, source, in.motion.duration, in.gait, options).run();

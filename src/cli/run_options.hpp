@@ -30,6 +30,8 @@ struct RunInputs {
   std::optional<CommandSpec> command;
   /// The direction of motion in B the start stance is laid out for [rad].
   double start_crab_angle = 0.0;
+  /// --planner guard|none: commanded runs stop the body before a margin runs out (MotionGuard).
+  bool guard = true;
   /// The `config` object of summary.json.
   nlohmann::json config() const;
 };

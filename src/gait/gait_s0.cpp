@@ -70,7 +70,8 @@ std::vector<LegId> GaitGenerator::leg_preference_in(double s, const PerLeg<Vec2>
 std::vector<FootholdDecision> GaitGenerator::tick(double t, const PerLeg<Vec2>& feet_W) {
   const double s = motion_->path_length(t);
   std::vector<FootholdDecision> out;
-  if (params_.mode == GaitMode::Wave && priority_) {
+  const bool changed = twist_revision_ != lift_revision_;
+  if (params_.mode == GaitMode::Wave && priority_ && !changed) {
     if (can_lift(t, *priority_, feet_W)) {
       out.push_back(calculate(t, *priority_, feet_W));
       if (out.back().found) priority_ = out.back().nlt;
@@ -79,13 +80,14 @@ std::vector<FootholdDecision> GaitGenerator::tick(double t, const PerLeg<Vec2>& 
   }
   const auto lift_ok = liftable(t, feet_W);
   const std::vector<LegId> order = leg_preference(s, feet_W, lift_ok);
-  const std::size_t tries = params_.mode == GaitMode::Wave ? 1 : order.size();
+  const std::size_t tries = params_.mode == GaitMode::Wave && !changed ? 1 : order.size();
   for (std::size_t i = 0; i < tries; ++i) {
     const LegId lt = order[i];
     if (!lift_ok[lt]) continue;
     out.push_back(calculate(t, lt, feet_W));
     if (out.back().found) {
       priority_ = out.back().nlt;
+      lift_revision_ = twist_revision_;
       break;
     }
   }

@@ -66,6 +66,8 @@ CommandedMotion::CommandedMotion(const RobotModel& robot, const MotionReference&
 
 void CommandedMotion::reset() {
   k_ = 0;
+  tau_ = 0.0;
+  rate_ = rate_target_ = 1.0;
   period_state_ = BodyState{};
   period_state_.com_W = Eigen::Vector3d(com_B_.x(), com_B_.y(), com_height_m_);
   period_distance_ = 0.0;
@@ -74,10 +76,29 @@ void CommandedMotion::reset() {
   heading_W_ = start_heading_W_;
   begin_period();
   predict();
+  revision_ = 0;
+  revision_arc_ = *ahead_;
 }
 
+ReferenceSample CommandedMotion::reference_at(double t) const {
+  ReferenceSample r = reference_.at(reference_clock(t));
+  r.v_W *= rate_;
+  r.yaw_rate *= rate_;
+  r.a_W *= rate_ * rate_;
+  r.yaw_acc *= rate_ * rate_;
+  return r;
+}
+
+void CommandedMotion::set_progress_target(double rate) { rate_target_ = std::clamp(rate, 0.0, 1.0); }
+
 void CommandedMotion::begin_period() {
-  held_ = controller_.command(reference_.at(period_start(k_)), period_state_);
+  if (rate_ != rate_target_) {
+    const double period = controller_.params().period_s;
+    const double speed = std::max(reference_.at(tau_).v_W.norm(), kCreepSpeed);
+    const double step = braking_deceleration() * period / speed;
+    rate_ = rate_target_ > rate_ ? std::min(rate_target_, rate_ + step) : std::max(rate_target_, rate_ - step);
+  }
+  held_ = controller_.command(reference_at(period_start(k_)), period_state_);
   if (held_.force_limited || held_.torque_limited) ++limited_periods_;
   Vec2 a;
   double alpha = 0.0;
@@ -92,6 +113,7 @@ BodyState CommandedMotion::advance_to(double t) {
     const double end = horizon();
     period_distance_ = distance_at(end);
     period_state_ = state_at(end);
+    tau_ += rate_ * controller_.params().period_s;
     ++k_;
     begin_period();
   }
@@ -99,7 +121,19 @@ BodyState CommandedMotion::advance_to(double t) {
   const BodyState b = state_at(t);
   if (planar(b.v_com_W).norm() >= kRestSpeed) heading_W_ = planar(b.v_com_W).normalized();
   predict();
+  revise(b, t);
   return b;
+}
+
+void CommandedMotion::revise(const BodyState& b, double t) {
+  const ArcPrediction& r = *revision_arc_;
+  const double s = r.path_length(t);
+  const Vec2 v_predicted = r.speed() * r.tangent_W(s);
+  const double yaw_rate_predicted = r.speed() * r.yaw_rate_per_length();
+  if ((planar(b.v_com_W) - v_predicted).norm() > kTwistChange || std::abs(b.yaw_rate - yaw_rate_predicted) > kYawRateChange) {
+    ++revision_;
+    revision_arc_ = *ahead_;
+  }
 }
 
 BodyState CommandedMotion::state_at(double t) const {
@@ -137,6 +171,20 @@ double CommandedMotion::distance_at(double t) const {
 
 void CommandedMotion::predict() {
   ahead_ = std::make_unique<ArcPrediction>(prediction_input(state_at(now_), heading_W_), now_, distance_at(now_), com_B_);
+}
+
+double transfer_deviation_bound(const RobotModel& robot) {
+  double diameter = 0.0, reach = 0.0;
+  for (const LegModel& leg : robot.legs)
+    for (const Vec2& p : leg.area.vertices_B()) {
+      reach = std::max(reach, (p - robot.com_B).norm());
+      for (const Vec2& q : leg.area.vertices_B()) diameter = std::max(diameter, (p - q).norm());
+    }
+  const double t = (diameter + 2.0 * robot.transfer.clearance) / robot.transfer.foot_speed;
+  constexpr double kMaxSpeed = 2.0;
+  const double a = robot.controller.max_acceleration_mps2 + robot.moving_mass.damping_Ns_per_m * kMaxSpeed / robot.moving_mass_kg() +
+                   robot.controller.max_yaw_acceleration_rad_s2 * reach;
+  return 0.5 * a * t * t;
 }
 
 }  // namespace crawlsim

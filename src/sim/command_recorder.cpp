@@ -2,6 +2,7 @@
 #include "crawlsim/sim/command_recorder.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/sim/simulator.hpp"
@@ -41,7 +42,10 @@ void CommandRecorder::append_fields(std::string& out, const RunSample& sample) c
 
 nlohmann::json CommandRecorder::summary(const RunResult& r) const {
   const double t = r.end_time;
-  return nlohmann::json{{"distance_m", r.distance},
+  const double clock = source_.reference_clock(t), end = source_.reference_end();
+  return nlohmann::json{{"reference_clock_s", clock},
+                        {"reached_end", std::isfinite(end) && clock >= end},
+                        {"distance_m", r.distance},
                         {"mean_speed_mps", t > 0.0 ? r.distance / t : 0.0},
                         {"commanded_distance_m", ref_distance_},
                         {"commanded_mean_speed_mps", t > 0.0 ? ref_distance_ / t : 0.0},

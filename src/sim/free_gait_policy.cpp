@@ -15,7 +15,7 @@ FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionSource& moti
 GaitAction FreeGaitPolicy::act(const SimState& state) {
   GaitAction a;
   if (!state.tick_due || state.transfer) return a;
-  a.decisions = generator_.tick(state.t, state.feet_W, motion_.path_ahead());
+  a.decisions = generator_.tick(state.t, state.feet_W, motion_.path_ahead(), motion_.twist_revision());
   if (!a.decisions.empty() && a.decisions.back().found)
     a.lift = LiftCommand{a.decisions.back().lt, a.decisions.back().foothold_W};
   return a;

@@ -7,6 +7,7 @@
 
 #include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/robot/eroded_reach.hpp"
 #include "crawlsim/sim/recorders.hpp"
 #include "crawlsim/statics/step_profile.hpp"
 
@@ -36,6 +37,7 @@ Simulator::Simulator(const RobotModel& robot, std::unique_ptr<PrescribedMotion> 
     : robot_(robot), owned_source_(std::move(owned)), source_(motion ? *motion : *owned_source_), duration_(duration),
       gait_(gait), options_(std::move(options)), areas_(std::make_shared<KernelAreas>(robot)),
       monitor_(robot, source_, options_.terrain.get()) {
+  if (options_.gait_reach_margin > 0.0) gait_robot_ = with_eroded_reach(robot, options_.gait_reach_margin);
   const bool forces = robot.body.mass_kg.has_value();
   if (options_.actuators && (forces || (options_.record && robot.has_three_dof_legs())))
     actuators_ = std::make_unique<ActuatorSampler>(robot, source_);
@@ -63,7 +65,7 @@ SimState Simulator::start() {
   run_ = std::make_unique<Run>();
   Run& r = *run_;
   source_.reset();
-  r.policy = make_gait_policy(robot_, source_, gait_, options_.kernel, options_.terrain.get());
+  r.policy = make_gait_policy(gait_robot_ ? *gait_robot_ : robot_, source_, gait_, options_.kernel, options_.terrain.get());
   if (actuators_) {
     r.actuators = std::make_unique<ActuatorRecorder>(
         ActuatorPeaks(actuators_->has_forces(), actuators_->has_joints(), robot_.body.mass_kg.value_or(0.0),
@@ -81,6 +83,7 @@ SimState Simulator::start() {
     r.observers.push_back(r.events.get());
   }
   for (RunObserver* o : options_.observers) r.observers.push_back(o);
+  if (options_.planner) options_.planner->reset();
   SimState s;
   s.body = source_.advance_to(0.0);
   s.feet_W = robot_.initial_feet_B(source_.start_crab_angle_B());
@@ -131,6 +134,9 @@ void Simulator::plan(SimState& s) {
     return;
   }
   if (a.lift) lift(s, *a.lift);
+  if (options_.planner)
+    if (auto i = options_.planner->plan(s, a))
+      emit(OtherEvent{nlohmann::json{{"t", s.t}, {"event", "planner"}, {"action", i->action}, {"reason", i->reason}}});
 }
 
 void Simulator::advance(SimState& s) {

@@ -55,4 +55,9 @@ inline constexpr double kMaxPredictedCurvature = 20.0;
 /// are sums of periods, rounded).
 inline constexpr double kHorizonSlack = 1e-9;
 
+/// A commanded body's velocity has changed (paper Sec. 3.1, S0) when it departs from the arc
+/// predicted at the last change by more than this [m/s], or its yaw rate by kYawRateChange [rad/s].
+inline constexpr double kTwistChange = 0.01;
+inline constexpr double kYawRateChange = 0.01;
+
 }  // namespace crawlsim

@@ -78,8 +78,12 @@ class GaitGenerator {
   std::vector<FootholdDecision> tick(double t, const PerLeg<Vec2>& feet_W);
   /// The same tick along `path_ahead`, the path predicted now (a motion source's; it must stay
   /// valid until the next tick): this and later calls predict from it.
-  std::vector<FootholdDecision> tick(double t, const PerLeg<Vec2>& feet_W, const MotionProfile& path_ahead) {
+  /// `twist_revision` (MotionSource::twist_revision) tells S0 whether the velocity has changed
+  /// since the last lift: then the wave mode considers the other legs in order of priority too.
+  std::vector<FootholdDecision> tick(double t, const PerLeg<Vec2>& feet_W, const MotionProfile& path_ahead,
+                                     long twist_revision = 0) {
     motion_ = &path_ahead;
+    twist_revision_ = twist_revision;
     return tick(t, feet_W);
   }
   /// S1 for one leg (exposed for tests, `explain` and benchmarks).
@@ -155,6 +159,8 @@ class GaitGenerator {
   const Terrain* terrain_;
   std::shared_ptr<const KernelAreas> areas_;
   std::optional<LegId> priority_;
+  long twist_revision_ = 0;       ///< the path's twist revision at this tick
+  long lift_revision_ = 0;        ///< ... at the last lift
   mutable KernelStats stats_;
 };
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "crawlsim/motion/arc_prediction.hpp"
 #include "crawlsim/motion/impedance_controller.hpp"
@@ -32,9 +34,26 @@ class CommandedMotion final : public MotionSource {
   double distance_at(double t) const override;
   const MotionProfile& path_ahead() const override { return *ahead_; }
   double start_crab_angle_B() const override { return start_crab_B_; }
+  /// Increases when the body's velocity departs from the revision's predicted arc by more than
+  /// kTwistChange [m/s] or its yaw rate by more than kYawRateChange [rad/s].
+  long twist_revision() const override { return revision_; }
 
-  /// The reference at t and the controller's output held over the current period.
-  ReferenceSample reference_at(double t) const { return reference_.at(t); }
+  /// The reference as the controller tracks it at t ∈ [now, horizon]: the commanded one at the
+  /// reference clock τ(t), its twist scaled by the progress rate (its acceleration by its square).
+  ReferenceSample reference_at(double t) const;
+  /// The body-motion planner's command (paper's future work: a limiter): the reference clock
+  /// runs at `rate` ∈ [0, 1] of real time — 0 holds the reference where it is and the body comes
+  /// to rest there, 1 follows the command. The rate moves towards it from the next controller
+  /// period on, never faster than a deceleration of a_max/2 along the reference allows.
+  void set_progress_target(double rate);
+  double progress_rate() const { return rate_; }
+  /// The reference clock τ at t ∈ [now, horizon] [s] (t itself while the rate stays 1).
+  double reference_clock(double t) const { return tau_ + rate_ * std::max(0.0, t - period_start(k_)); }
+  /// When the reference comes to rest for good, on its own clock [s] (+inf: never).
+  double reference_end() const { return reference_.end_time(); }
+  double progress_target() const { return rate_target_; }
+  /// The deceleration [m/s²] the rate ramp allows: half the controller's a_max.
+  double braking_deceleration() const { return 0.5 * controller_.params().max_acceleration_mps2; }
   const ControlOutput& control() const { return held_; }
   /// Controller periods so far whose force or torque the limits cut.
   long limited_periods() const { return limited_periods_; }
@@ -44,6 +63,7 @@ class CommandedMotion final : public MotionSource {
   double period_start(long k) const { return static_cast<double>(k) * controller_.params().period_s; }
   void begin_period();
   void predict();
+  void revise(const BodyState& b, double t);
 
   const MotionReference& reference_;
   MovingMass body_;
@@ -54,6 +74,8 @@ class CommandedMotion final : public MotionSource {
   Vec2 start_heading_W_{1.0, 0.0};
 
   long k_ = 0;              ///< the current controller period: [k·T, (k + 1)·T)
+  double tau_ = 0.0;        ///< the reference clock at k·T [s]
+  double rate_ = 1.0, rate_target_ = 1.0;  ///< dτ/dt over the period, and where it goes
   BodyState period_state_;  ///< the body at k·T
   double period_distance_ = 0.0;  ///< CoM path length at k·T [m]
   ControlOutput held_;
@@ -61,6 +83,15 @@ class CommandedMotion final : public MotionSource {
   double now_ = 0.0;
   Vec2 heading_W_{1.0, 0.0};
   std::unique_ptr<ArcPrediction> ahead_;
+  long revision_ = 0;
+  std::optional<ArcPrediction> revision_arc_;  ///< the prediction made at the last revision
 };
+
+/// How far [m] a foot of `robot` can be from where a constant-twist prediction puts it at the
+/// end of the longest transfer T (the largest area diameter plus 2h, at the foot speed), when
+/// the body accelerates at its bound: ½·(a_max + c·v_max/m + α_max·r)·T², r the farthest area
+/// vertex from the CoM, v_max 2 m/s. The free gaits plan commanded runs with the areas eroded
+/// by it, so a foothold chosen at the edge of reach is still in reach when the foot lands.
+double transfer_deviation_bound(const RobotModel& robot);
 
 }  // namespace crawlsim

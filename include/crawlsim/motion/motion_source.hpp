@@ -47,6 +47,11 @@ class MotionSource {
   virtual const MotionProfile& path_ahead() const = 0;
   /// The direction of motion in B at t = 0 [rad]: the start stance is laid out for it.
   virtual double start_crab_angle_B() const = 0;
+  /// Counts the changes of velocity so far (paper Sec. 3.1, S0: "if the velocity has changed,
+  /// the other legs are considered for lifting in sequence of priority"): it increases when the
+  /// body's twist departs from the constant twist of the previous revision. 0 for ever for a
+  /// motion of constant twist.
+  virtual long twist_revision() const { return 0; }
 };
 
 /// @brief The paper's prescribed motions (Sec. 5, Fig. 12) as a motion source: the body

@@ -15,9 +15,10 @@ inline constexpr double kStoppedSpeed = 0.005;
 
 /// @brief What a commanded run did against its command (paper Fig. 1's loop): the timeline's
 /// reference pose and twist, the body's twist and the controller's wrench at every sample,
-/// and summary.json's `command` block — tracking error, time stopped, the distance and mean
-/// speed achieved against the commanded ones (the reference's path length, trapezoids over
-/// the samples).
+/// and summary.json's `command` block — how far the reference clock got (a held clock: the
+/// planner stopped the body) and whether it reached the command's end, tracking error, time
+/// stopped, the distance and mean speed achieved against the commanded ones (the reference's
+/// path length, trapezoids over the samples).
 class CommandRecorder final : public RunObserver, public TimelineColumns {
  public:
   /// The source must outlive the recorder.

@@ -10,6 +10,7 @@
 
 #include "crawlsim/gait/gait_generator.hpp"
 #include "crawlsim/motion/motion_source.hpp"
+#include "crawlsim/sim/body_planner.hpp"
 #include "crawlsim/sim/failure.hpp"
 #include "crawlsim/sim/gait_policy.hpp"
 #include "crawlsim/sim/run_events.hpp"
@@ -39,6 +40,11 @@ struct SimOptions {
   /// the timeline columns they add (recorded runs only).
   std::vector<RunObserver*> observers;
   std::vector<const TimelineColumns*> timeline_columns;
+  /// A body-motion planner acting after the gait in every step (caller-owned), or none.
+  BodyPlanner* planner = nullptr;
+  /// The gait plans with every reachable area eroded by this [m] (robot/eroded_reach.hpp;
+  /// commanded motions: transfer_deviation_bound); the checks use the true areas.
+  double gait_reach_margin = 0.0;
 };
 
 /// @brief How a run ended and what happened in it.
@@ -128,6 +134,7 @@ class Simulator {
   PerLeg<FootInput> foot_inputs(const SimState& s, double t) const;
 
   const RobotModel& robot_;
+  std::optional<RobotModel> gait_robot_;  ///< the eroded robot the gait plans with, when a margin is set
   std::unique_ptr<PrescribedMotion> owned_source_;  ///< the MotionSpec constructor's
   MotionSource& source_;
   double duration_;  ///< [s]

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "crawlsim/sim/gait_policy.hpp"
+#include "crawlsim/sim/sim_state.hpp"
+
+namespace crawlsim {
+
+/// @brief An intervention of a body-motion planner, recorded as a `planner` event.
+struct PlannerIntervention {
+  std::string action;  ///< "stop", "resume", ...
+  std::string reason;
+};
+
+/// @brief The body-motion planner seam (the free gaits of Estremera, Cobano & de Santos have
+/// one; the paper's future work asks for a limiter): in the control gap, after the gait has
+/// acted, it may change how the body moves on. Implemented by MotionGuard.
+class BodyPlanner {
+ public:
+  virtual ~BodyPlanner() = default;
+  /// A new run begins.
+  virtual void reset() {}
+  /// Acts at state.t, having seen what the gait did; an intervention when it changed course.
+  virtual std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait) = 0;
+};
+
+}  // namespace crawlsim

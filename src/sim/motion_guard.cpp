@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#include "crawlsim/sim/motion_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "crawlsim/core/format.hpp"
+#include "crawlsim/gait/path_frame.hpp"
+
+namespace crawlsim {
+
+MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain)
+    : robot_(robot), source_(source), monitor_(robot, source, terrain), arc_step_(gait.arc_sample_step),
+      areas_(std::make_shared<KernelAreas>(robot)) {}
+
+MotionGuard::~MotionGuard() = default;
+
+void MotionGuard::reset() {
+  stopped_ = false;
+  transfers_at_stop_ = transfers_seen_ = 0;
+  was_in_air_ = false;
+}
+
+std::pair<double, std::optional<LegId>> MotionGuard::room(const SimState& s) const {
+  const MotionProfile& path = source_.path_ahead();
+  const BasicPathFrame<filtered::FT> frame(robot_, path, path.path_length(s.t), arc_step_, &areas_->filtered_areas);
+  std::pair<double, std::optional<LegId>> best{std::max(0.0, monitor_.margin(s, s.t)), std::nullopt};
+  for (LegId leg : kAllLegs) {
+    if (!s.in_contact(leg)) continue;
+    const double km = frame.km_double(leg, s.foot_W(leg));
+    if (km < best.first) best = {km, leg};
+  }
+  return best;
+}
+
+double MotionGuard::stopping_distance(double t, double ref_speed) const {
+  const double period = robot_.controller.period_s;
+  const BodyState b = source_.state_at(t);
+  const double speed = Vec2(b.v_com_W.x(), b.v_com_W.y()).norm();
+  const double lead = (source_.reference_at(t).com_W - source_.com_at(t)).norm();
+  return lead + ref_speed * ref_speed / (2.0 * source_.braking_deceleration()) + 2.0 * std::max(speed, ref_speed) * period +
+         kGuardMargin;
+}
+
+std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const GaitAction& gait) {
+  const bool in_air = s.transfer.has_value();
+  if (was_in_air_ && !in_air) ++transfers_seen_;
+  was_in_air_ = in_air;
+  const auto [room_m, leg] = room(s);
+  const auto where = [&, leg = leg, room_m = room_m](double stop) {
+    return (leg ? "the KM of " + std::string(leg_name(*leg)) : std::string("the support margin")) + " (" +
+           format_double(room_m, "%.3f") + " m) is within the stopping distance (" + format_double(stop, "%.3f") + " m)";
+  };
+  if (!stopped_) {
+    const bool no_lift = !in_air && !gait.lift;
+    const double stop = stopping_distance(s.t, source_.reference_at(s.t).v_W.norm());
+    if (room_m > stop || !(in_air || no_lift)) return std::nullopt;
+    stopped_ = true;
+    transfers_at_stop_ = transfers_seen_;
+    source_.set_progress_target(0.0);
+    return PlannerIntervention{"stop", where(stop) + (in_air ? " before the leg in the air lands" : " and no leg could be lifted")};
+  }
+  const double cruise = source_.reference_at(s.t).v_W.norm() / std::max(source_.progress_rate(), 1e-3);
+  if (in_air || transfers_seen_ == transfers_at_stop_ || room_m <= stopping_distance(s.t, cruise)) return std::nullopt;
+  stopped_ = false;
+  source_.set_progress_target(1.0);
+  return PlannerIntervention{"resume", "a leg has landed and the room ahead (" + format_double(room_m, "%.3f") + " m) exceeds the stopping distance"};
+}
+
+}  // namespace crawlsim
