@@ -160,8 +160,11 @@ GuardedRun guarded_mission(GaitMode mode, bool guard) {
   GaitParams g;
   g.mode = mode;
   SimOptions o;
-  if (guard) o.planner = &planner;
-  o.gait_reach_margin = transfer_deviation_bound(robot);
+  if (guard) {  // as `simulate --planner guard`: the guard and the planning margins
+    o.planner = &planner;
+    o.gait_reach_margin = transfer_deviation_bound(robot);
+    o.gait_support_margin = com_deviation_bound(robot);
+  }
   GuardedRun out{Simulator(robot, source, 25.0, g, o).run(), {}};
   out.events = out.result.events();
   return out;

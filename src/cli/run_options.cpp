@@ -155,8 +155,11 @@ RunResult run_inputs(const RunInputs& in) {
   CommandRecorder recorder(source);
   MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get());
   SimOptions options = in.options;
-  if (in.guard) options.planner = &guard;
-  options.gait_reach_margin = transfer_deviation_bound(in.robot.model);
+  if (in.guard) {
+    options.planner = &guard;
+    options.gait_reach_margin = transfer_deviation_bound(in.robot.model);
+    options.gait_support_margin = com_deviation_bound(in.robot.model);
+  }
   options.observers.push_back(&recorder);
   if (options.record) options.timeline_columns.push_back(&recorder);
   RunResult r = Simulator(in.robot.model, source, in.motion.duration, in.gait, options).run();

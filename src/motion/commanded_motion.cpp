@@ -173,18 +173,35 @@ void CommandedMotion::predict() {
   ahead_ = std::make_unique<ArcPrediction>(prediction_input(state_at(now_), heading_W_), now_, distance_at(now_), com_B_);
 }
 
-double transfer_deviation_bound(const RobotModel& robot) {
+namespace {
+
+/// The longest transfer [s] and the farthest area vertex from the CoM [m].
+std::pair<double, double> longest_transfer(const RobotModel& robot) {
   double diameter = 0.0, reach = 0.0;
   for (const LegModel& leg : robot.legs)
     for (const Vec2& p : leg.area.vertices_B()) {
       reach = std::max(reach, (p - robot.com_B).norm());
       for (const Vec2& q : leg.area.vertices_B()) diameter = std::max(diameter, (p - q).norm());
     }
-  const double t = (diameter + 2.0 * robot.transfer.clearance) / robot.transfer.foot_speed;
+  return {(diameter + 2.0 * robot.transfer.clearance) / robot.transfer.foot_speed, reach};
+}
+
+double linear_acceleration_bound(const RobotModel& robot) {
   constexpr double kMaxSpeed = 2.0;
-  const double a = robot.controller.max_acceleration_mps2 + robot.moving_mass.damping_Ns_per_m * kMaxSpeed / robot.moving_mass_kg() +
-                   robot.controller.max_yaw_acceleration_rad_s2 * reach;
+  return robot.controller.max_acceleration_mps2 + robot.moving_mass.damping_Ns_per_m * kMaxSpeed / robot.moving_mass_kg();
+}
+
+}  // namespace
+
+double transfer_deviation_bound(const RobotModel& robot) {
+  const auto [t, reach] = longest_transfer(robot);
+  const double a = linear_acceleration_bound(robot) + robot.controller.max_yaw_acceleration_rad_s2 * reach;
   return 0.5 * a * t * t;
+}
+
+double com_deviation_bound(const RobotModel& robot) {
+  const double t = longest_transfer(robot).first;
+  return 0.5 * linear_acceleration_bound(robot) * t * t;
 }
 
 }  // namespace crawlsim

@@ -38,8 +38,9 @@ double MotionGuard::stopping_distance(double t, double ref_speed) const {
   const BodyState b = source_.state_at(t);
   const double speed = Vec2(b.v_com_W.x(), b.v_com_W.y()).norm();
   const double lead = (source_.reference_at(t).com_W - source_.com_at(t)).norm();
-  return lead + ref_speed * ref_speed / (2.0 * source_.braking_deceleration()) + 2.0 * std::max(speed, ref_speed) * period +
-         kGuardMargin;
+  const double v = std::max(speed, ref_speed);
+  const double settle = 2.0 / robot_.controller.natural_frequency_rad_s;
+  return lead + v * v / (2.0 * source_.braking_deceleration()) + v * (settle + 2.0 * period) + kGuardMargin;
 }
 
 std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const GaitAction& gait) {

@@ -37,7 +37,10 @@ Simulator::Simulator(const RobotModel& robot, std::unique_ptr<PrescribedMotion> 
     : robot_(robot), owned_source_(std::move(owned)), source_(motion ? *motion : *owned_source_), duration_(duration),
       gait_(gait), options_(std::move(options)), areas_(std::make_shared<KernelAreas>(robot)),
       monitor_(robot, source_, options_.terrain.get()) {
-  if (options_.gait_reach_margin > 0.0) gait_robot_ = with_eroded_reach(robot, options_.gait_reach_margin);
+  if (options_.gait_reach_margin > 0.0 || options_.gait_support_margin > 0.0) {
+    gait_robot_ = with_eroded_reach(robot, options_.gait_reach_margin);
+    gait_robot_->safety_margin += options_.gait_support_margin;
+  }
   const bool forces = robot.body.mass_kg.has_value();
   if (options_.actuators && (forces || (options_.record && robot.has_three_dof_legs())))
     actuators_ = std::make_unique<ActuatorSampler>(robot, source_);

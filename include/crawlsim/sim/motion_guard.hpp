@@ -19,9 +19,9 @@ inline constexpr double kGuardMargin = 0.01;
 /// @brief The run-time guard of a commanded motion (docs/model.md, "Body-motion planner"): the
 /// room ahead is the smallest kinematic margin of the stance feet along the predicted path and
 /// the CoM's distance to the support boundary; the body's stopping distance is the reference's
-/// lead over the CoM plus v_ref²/(2·a_b) + 2·max(v, v_ref)·T + kGuardMargin (a_b the source's
-/// braking deceleration, T the controller period: the body comes to rest where the held
-/// reference does). It stops the body (the reference clock held, CommandedMotion::set_progress_target)
+/// lead over the CoM plus v²/(2·a_b) + v·(2/ω + 2·T) + kGuardMargin with v = max(|v_body|,
+/// |v_ref|) (a_b the source's braking deceleration, ω the controller's natural frequency — the
+/// body lags a braking reference by about v·2/ω — and T its period). It stops the body (the reference clock held, CommandedMotion::set_progress_target)
 /// when the room is within the stopping distance and either a leg is in the air — the margins
 /// would run out before it lands — or the gait found no leg to lift at this tick; it resumes
 /// once a leg has landed since the stop and the room exceeds the stopping distance at the
@@ -37,8 +37,8 @@ class MotionGuard final : public BodyPlanner {
  private:
   /// The smallest margin ahead [m] and the leg it belongs to (none: the support boundary).
   std::pair<double, std::optional<LegId>> room(const SimState& state) const;
-  /// Where the body comes to rest when the reference clock is held now, from t on [m]: the
-  /// reference's lead over the CoM, its braking distance from `ref_speed`, two controller periods.
+  /// How far the body may travel from t on when the reference clock is held now [m], the
+  /// reference moving at `ref_speed`.
   double stopping_distance(double t, double ref_speed) const;
 
   const RobotModel& robot_;

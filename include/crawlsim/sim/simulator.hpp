@@ -45,6 +45,8 @@ struct SimOptions {
   /// The gait plans with every reachable area eroded by this [m] (robot/eroded_reach.hpp;
   /// commanded motions: transfer_deviation_bound); the checks use the true areas.
   double gait_reach_margin = 0.0;
+  /// ... and with the robot's safety margin raised by this [m] (commanded motions: com_deviation_bound).
+  double gait_support_margin = 0.0;
 };
 
 /// @brief How a run ended and what happened in it.
