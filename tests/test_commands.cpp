@@ -228,6 +228,8 @@ TEST_CASE("every commanded-motion file of the bad-input corpus is refused with i
     std::string expect;
     std::getline(in, expect);
     INFO(path);
+    REQUIRE_FALSE(expect.empty());  // every corpus file says what its message must contain
+    CHECK_THROWS_AS(load_command_file(path), ConfigError);
     CHECK_THROWS_WITH(load_command_file(path), Catch::Contains(expect));
   }
   CHECK(files >= 10);

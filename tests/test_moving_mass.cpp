@@ -8,6 +8,7 @@
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/motion/moving_mass.hpp"
 #include "crawlsim/io/command_config.hpp"
+#include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/sim/motion_guard.hpp"
 #include "crawlsim/sim/simulator.hpp"
 
@@ -96,6 +97,22 @@ TEST_CASE("the impedance controller's force stays within its limit, and tracks w
   const ControlOutput spring = c.command(near, b);
   CHECK_FALSE(spring.force_limited);
   CHECK(spring.wrench.force_W.x() == Approx(10.0 * 16.0 * 0.001));
+  // Every term of F = m·a_ref + c·v_ref + D·(v_ref − v) + K·(x_ref − x), D = 2ζmω, K = mω²,
+  // with a drag c = 3 N·s/m (ω = 4 rad/s, ζ = 1, m = 10 kg): small enough not to be cut.
+  const MovingMass dragged(10.0, 1.0, 3.0, 0.0);
+  ImpedanceParams wide = p;
+  wide.max_acceleration_mps2 = 100.0;
+  const ImpedanceController all_terms(wide, dragged);
+  BodyState moving;
+  moving.com_W = Eigen::Vector3d(1.0, 2.0, 0.3);
+  moving.v_com_W = Eigen::Vector3d(0.1, -0.05, 0.0);
+  ReferenceSample ref;
+  ref.com_W = Vec2(1.02, 1.99);
+  ref.v_W = Vec2(0.3, 0.0);
+  ref.a_W = Vec2(0.0, 0.2);
+  const Vec2 f = all_terms.command(ref, moving).wrench.force_W;
+  CHECK(f.x() == Approx(10.0 * 0.0 + 3.0 * 0.3 + 2.0 * 10.0 * 4.0 * (0.3 - 0.1) + 10.0 * 16.0 * 0.02));
+  CHECK(f.y() == Approx(10.0 * 0.2 + 3.0 * 0.0 + 2.0 * 10.0 * 4.0 * (0.0 + 0.05) + 10.0 * 16.0 * (-0.01)));
   // Yaw error wraps: a reference at +179° seen from −179° is 2° away, not 358°.
   BodyState turned;
   turned.yaw = -179.0 * kPi / 180.0;
@@ -198,4 +215,31 @@ TEST_CASE("the guard stops a commanded body before a margin runs out, and resume
   }
   // Without the guard the same command makes the random gait fall (the planner's worth).
   CHECK_FALSE(guarded_mission(GaitMode::Random, false).result.success);
+}
+
+TEST_CASE("a commanded Simulator with its guard and recorder runs twice with identical results", "[sim][commanded]") {
+  const RobotModel robot = default_robot().model;
+  const auto reference = make_reference(load_command_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/motions/mission.json"),
+                                        robot.com_B, 0.0);
+  CommandedMotion source(robot, *reference);
+  MotionGuard guard(robot, source, GaitParams{});
+  CommandRecorder recorder(source);
+  SimOptions o;
+  o.planner = &guard;
+  o.observers.push_back(&recorder);
+  o.timeline_columns.push_back(&recorder);
+  o.gait_reach_margin = transfer_deviation_bound(robot);
+  o.gait_support_margin = com_deviation_bound(robot);
+  Simulator sim(robot, source, 6.0, GaitParams{}, o);
+  const RunResult first = sim.run();
+  const nlohmann::json first_summary = recorder.summary(first);
+  const RunResult second = sim.run();
+  CHECK(first.timeline_csv == second.timeline_csv);
+  CHECK(first.event_lines == second.event_lines);
+  CHECK(first_summary == recorder.summary(second));
+  CHECK(first.timeline_csv.find(",ref_x,ref_y,ref_yaw,") != std::string::npos);
+  // The periodic gait needs its path in advance: refused for a source with a finite horizon.
+  GaitParams periodic;
+  periodic.mode = GaitMode::Periodic;
+  CHECK_THROWS_AS(Simulator(robot, source, 6.0, periodic), std::invalid_argument);
 }

@@ -42,13 +42,14 @@ nlohmann::json RunInputs::config() const {
 
 void add_run_options(po::options_description& desc) {
   desc.add_options()("robot", po::value<std::string>(), "robot config (default: embedded dresscher2014)")
-      ("motion", po::value<std::string>()->default_value("crab"), "crab | turn | crab-turn | M.json")
+      ("motion", po::value<std::string>()->default_value("crab"),
+       "crab | turn | crab-turn | M.json; a commanded motion (segments, path JSON or a t,vx,vy,omega .csv) runs from rest")
       ("gait", po::value<std::string>()->default_value("wave"), "wave | random | periodic | G.json")
       ("speed", po::value<double>(), "CoM speed [m/s] (default 0.3)")
       ("crab-angle", po::value<std::string>(), "crab angle, radians or e.g. 45deg (default 0)")
       ("radius", po::value<double>(), "turn radius [m] (default 2)")
       ("direction", po::value<std::string>(), "left | right (turns; default left)")
-      ("duration", po::value<double>(), "run length [s] (default 25)")
+      ("duration", po::value<double>(), "run length [s] (default 25; commanded: the command's end + 2 s)")
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)")

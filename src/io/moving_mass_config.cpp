@@ -1,7 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/moving_mass_config.hpp"
 
+#include "crawlsim/core/errors.hpp"
+
 namespace crawlsim {
+
+namespace {
+/// ω·T above which the zero-order-held impedance loop is refused (it is stable to ω·T ≈ 1).
+constexpr double kMaxControllerStep = 0.5;
+}  // namespace
 
 void read_moving_mass(const JsonNode& root, RobotModel& r) {
   if (root.has("moving_mass")) {
@@ -21,7 +28,14 @@ void read_moving_mass(const JsonNode& root, RobotModel& r) {
     p.max_acceleration_mps2 = c.number_in_or("max_acceleration", p.max_acceleration_mps2, 0.01, 100.0);
     p.max_yaw_acceleration_rad_s2 = c.number_in_or("max_yaw_acceleration", p.max_yaw_acceleration_rad_s2, 0.01, 1000.0);
     p.period_s = c.number_in_or("period", p.period_s, 1e-4, 1.0);
+    if (p.natural_frequency_rad_s * p.period_s > kMaxControllerStep)
+      throw ConfigError(c.file(), c.pointer() + (c.has("period") ? "/period" : "/natural_frequency"),
+                        "natural_frequency × period must be at most 0.5: the force is held for one period, and a "
+                        "stiffer loop sampled this slowly oscillates or diverges");
   }
+  if (!(r.moving_mass_yaw_inertia() > 0.0))
+    throw ConfigError(root.file(), root.pointer() + "/moving_mass/yaw_inertia",
+                      "missing: the legs' pivots are at the CoM, so the default yaw inertia would be 0; give it");
 }
 
 }  // namespace crawlsim

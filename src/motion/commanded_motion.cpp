@@ -31,8 +31,8 @@ BodyState prediction_input(BodyState b, const Vec2& heading_W) {
   Vec2 v = planar(b.v_com_W);
   double speed = v.norm();
   if (speed < kRestSpeed) {
-    v = kCreepSpeed * heading_W;
-    speed = kCreepSpeed;
+    speed = std::max(kCreepSpeed, std::abs(b.yaw_rate) / kMaxPredictedCurvature);
+    v = speed * heading_W;
   }
   const Vec2 u = v / speed, n(-u.y(), u.x());
   double kappa = n.dot(planar(b.a_com_W)) / (speed * speed);
@@ -78,25 +78,33 @@ void CommandedMotion::reset() {
   predict();
   revision_ = 0;
   revision_arc_ = *ahead_;
+  revision_speed_ = 0.0;
+  revision_yaw_rate_ = 0.0;
 }
 
+ReferenceSample CommandedMotion::commanded_at(double t) const { return reference_.at(reference_clock(t)); }
+
 ReferenceSample CommandedMotion::reference_at(double t) const {
-  ReferenceSample r = reference_.at(reference_clock(t));
-  r.v_W *= rate_;
-  r.yaw_rate *= rate_;
-  r.a_W *= rate_ * rate_;
-  r.yaw_acc *= rate_ * rate_;
+  const ReferenceSample c = commanded_at(t);
+  ReferenceSample r = c;
+  r.v_W = rate_ * c.v_W;
+  r.yaw_rate = rate_ * c.yaw_rate;
+  r.a_W = rate_ * rate_ * c.a_W + rate_dot_ * c.v_W;
+  r.yaw_acc = rate_ * rate_ * c.yaw_acc + rate_dot_ * c.yaw_rate;
   return r;
 }
 
 void CommandedMotion::set_progress_target(double rate) { rate_target_ = std::clamp(rate, 0.0, 1.0); }
 
 void CommandedMotion::begin_period() {
+  rate_dot_ = 0.0;
   if (rate_ != rate_target_) {
     const double period = controller_.params().period_s;
     const double speed = std::max(reference_.at(tau_).v_W.norm(), kCreepSpeed);
     const double step = braking_deceleration() * period / speed;
-    rate_ = rate_target_ > rate_ ? std::min(rate_target_, rate_ + step) : std::max(rate_target_, rate_ - step);
+    const double next = rate_target_ > rate_ ? std::min(rate_target_, rate_ + step) : std::max(rate_target_, rate_ - step);
+    rate_dot_ = (next - rate_) / period;
+    rate_ = next;
   }
   held_ = controller_.command(reference_at(period_start(k_)), period_state_);
   if (held_.force_limited || held_.torque_limited) ++limited_periods_;
@@ -127,12 +135,12 @@ BodyState CommandedMotion::advance_to(double t) {
 
 void CommandedMotion::revise(const BodyState& b, double t) {
   const ArcPrediction& r = *revision_arc_;
-  const double s = r.path_length(t);
-  const Vec2 v_predicted = r.speed() * r.tangent_W(s);
-  const double yaw_rate_predicted = r.speed() * r.yaw_rate_per_length();
-  if ((planar(b.v_com_W) - v_predicted).norm() > kTwistChange || std::abs(b.yaw_rate - yaw_rate_predicted) > kYawRateChange) {
+  const Vec2 v_predicted = revision_speed_ * r.tangent_W(r.path_length(t));
+  if ((planar(b.v_com_W) - v_predicted).norm() > kTwistChange || std::abs(b.yaw_rate - revision_yaw_rate_) > kYawRateChange) {
     ++revision_;
     revision_arc_ = *ahead_;
+    revision_speed_ = planar(b.v_com_W).norm();
+    revision_yaw_rate_ = b.yaw_rate;
   }
 }
 
@@ -170,7 +178,9 @@ double CommandedMotion::distance_at(double t) const {
 }
 
 void CommandedMotion::predict() {
-  ahead_ = std::make_unique<ArcPrediction>(prediction_input(state_at(now_), heading_W_), now_, distance_at(now_), com_B_);
+  const ArcPrediction next(prediction_input(state_at(now_), heading_W_), now_, distance_at(now_), com_B_);
+  if (ahead_) *ahead_ = next;
+  else ahead_.emplace(next);
 }
 
 namespace {

@@ -11,10 +11,12 @@ void damped_axis(double m, double c, double f, double x0, double v0, double t, d
     x = x0 + v0 * t + 0.5 * f / m * t * t;
     return;
   }
-  const double k = c / m, v_inf = f / c;
-  const double decay = -std::expm1(-k * t);
-  v = v_inf + (v0 - v_inf) * (1.0 - decay);
-  x = x0 + v_inf * t + (v0 - v_inf) * decay / k;
+  // φ1 = (1 − e^(−kt))/k and (t − φ1)/k, by series where kt is small (no cancellation in f/c).
+  const double k = c / m, kt = k * t;
+  const double phi1 = kt < 1e-4 ? t * (1.0 - kt / 2.0 + kt * kt / 6.0) : -std::expm1(-kt) / k;
+  const double phi2 = kt < 1e-4 ? t * t * (0.5 - kt / 6.0 + kt * kt / 24.0) : (t - phi1) / k;
+  v = v0 * (1.0 - k * phi1) + f / m * phi1;
+  x = x0 + v0 * phi1 + f / m * phi2;
 }
 
 MovingMass::MovingMass(double mass_kg, double yaw_inertia_kgm2, double damping_Ns_per_m, double yaw_damping_Nms_per_rad)

@@ -9,10 +9,16 @@
 
 namespace crawlsim {
 
+void CommandRecorder::on_start() {
+  started_ = false;
+  last_t_ = last_ref_speed_ = last_speed_ = 0.0;
+  ref_distance_ = max_error_ = stopped_ = 0.0;
+}
+
 void CommandRecorder::on_sample(const RunSample& sample) {
   const ReferenceSample ref = source_.reference_at(sample.t);
   const BodyState b = source_.state_at(sample.t);
-  const double ref_speed = ref.v_W.norm(), speed = Vec2(b.v_com_W.x(), b.v_com_W.y()).norm();
+  const double ref_speed = source_.on_schedule_at(sample.t).v_W.norm(), speed = Vec2(b.v_com_W.x(), b.v_com_W.y()).norm();
   max_error_ = std::max(max_error_, (source_.com_at(sample.t) - ref.com_W).norm());
   if (started_) {
     const double dt = sample.t - last_t_;

@@ -17,8 +17,8 @@ MotionGuard::~MotionGuard() = default;
 
 void MotionGuard::reset() {
   stopped_ = false;
-  transfers_at_stop_ = transfers_seen_ = 0;
-  was_in_air_ = false;
+  landings_at_stop_ = lifts_seen_ = 0;
+  last_lift_t_ = -1.0;
 }
 
 std::pair<double, std::optional<LegId>> MotionGuard::room(const SimState& s) const {
@@ -45,24 +45,27 @@ double MotionGuard::stopping_distance(double t, double ref_speed) const {
 
 std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const GaitAction& gait) {
   const bool in_air = s.transfer.has_value();
-  if (was_in_air_ && !in_air) ++transfers_seen_;
-  was_in_air_ = in_air;
+  if (in_air && s.transfer->t_lift != last_lift_t_) {
+    ++lifts_seen_;
+    last_lift_t_ = s.transfer->t_lift;
+  }
+  const int landings = lifts_seen_ - (in_air ? 1 : 0);
   const auto [room_m, leg] = room(s);
   const auto where = [&, leg = leg, room_m = room_m](double stop) {
     return (leg ? "the KM of " + std::string(leg_name(*leg)) : std::string("the support margin")) + " (" +
            format_double(room_m, "%.3f") + " m) is within the stopping distance (" + format_double(stop, "%.3f") + " m)";
   };
   if (!stopped_) {
-    const bool no_lift = !in_air && !gait.lift;
+    const bool no_lift = s.tick_due && !in_air && !gait.lift;
     const double stop = stopping_distance(s.t, source_.reference_at(s.t).v_W.norm());
     if (room_m > stop || !(in_air || no_lift)) return std::nullopt;
     stopped_ = true;
-    transfers_at_stop_ = transfers_seen_;
+    landings_at_stop_ = landings;
     source_.set_progress_target(0.0);
     return PlannerIntervention{"stop", where(stop) + (in_air ? " before the leg in the air lands" : " and no leg could be lifted")};
   }
-  const double cruise = source_.reference_at(s.t).v_W.norm() / std::max(source_.progress_rate(), 1e-3);
-  if (in_air || transfers_seen_ == transfers_at_stop_ || room_m <= stopping_distance(s.t, cruise)) return std::nullopt;
+  const double cruise = source_.commanded_at(s.t).v_W.norm();
+  if (in_air || landings == landings_at_stop_ || room_m <= stopping_distance(s.t, cruise)) return std::nullopt;
   stopped_ = false;
   source_.set_progress_target(1.0);
   return PlannerIntervention{"resume", "a leg has landed and the room ahead (" + format_double(room_m, "%.3f") + " m) exceeds the stopping distance"};

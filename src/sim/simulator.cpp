@@ -2,6 +2,7 @@
 #include "crawlsim/sim/simulator.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -37,6 +38,9 @@ Simulator::Simulator(const RobotModel& robot, std::unique_ptr<PrescribedMotion> 
     : robot_(robot), owned_source_(std::move(owned)), source_(motion ? *motion : *owned_source_), duration_(duration),
       gait_(gait), options_(std::move(options)), areas_(std::make_shared<KernelAreas>(robot)),
       monitor_(robot, source_, options_.terrain.get()) {
+  if (gait.mode == GaitMode::Periodic && std::isfinite(source_.horizon()))
+    throw std::invalid_argument("Simulator: the periodic gait plans its schedule along a path known in advance; this "
+                                "motion source knows its motion only up to its horizon");
   if (options_.gait_reach_margin > 0.0 || options_.gait_support_margin > 0.0) {
     gait_robot_ = with_eroded_reach(robot, options_.gait_reach_margin);
     gait_robot_->safety_margin += options_.gait_support_margin;
@@ -86,6 +90,7 @@ SimState Simulator::start() {
     r.observers.push_back(r.events.get());
   }
   for (RunObserver* o : options_.observers) r.observers.push_back(o);
+  for (RunObserver* o : r.observers) o->on_start();
   if (options_.planner) options_.planner->reset();
   SimState s;
   s.body = source_.advance_to(0.0);

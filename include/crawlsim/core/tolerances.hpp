@@ -60,4 +60,10 @@ inline constexpr double kHorizonSlack = 1e-9;
 inline constexpr double kTwistChange = 0.01;
 inline constexpr double kYawRateChange = 0.01;
 
+/// Room [m] the commanded runs' guard keeps between the body's stopping distance and the
+/// nearest margin (sim/motion_guard.hpp).
+inline constexpr double kGuardMargin = 0.01;
+/// A commanded body slower than this [m/s] counts as stopped in summary.json's time_stopped_s.
+inline constexpr double kStoppedSpeed = 0.005;
+
 }  // namespace crawlsim

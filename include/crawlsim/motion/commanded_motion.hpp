@@ -41,6 +41,10 @@ class CommandedMotion final : public MotionSource {
   /// The reference as the controller tracks it at t ∈ [now, horizon]: the commanded one at the
   /// reference clock τ(t), its twist scaled by the progress rate (its acceleration by its square).
   ReferenceSample reference_at(double t) const;
+  /// The command itself at the reference clock τ(t), unscaled (what it asks for there).
+  ReferenceSample commanded_at(double t) const;
+  /// The command at time t as if followed on schedule (no planner): the commanded distance.
+  ReferenceSample on_schedule_at(double t) const { return reference_.at(t); }
   /// The body-motion planner's command (paper's future work: a limiter): the reference clock
   /// runs at `rate` ∈ [0, 1] of real time — 0 holds the reference where it is and the body comes
   /// to rest there, 1 follows the command. The rate moves towards it from the next controller
@@ -82,7 +86,9 @@ class CommandedMotion final : public MotionSource {
   long limited_periods_ = 0;
   double now_ = 0.0;
   Vec2 heading_W_{1.0, 0.0};
-  std::unique_ptr<ArcPrediction> ahead_;
+  std::optional<ArcPrediction> ahead_;  ///< assigned in place: path_ahead() stays one object
+  double rate_dot_ = 0.0;               ///< the rate's change over the period [1/s], fed forward
+  double revision_speed_ = 0.0, revision_yaw_rate_ = 0.0;  ///< the body's twist at the last revision
   long revision_ = 0;
   std::optional<ArcPrediction> revision_arc_;  ///< the prediction made at the last revision
 };

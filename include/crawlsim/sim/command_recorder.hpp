@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/sim/run_observer.hpp"
 
@@ -10,8 +11,6 @@ namespace crawlsim {
 
 struct RunResult;
 
-/// A commanded body slower than this [m/s] counts as stopped in summary.json's time_stopped_s.
-inline constexpr double kStoppedSpeed = 0.005;
 
 /// @brief What a commanded run did against its command (paper Fig. 1's loop): the timeline's
 /// reference pose and twist, the body's twist and the controller's wrench at every sample,
@@ -23,6 +22,7 @@ class CommandRecorder final : public RunObserver, public TimelineColumns {
  public:
   /// The source must outlive the recorder.
   explicit CommandRecorder(const CommandedMotion& source) : source_(source) {}
+  void on_start() override;
   void on_sample(const RunSample& sample) override;
   std::string csv_header() const override;
   void append_fields(std::string& out, const RunSample& sample) const override;

@@ -7,21 +7,21 @@
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/sim/body_planner.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/sim/stability_monitor.hpp"
 
 namespace crawlsim {
 
 struct KernelAreas;
 
-/// Room [m] the guard keeps between the body's stopping distance and the nearest margin.
-inline constexpr double kGuardMargin = 0.01;
 
 /// @brief The run-time guard of a commanded motion (docs/model.md, "Body-motion planner"): the
 /// room ahead is the smallest kinematic margin of the stance feet along the predicted path and
 /// the CoM's distance to the support boundary; the body's stopping distance is the reference's
 /// lead over the CoM plus v²/(2·a_b) + v·(2/ω + 2·T) + kGuardMargin with v = max(|v_body|,
-/// |v_ref|) (a_b the source's braking deceleration, ω the controller's natural frequency — the
-/// body lags a braking reference by about v·2/ω — and T its period). It stops the body (the reference clock held, CommandedMotion::set_progress_target)
+/// |v_ref|) (a_b the source's braking deceleration, fed forward to the controller; ω its
+/// natural frequency: v·2/ω bounds the body's lag behind a braking reference with room to
+/// spare; T its period). Conservative: it stops early rather than late. It stops the body (the reference clock held, CommandedMotion::set_progress_target)
 /// when the room is within the stopping distance and either a leg is in the air — the margins
 /// would run out before it lands — or the gait found no leg to lift at this tick; it resumes
 /// once a leg has landed since the stop and the room exceeds the stopping distance at the
@@ -47,9 +47,8 @@ class MotionGuard final : public BodyPlanner {
   double arc_step_;
   std::shared_ptr<const KernelAreas> areas_;
   bool stopped_ = false;
-  int transfers_at_stop_ = 0;
-  int transfers_seen_ = 0;
-  bool was_in_air_ = false;
+  int lifts_seen_ = 0, landings_at_stop_ = 0;
+  double last_lift_t_ = -1.0;  ///< the lift instant of the last transfer seen [s]
 };
 
 }  // namespace crawlsim

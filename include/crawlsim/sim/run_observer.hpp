@@ -25,6 +25,8 @@ struct RunSample {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  /// A run begins (Simulator::start): an observer the caller keeps over runs starts afresh.
+  virtual void on_start() {}
   virtual void on_sample(const RunSample&) {}
   virtual void on_event(const RunEvent&) {}
 };
