@@ -76,6 +76,8 @@ int cmd_commands(const std::vector<std::string>& args) {
   params.seed = parse_seed(vm["seed"].as<std::string>());
   bounded_option(vm, "duration", limits::kMinDuration, limits::kMaxDuration, params.duration);
   const std::string out = vm["out"].as<std::string>();
+  if (std::filesystem::path(out).extension() != ".csv")
+    throw UsageError("crawlsim commands: --out must end in .csv (simulate --motion reads a command stream by its extension)");
   if (out.empty() || out.back() == '/') throw UsageError("--out must name the stream file (FILE.csv), not a folder: " + out);
   const std::string csv = command_stream_to_csv(joystick_stream(params));
   parse_command_stream(csv, out);

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -10,6 +11,24 @@
 #include "run_options.hpp"
 
 namespace crawlsim::cli {
+
+namespace {
+
+/// An input given as a file that is one of the files simulate writes would be lost.
+void refuse_overwriting_inputs(const po::variables_map& vm, const std::string& out) {
+  namespace fs = std::filesystem;
+  for (const char* option : {"robot", "motion", "gait", "terrain"}) {
+    if (!vm.count(option)) continue;
+    const std::string input = vm[option].as<std::string>();
+    std::error_code ec;
+    for (const char* name : {"timeline.csv", "events.jsonl", "summary.json", "run.svg", "gait.svg"})
+      if (fs::exists(input, ec) && fs::exists(out + "/" + name, ec) && fs::equivalent(input, out + "/" + name, ec))
+        throw UsageError(std::string("--") + option + " " + input + " is a file simulate writes into --out " + out +
+                         ": give another --out folder or move the file");
+  }
+}
+
+}  // namespace
 
 int cmd_simulate(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim simulate options");
@@ -39,6 +58,7 @@ int cmd_simulate(const std::vector<std::string>& args) {
   }
   if (!vm.count("out")) throw UsageError("crawlsim simulate: --out DIR is required (see --help)");
   const RunInputs in = read_run_inputs(vm, "crawlsim simulate");
+  refuse_overwriting_inputs(vm, vm["out"].as<std::string>());
   RunResult r = run_inputs(in);
   const nlohmann::json config = in.config();
   const std::string out = vm["out"].as<std::string>();
@@ -50,6 +70,10 @@ int cmd_simulate(const std::vector<std::string>& args) {
   ensure_directory(out);
   write_files_atomic(files);
   if (!vm.count("svg")) remove_run_drawings(out);
+  if (!r.command.is_null() && !r.command.value("reached_end", false))
+    std::cerr << "crawlsim: warning: the command did not reach its end: the planner held the body (reference clock at "
+              << format_double(r.command.value("reference_clock_s", 0.0), "%.2f") << " s of the run's "
+              << format_double(r.end_time, "%.2f") << " s; summary.json#/command)\n";
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_label(in) << ", " << r.transfers << " transfers, " << r.end_time << " s";
     if (!r.command.is_null() && !r.command.value("reached_end", false))

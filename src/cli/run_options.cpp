@@ -11,6 +11,7 @@
 #include "crawlsim/io/command_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
+#include "crawlsim/robot/eroded_reach.hpp"
 #include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/sim/motion_guard.hpp"
 #include "crawlsim/io/terrain_config.hpp"
@@ -115,6 +116,13 @@ void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
     bounded_option(vm, "duration", limits::kMinDuration, limits::kMaxDuration, in.motion.duration);
   }
   in.start_crab_angle = CommandedMotion(in.robot.model, *reference).start_crab_angle_B();
+  if (!in.guard) return;
+  try {
+    with_eroded_reach(in.robot.model, transfer_deviation_bound(in.robot.model));
+  } catch (const UsageError& e) {
+    throw ConfigError(in.robot.file, "/controller/max_acceleration",
+                      std::string(e.what()) + " (docs/model.md, \"Planning margin\"; or run --planner none)");
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/report/run_data.hpp"
@@ -104,8 +105,10 @@ std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSu
   v.fit();
   const double size = v.size;
   SvgWriter run(size + 260, v.plot_h + 110, "crawlsim run: top view");
-  const std::string title = std::string(summary.success ? "Run succeeded" : "Run failed") + " — " + summary.motion_type + " at " +
-                            f2(summary.speed) + " m/s, " + summary.gait_mode + " gait, " + f2(summary.end_time) + " s";
+  const bool fig12 = parse_motion_type(summary.motion_type).has_value();
+  const std::string motion = fig12 ? summary.motion_type + " at " + f2(summary.speed) + " m/s" : "commanded " + summary.motion_type;
+  const std::string title = std::string(summary.success ? "Run succeeded" : "Run failed") + " — " + motion + ", " +
+                            summary.gait_mode + " gait, " + f2(summary.end_time) + " s";
   run.text((size + 260) / 2, 28, title, 15, "middle", "#222", true);
   if (summary.terrain)
     draw_terrain(run, *summary.terrain, Vec2(v.xmin - v.pad, v.ymin - v.pad), Vec2(v.xmax + v.pad, v.ymax + v.pad),

@@ -169,6 +169,15 @@ case_ 2 "the run's last event is not its end" draw "$tmp/in/cut-events"
 case_ 2 "the run's last event is not its end" draw "$tmp/in/cut-empty-events"
 case_ 2 "the run's last event is not its end" explain --run "$tmp/in/cut-events" --decision 1 --out OUT
 case_ 2 "unexpected argument 'extra'" --version extra
+# commanded runs: explain refuses them, commands writes only .csv, simulate never overwrites its inputs
+"$bin" simulate --motion "$src/configs/motions/mission.json" --duration 1 --out "$tmp/cmd" -q 2>/dev/null
+case_ 2 "is a commanded run (segments); explain replays runs of Fig. 12's motions" explain --run "$tmp/cmd" --decision 1 --out OUT
+case_ 2 "--out must end in .csv" commands --seed 1 --out OUT/s.txt
+case_ 2 "--planner applies to commanded motions" simulate --planner guard --out OUT
+case_ 2 "--speed applies to Fig. 12's motions" simulate --motion "$src/configs/motions/mission.json" --speed 0.3 --out OUT
+case_ 2 "needs a motion known in advance" simulate --motion "$src/configs/motions/mission.json" --gait periodic --out OUT
+cp "$src/configs/motions/joystick-seed1.csv" "$tmp/cmd/timeline.csv"
+case_ 2 "is a file simulate writes into --out" simulate --motion "$tmp/cmd/timeline.csv" --out "$tmp/cmd"
 # a temporary file that a killed crawlsim left (kill -9 between write and rename) goes at the next write
 mkdir -p "$tmp/stale" && "$bin" simulate --speed 0.3 --duration 1 --out "$tmp/stale" -q
 stale_pid=999999; while kill -0 "$stale_pid" 2>/dev/null; do stale_pid=$((stale_pid - 1)); done
