@@ -8,6 +8,8 @@
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/motion/moving_mass.hpp"
 #include "crawlsim/io/command_config.hpp"
+#include "crawlsim/geometry/support_pattern.hpp"
+#include "crawlsim/sim/body_shift.hpp"
 #include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/sim/motion_guard.hpp"
 #include "crawlsim/sim/simulator.hpp"
@@ -199,6 +201,10 @@ TEST_CASE("the guard stops a commanded body before a margin runs out, and resume
     for (const nlohmann::json& e : run.events) {
       if (e.at("event") == "touchdown" && stopped) landed = true;
       if (e.at("event") != "planner") continue;
+      if (e.at("action") == "shift") {
+        CHECK(stopped);  // a shift moves a stopped body, with every foot down
+        continue;
+      }
       if (e.at("action") == "stop") {
         CHECK_FALSE(stopped);
         stopped = true;
@@ -242,4 +248,27 @@ TEST_CASE("a commanded Simulator with its guard and recorder runs twice with ide
   GaitParams periodic;
   periodic.mode = GaitMode::Periodic;
   CHECK_THROWS_AS(Simulator(robot, source, 6.0, periodic), std::invalid_argument);
+}
+
+TEST_CASE("a body shift keeps every foot in reach and brings the CoM inside the other feet's triangle", "[sim][guard]") {
+  const RobotModel robot = default_robot().model;
+  SimState s;
+  s.feet_W = robot.initial_feet_B(0.0);  // B = W at the start
+  for (LegId leg : kAllLegs) s.contact[leg] = true;
+  const double reach_margin = 0.02, support_margin = 0.03;
+  for (LegId leg : kAllLegs) {
+    const auto target = body_shift_target(robot, s, 0.0, leg, reach_margin, support_margin);
+    REQUIRE(target.has_value());
+    const Pose2 pose{*target - robot.com_B, 0.0};  // yaw 0: B's origin is the CoM minus com_B
+    for (LegId j : kAllLegs)  // every foot at least the margin inside its area (less rounding)
+      CHECK(robot.leg(j).area.inner_distance_B(pose.to_body(s.foot_W(j))) >= reach_margin - 1e-12);
+    std::vector<Vec2> others;
+    for (LegId j : kAllLegs)
+      if (j != leg) others.push_back(s.foot_W(j));
+    CHECK(supports(others, *target, support_margin - 1e-12));
+  }
+  // Feet spread so far that no CoM keeps all four in reach: nothing to shift to.
+  SimState wide = s;
+  wide.feet_W[LegId::LF] += Vec2(0.6, 0.0);
+  CHECK_FALSE(body_shift_target(robot, wide, 0.0, LegId::RR, reach_margin, support_margin).has_value());
 }

@@ -162,7 +162,8 @@ RunResult run_inputs(const RunInputs& in) {
   const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
   CommandedMotion source(in.robot.model, *reference);
   CommandRecorder recorder(source);
-  MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get());
+  MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get(), transfer_deviation_bound(in.robot.model),
+                    com_deviation_bound(in.robot.model));
   SimOptions options = in.options;
   if (in.guard) {
     options.planner = &guard;

@@ -66,6 +66,8 @@ CommandedMotion::CommandedMotion(const RobotModel& robot, const MotionReference&
 
 void CommandedMotion::reset() {
   k_ = 0;
+  offset_from_W_ = offset_to_W_ = Vec2(0.0, 0.0);
+  shift_start_ = shift_end_ = 0.0;
   tau_ = 0.0;
   rate_ = rate_target_ = 1.0;
   period_state_ = BodyState{};
@@ -91,7 +93,25 @@ ReferenceSample CommandedMotion::reference_at(double t) const {
   r.yaw_rate = rate_ * c.yaw_rate;
   r.a_W = rate_ * rate_ * c.a_W + rate_dot_ * c.v_W;
   r.yaw_acc = rate_ * rate_ * c.yaw_acc + rate_dot_ * c.yaw_rate;
+  const Vec2 d = offset_to_W_ - offset_from_W_;
+  if (t >= shift_end_) {
+    r.com_W += offset_to_W_;
+  } else if (t > shift_start_) {
+    const double T = shift_end_ - shift_start_, u = (t - shift_start_) / T;
+    r.com_W += offset_from_W_ + (u * u * (3.0 - 2.0 * u)) * d;
+    r.v_W += (6.0 * u * (1.0 - u) / T) * d;
+    r.a_W += (6.0 * (1.0 - 2.0 * u) / (T * T)) * d;
+  } else {
+    r.com_W += offset_from_W_;
+  }
   return r;
+}
+
+void CommandedMotion::shift_by(const Vec2& offset_W, double duration_s) {
+  offset_from_W_ = offset_to_W_;
+  offset_to_W_ += offset_W;
+  shift_start_ = horizon();
+  shift_end_ = shift_start_ + duration_s;
 }
 
 void CommandedMotion::set_progress_target(double rate) { rate_target_ = std::clamp(rate, 0.0, 1.0); }

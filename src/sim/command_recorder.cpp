@@ -13,6 +13,12 @@ void CommandRecorder::on_start() {
   started_ = false;
   last_t_ = last_ref_speed_ = last_speed_ = 0.0;
   ref_distance_ = max_error_ = stopped_ = 0.0;
+  shifts_ = 0;
+}
+
+void CommandRecorder::on_event(const RunEvent& event) {
+  if (const auto* e = std::get_if<OtherEvent>(&event))
+    if (e->json.value("event", "") == "planner" && e->json.value("action", "") == "shift") ++shifts_;
 }
 
 void CommandRecorder::on_sample(const RunSample& sample) {
@@ -58,7 +64,7 @@ nlohmann::json CommandRecorder::summary(const RunResult& r) const {
                         {"max_tracking_error_m", max_error_},
                         {"time_stopped_s", stopped_},
                         {"controller_limited_periods", source_.limited_periods()},
-                        {"body_shifts", 0},
+                        {"body_shifts", shifts_},
                         {"clamps", 0}};
 }
 

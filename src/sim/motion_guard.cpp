@@ -3,20 +3,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/gait/path_frame.hpp"
+#include "crawlsim/sim/body_shift.hpp"
 
 namespace crawlsim {
 
-MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain)
+MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain,
+                         double reach_margin_m, double support_margin_m)
     : robot_(robot), source_(source), monitor_(robot, source, terrain), arc_step_(gait.arc_sample_step),
-      areas_(std::make_shared<KernelAreas>(robot)) {}
+      areas_(std::make_shared<KernelAreas>(robot)), reach_margin_m_(reach_margin_m), support_margin_m_(support_margin_m) {}
 
 MotionGuard::~MotionGuard() = default;
 
 void MotionGuard::reset() {
-  stopped_ = false;
+  stopped_ = shifted_ = false;
+  idle_ticks_ = 0;
   landings_at_stop_ = lifts_seen_ = 0;
   last_lift_t_ = -1.0;
 }
@@ -60,15 +64,46 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
     const double stop = stopping_distance(s.t, source_.reference_at(s.t).v_W.norm());
     if (room_m > stop || !(in_air || no_lift)) return std::nullopt;
     stopped_ = true;
+    shifted_ = false;
+    idle_ticks_ = 0;
     landings_at_stop_ = landings;
     source_.set_progress_target(0.0);
     return PlannerIntervention{"stop", where(stop) + (in_air ? " before the leg in the air lands" : " and no leg could be lifted")};
   }
-  const double cruise = source_.commanded_at(s.t).v_W.norm();
-  if (in_air || landings == landings_at_stop_ || room_m <= stopping_distance(s.t, cruise)) return std::nullopt;
+  if (!in_air && s.tick_due && !gait.lift) {
+    if (auto i = shift(s)) return i;
+  } else {
+    idle_ticks_ = 0;
+  }
+  if (in_air || landings == landings_at_stop_ || room_m <= stopping_distance(s.t, 0.0) + kGuardMargin) return std::nullopt;
   stopped_ = false;
   source_.set_progress_target(1.0);
   return PlannerIntervention{"resume", "a leg has landed and the room ahead (" + format_double(room_m, "%.3f") + " m) exceeds the stopping distance"};
+}
+
+std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
+  const BodyState b = source_.state_at(s.t);
+  if (shifted_ || source_.shifting(s.t) || Vec2(b.v_com_W.x(), b.v_com_W.y()).norm() >= kStoppedSpeed) return std::nullopt;
+  if (++idle_ticks_ < kShiftIdleTicks) return std::nullopt;
+  const MotionProfile& path = source_.path_ahead();
+  const BasicPathFrame<filtered::FT> frame(robot_, path, path.path_length(s.t), arc_step_, &areas_->filtered_areas);
+  std::optional<LegId> leg;
+  double km_min = 0.0;
+  for (LegId j : kAllLegs) {
+    const double km = frame.km_double(j, s.foot_W(j));
+    if (!leg || km < km_min) std::tie(leg, km_min) = std::make_pair(j, km);
+  }
+  shifted_ = true;
+  const auto target = body_shift_target(robot_, s, b.yaw, *leg, reach_margin_m_,
+                                        robot_.safety_margin + support_margin_m_ + kGuardMargin);
+  if (!target) return std::nullopt;
+  const Vec2 offset = *target - source_.com_at(s.t);
+  const double duration = std::max(kMinShiftDuration, std::sqrt(6.0 * offset.norm() / source_.braking_deceleration()));
+  source_.shift_by(offset, duration);
+  return PlannerIntervention{"shift", "no leg lifted for " + std::to_string(kShiftIdleTicks) + " ticks: the body moves " +
+                                          format_double(offset.norm(), "%.3f") + " m in " + format_double(duration, "%.2f") +
+                                          " s so that " + std::string(leg_name(*leg)) + " (KM " + format_double(km_min, "%.3f") +
+                                          " m) can lift"};
 }
 
 }  // namespace crawlsim

@@ -66,4 +66,9 @@ inline constexpr double kGuardMargin = 0.01;
 /// A commanded body slower than this [m/s] counts as stopped in summary.json's time_stopped_s.
 inline constexpr double kStoppedSpeed = 0.005;
 
+/// The guard shifts a body that has stood this many control ticks with no leg lifted, over at
+/// least kMinShiftDuration [s].
+inline constexpr int kShiftIdleTicks = 20;
+inline constexpr double kMinShiftDuration = 0.3;
+
 }  // namespace crawlsim

@@ -51,6 +51,12 @@ class CommandedMotion final : public MotionSource {
   /// period on, never faster than a deceleration of a_max/2 along the reference allows.
   void set_progress_target(double rate);
   double progress_rate() const { return rate_; }
+  /// A body shift (a discontinuous gait phase): from the next controller period on, the
+  /// reference moves by `offset_W` [m] rest to rest (smoothstep, in `duration_s`) and keeps
+  /// the offset after it — the command goes on from where the shift put the body.
+  void shift_by(const Vec2& offset_W, double duration_s);
+  /// True while a shift moves the reference at t.
+  bool shifting(double t) const { return t < shift_end_; }
   /// The reference clock τ at t ∈ [now, horizon] [s] (t itself while the rate stays 1).
   double reference_clock(double t) const { return tau_ + rate_ * std::max(0.0, t - period_start(k_)); }
   /// When the reference comes to rest for good, on its own clock [s] (+inf: never).
@@ -80,6 +86,8 @@ class CommandedMotion final : public MotionSource {
   long k_ = 0;              ///< the current controller period: [k·T, (k + 1)·T)
   double tau_ = 0.0;        ///< the reference clock at k·T [s]
   double rate_ = 1.0, rate_target_ = 1.0;  ///< dτ/dt over the period, and where it goes
+  Vec2 offset_from_W_{0.0, 0.0}, offset_to_W_{0.0, 0.0};  ///< the reference's shift [m]
+  double shift_start_ = 0.0, shift_end_ = 0.0;            ///< [s]
   BodyState period_state_;  ///< the body at k·T
   double period_distance_ = 0.0;  ///< CoM path length at k·T [m]
   ControlOutput held_;

@@ -24,6 +24,7 @@ class CommandRecorder final : public RunObserver, public TimelineColumns {
   explicit CommandRecorder(const CommandedMotion& source) : source_(source) {}
   void on_start() override;
   void on_sample(const RunSample& sample) override;
+  void on_event(const RunEvent& event) override;
   std::string csv_header() const override;
   void append_fields(std::string& out, const RunSample& sample) const override;
   /// The `command` block for a run that ended as `r` says.
@@ -34,6 +35,7 @@ class CommandRecorder final : public RunObserver, public TimelineColumns {
   bool started_ = false;
   double last_t_ = 0.0, last_ref_speed_ = 0.0, last_speed_ = 0.0;
   double ref_distance_ = 0.0, max_error_ = 0.0, stopped_ = 0.0;
+  int shifts_ = 0;
 };
 
 }  // namespace crawlsim
