@@ -103,11 +103,13 @@ add_library(crawlsim_core STATIC
   src/io/run_writer.cpp
   src/io/limits.cpp
   src/io/line_files.cpp
+  src/io/run_reader.cpp
   src/theory/vmax.cpp
   src/theory/directional_vmax.cpp
   src/experiment/grid.cpp
   src/experiment/sweep_spec.cpp
   src/experiment/run_record.cpp
+  src/experiment/max_velocity_record.cpp
   src/experiment/sweep_tables.cpp
   src/experiment/sweep.cpp
   src/experiment/checkpoint.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// events.jsonl through explain's reader (decision by number and by time) in a run folder whose
-// summary.json is valid.
+// events.jsonl through its record's reader (every event it reads writes a line that reads back
+// as the same line) and through explain's reader (decision by number and by time) in a run
+// folder whose summary.json is valid.
+#include <cstdlib>
 #include <fstream>
 
 #include "crawlsim/gait/gait_params.hpp"
@@ -8,6 +10,7 @@
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/io/run_reader.hpp"
 #include "crawlsim/report/explain.hpp"
 #include "fuzz_common.hpp"
 
@@ -24,10 +27,31 @@ std::string run_folder() {
   }();
   return dir;
 }
+
+void round_trip(const std::string& text) {
+  crawlsim::for_each_event(text, "events.jsonl", [](const crawlsim::RunEvent& e, const std::string&) {
+    const std::string once = crawlsim::event_line(e);
+    std::string twice;
+    try {
+      crawlsim::for_each_event(once, "events.jsonl", [&](const crawlsim::RunEvent& back, const std::string&) {
+        twice = crawlsim::event_line(back);
+        return true;
+      });
+    } catch (const crawlsim::ConfigError&) {
+      std::abort();  // a line event_line wrote is read back
+    }
+    if (twice != once) std::abort();
+    return true;
+  });
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return crawlsim::fuzz::run_one(data, size, [](const std::string& text) {
+    try {
+      round_trip(text);
+    } catch (const crawlsim::ConfigError&) {
+    }
     const std::string dir = run_folder();
     crawlsim::fuzz::scratch_file("events.jsonl", text);
     try {

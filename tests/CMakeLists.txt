@@ -15,6 +15,7 @@ add_executable(crawlsim_tests
   test_terrain.cpp
   test_sim_loop.cpp
   test_leg_kinematics.cpp
+  test_records.cpp
   sim_fixture.hpp
   timeline_table.hpp
 )

@@ -8,27 +8,14 @@
 
 #include "crawlsim/core/angle.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/experiment/max_velocity_record.hpp"
+#include "crawlsim/io/line_files.hpp"
 
 namespace crawlsim {
 
 namespace {
 std::string fmt(double v) { return format_double(v, "%.10g"); }
 std::string fmt17(double v) { return format_double(v, "%.17g"); }
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-std::string actuator_columns(const RunRecord* r) {
-  if (!r || !r->actuators) return std::string(7, ',');
-  const ActuatorEnvelope& a = *r->actuators;
-  const bool f = a.forces, j = a.joints, fj = a.forces && a.joints;
-  auto col = [](bool on, double v) { return "," + (on ? fmt(v) : std::string()); };
-  return col(f, a.peak_normal_force_N) + col(f, a.max_friction_coefficient) + col(fj, a.peak_torque_Nm[0]) +
-         col(fj, a.peak_torque_Nm[1]) + col(fj, a.peak_torque_Nm[2]) + col(j, a.peak_joint_speed_rad_s) +
-         col(fj, a.peak_power_W);
-}
 }  // namespace
 
 namespace {
@@ -48,7 +35,7 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
     const RunSpec& s = runs[static_cast<std::size_t>(r.id)];
     out += std::to_string(r.id) + "," + motion_type_name(spec.motion) + "," + gait_mode_name(s.gait) + "," +
            format_shortest(s.param) + "," + (s.direction > 0 ? "left" : "right") + "," + terrain_columns(spec, s) +
-           std::to_string(s.start) + "," + format_shortest(s.speed) + "," + (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_text(r.reason) + "," + r.leg + "," +
+           std::to_string(s.start) + "," + format_shortest(s.speed) + "," + (r.success ? "1" : "0") + "," + fmt17(r.end_time) + "," + csv_quoted(r.reason) + "," + r.leg + "," +
            std::to_string(r.transfers) + "," + fmt17(r.distance) + "," + fmt17(r.min_margin) + "\n";
   }
   return out;
@@ -107,17 +94,28 @@ Cells cells_of(const SweepSpec& spec, const std::vector<RunSpec>& runs, const st
   return cells;
 }
 
-std::string cell_columns(const SweepSpec& spec, const CellKey& key) {
-  const double param = spec.params[key.param_index];
-  return motion_type_name(spec.motion) + "," + gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]) + "," +
-         fmt(param) + (spec.motion == MotionType::Crab ? "," + fmt(param * 180.0 / kPi) : std::string()) + "," +
-         (key.direction > 0 ? "left" : "right") +
-         (spec.terrain.generated() ? "," + fmt(spec.terrain.densities[static_cast<std::size_t>(key.density_index)]) : std::string());
+SweepCell cell_of(const SweepSpec& spec, const CellKey& key) {
+  SweepCell c;
+  c.motion = motion_type_name(spec.motion);
+  c.gait = gait_mode_name(spec.gaits[static_cast<std::size_t>(key.gait_index)]);
+  c.direction = key.direction > 0 ? "left" : "right";
+  c.param = spec.params[key.param_index];
+  c.crab_angle_deg = c.param * 180.0 / kPi;
+  if (spec.terrain.generated()) c.density = spec.terrain.densities[static_cast<std::size_t>(key.density_index)];
+  return c;
 }
 
-std::string cell_header(const SweepSpec& spec) {
-  return "motion,gait," + std::string(spec.motion == MotionType::Crab ? "crab_angle_rad,crab_angle_deg" : "radius_m") +
-         ",direction" + (spec.terrain.generated() ? ",terrain_density" : "");
+/// The actuator peaks of a run (NaN where not computed).
+std::array<double, 7> actuator_values(const RunRecord* r) {
+  std::array<double, 7> v;
+  v.fill(kNoActuatorValue);
+  if (!r || !r->actuators) return v;
+  const ActuatorEnvelope& a = *r->actuators;
+  const bool f = a.forces, j = a.joints, fj = a.forces && a.joints;
+  const auto on = [](bool b, double x) { return b ? x : kNoActuatorValue; };
+  return {on(f, a.peak_normal_force_N), on(f, a.max_friction_coefficient), on(fj, a.peak_torque_Nm[0]),
+          on(fj, a.peak_torque_Nm[1]),  on(fj, a.peak_torque_Nm[2]),       on(j, a.peak_joint_speed_rad_s),
+          on(fj, a.peak_power_W)};
 }
 
 }  // namespace
@@ -134,39 +132,41 @@ double quantile(std::vector<double> values, double p) {
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
                              const std::vector<RunRecord>& records, std::optional<double> vmax,
                              const std::vector<std::optional<double>>& vmax_alpha) {
-  const bool many = spec.starts.count > 1 || (spec.terrain.generated() && spec.terrain.seeds > 1);
-  std::string out = cell_header(spec) +
-                    ",max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
-                    "ratio_to_vmax,vmax_eq4_mps" + std::string(vmax_alpha.empty() ? "" : ",vmax_alpha_mps") +
-                    ",peak_normal_force_N,max_friction_coefficient,peak_torque_hip_yaw_Nm,"
-                    "peak_torque_hip_pitch_Nm,peak_torque_knee_Nm,peak_joint_speed_rad_s,peak_power_W" +
-                    std::string(many ? ",samples,max_success_speed_min_mps,max_success_speed_q1_mps,"
-                                       "max_success_speed_median_mps,max_success_speed_q3_mps,max_success_speed_max_mps"
-                                     : "") + "\n";
+  MaxVelocityTable table;
+  table.crab = spec.motion == MotionType::Crab;
+  table.density = spec.terrain.generated();
+  table.vmax_alpha = !vmax_alpha.empty();
+  table.spread = spec.starts.count > 1 || (spec.terrain.generated() && spec.terrain.seeds > 1);
   for (const auto& [key, starts] : cells_of(spec, runs, records)) {
     std::vector<double> bests;
     for (const auto& [k, list] : starts) bests.push_back(curve_of(list).best);
     const StartCurve c = curve_of(starts.begin()->second);
-    std::string ratio = vmax ? fmt(c.best / *vmax) : std::string(), alpha_col;
-    if (!vmax_alpha.empty()) {
-      const auto& va = vmax_alpha[key.param_index];
-      ratio = va ? fmt(c.best / *va) : std::string();
-      alpha_col = "," + (va ? fmt(*va) : std::string());
+    MaxVelocityRow r;
+    static_cast<SweepCell&>(r) = cell_of(spec, key);
+    r.max_success = c.best;
+    r.max_contiguous = c.contiguous;
+    if (c.any_fail) r.first_failure_speed = c.first_fail;
+    r.first_failure_reason = c.first_reason;
+    if (vmax) r.ratio_to_vmax = c.best / *vmax;
+    r.vmax = vmax.value_or(0.0);
+    if (table.vmax_alpha) {
+      r.vmax_alpha = vmax_alpha[key.param_index];
+      r.ratio_to_vmax = r.vmax_alpha ? std::optional<double>(c.best / *r.vmax_alpha) : std::nullopt;
     }
-    out += cell_columns(spec, key) + "," + fmt(c.best) + "," + fmt(c.contiguous) + "," +
-           (c.any_fail ? fmt(c.first_fail) : std::string()) + "," + csv_text(c.first_reason) + "," + ratio + "," +
-           (vmax ? fmt(*vmax) : std::string()) + alpha_col + actuator_columns(c.fastest);
-    if (many) {
-      out += "," + std::to_string(bests.size());
-      for (double p : {0.0, 0.25, 0.5, 0.75, 1.0}) out += "," + fmt(quantile(bests, p));
+    r.actuators = actuator_values(c.fastest);
+    if (table.spread) {
+      r.starts = static_cast<int>(bests.size());
+      r.spread = std::array<double, 5>{quantile(bests, 0.0), quantile(bests, 0.25), quantile(bests, 0.5),
+                                       quantile(bests, 0.75), quantile(bests, 1.0)};
     }
-    out += "\n";
+    table.rows.push_back(std::move(r));
   }
-  return out;
+  return max_velocity_text(table);
 }
 
 std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, const std::vector<RunRecord>& records) {
-  std::string out = cell_header(spec) + ",speed_mps,samples,successes,success_rate\n";
+  const bool crab = spec.motion == MotionType::Crab, density = spec.terrain.generated();
+  std::string out = sweep_cell_header(crab, density) + ",speed_mps,samples,successes,success_rate\n";
   for (const auto& [key, starts] : cells_of(spec, runs, records)) {
     std::map<double, std::pair<int, int>> by_speed;
     for (const auto& [k, list] : starts)
@@ -175,9 +175,12 @@ std::string success_rate_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
         ++n;
         ok += r->success ? 1 : 0;
       }
-    for (const auto& [v, counts] : by_speed)
-      out += cell_columns(spec, key) + "," + fmt(v) + "," + std::to_string(counts.first) + "," + std::to_string(counts.second) +
+    const SweepCell cell = cell_of(spec, key);
+    for (const auto& [v, counts] : by_speed) {
+      append_sweep_cell(out, cell, crab, density);
+      out += "," + fmt(v) + "," + std::to_string(counts.first) + "," + std::to_string(counts.second) +
              "," + fmt(static_cast<double>(counts.second) / counts.first) + "\n";
+    }
   }
   return out;
 }

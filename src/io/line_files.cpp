@@ -127,6 +127,13 @@ std::optional<double> CsvTable::number_in_or_empty(std::size_t row, std::size_t 
   return number_in(row, col, lo, hi, unit);
 }
 
+std::string csv_quoted(const std::string& cell) {
+  if (cell.find_first_of(",\"\n") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 void for_each_jsonl(const std::string& text, const std::string& path, const std::function<bool(const JsonLine&)>& visit) {
   std::istringstream in(text);
   std::string line;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <variant>
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/core/tolerances.hpp"
@@ -9,7 +10,7 @@
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
-#include "crawlsim/io/line_files.hpp"
+#include "crawlsim/io/run_reader.hpp"
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/io/terrain_config.hpp"
@@ -21,12 +22,6 @@ namespace {
 
 std::string f3(double v) { return format_double(v, "%.3f"); }
 
-LegId event_leg(const JsonNode& e, const std::string& key) {
-  const JsonNode n = e.at(key);
-  const auto leg = parse_leg(n.as_string());
-  if (!leg) n.fail("unknown leg name (expected LF, RF, RR or LR)");
-  return *leg;
-}
 StartStance start_stance(const JsonNode& start, const RobotModel& robot) {
   StartStance stance;
   stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
@@ -94,32 +89,31 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   std::array<Vec2, kLegCount> feet = in.feet_W;
   bool done = false;  // every line is still read, so that a malformed one is reported
   double last_event_t = 0.0;
-  std::string last_kind, last_where;
-  for_each_jsonl(read_input_file(events_path), events_path, [&](const JsonLine& l) {
-    const JsonNode e(l.value, l.where(events_path), "");
-    const std::string kind = e.string("event");
-    last_kind = kind;
-    last_where = l.where(events_path);
-    const double t = e.number_in("t", 0.0, limits::kMaxDuration);
+  bool ended = false;  // the last event is the run's end
+  std::string last_where;
+  for_each_event(read_input_file(events_path), events_path, [&](const RunEvent& e, const std::string& where) {
+    ended = std::holds_alternative<EndEvent>(e);
+    last_where = where;
+    const double t = event_time(e);
     last_event_t = std::max(last_event_t, t);
     if (done) return true;
-    if (kind == "touchdown") {
-      feet[static_cast<std::size_t>(index(event_leg(e, "leg")))] = limits::world_point(e.at("at"));
-    } else if (kind == "decision") {
+    if (const auto* touchdown = std::get_if<TouchdownEvent>(&e)) {
+      feet[static_cast<std::size_t>(index(touchdown->leg))] = touchdown->at_W;
+    } else if (const auto* d = std::get_if<DecisionEvent>(&e)) {
       ++count;
       if ((decision && count == *decision) || (time && t <= *time + kEventTimeSlack)) {
         in.t = t;
-        in.lt = event_leg(e, "LT");
+        in.lt = d->decision->lt;
         in.feet_W = feet;
         found = true;
-        found_where = l.where(events_path);
+        found_where = where;
         done = decision.has_value();
       }
       done = done || (time && t > *time + kEventTimeSlack);
     }
     return true;
   });
-  if (last_kind != "success" && last_kind != "failure")
+  if (!ended)
     throw ConfigError(last_where.empty() ? events_path : last_where, "",
                       "the run's last event is not its end (success or failure): a truncated or edited file?");
   if (!found)

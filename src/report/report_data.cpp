@@ -21,89 +21,10 @@ namespace crawlsim {
 
 namespace {
 
-constexpr double kMaxReportVmax = 1e6;
-constexpr double kMaxActuatorValue = 1e12;
+constexpr double kMaxReportVmax = kMaxRecordedVmax;
 constexpr std::size_t kMaxCurvePoints = 3600;
 
-constexpr std::array<const char*, 7> kActuatorColumns{
-    "peak_normal_force_N",   "max_friction_coefficient", "peak_torque_hip_yaw_Nm", "peak_torque_hip_pitch_Nm",
-    "peak_torque_knee_Nm",   "peak_joint_speed_rad_s",   "peak_power_W"};
-
-std::string gait_cell(const CsvTable& csv, std::size_t row, std::size_t col) {
-  const std::string& g = csv.text(row, col);
-  if (!parse_gait_mode(g)) csv.fail(row, col, "expected wave, random or periodic, found \"" + g + "\"");
-  return g;
-}
-
 }  // namespace
-
-std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std::string& motion) {
-  const CsvTable csv = CsvTable::load(path);
-  const bool crab = csv.has_column("crab_angle_rad");
-  const std::size_t c_param = csv.column(crab ? "crab_angle_rad" : "radius_m");
-  const std::size_t c_gait = csv.column("gait"), c_dir = csv.column("direction"), c_max = csv.column("max_success_speed_mps"),
-                    c_cont = csv.column("max_contiguous_speed_mps"), c_reason = csv.column("first_failure_reason"),
-                    c_motion = csv.column("motion"), c_vmax = csv.column("vmax_eq4_mps");
-  std::optional<std::size_t> c_alpha;
-  if (csv.has_column("vmax_alpha_mps")) c_alpha = csv.column("vmax_alpha_mps");
-  std::array<std::optional<std::size_t>, kActuatorColumns.size()> c_act;
-  for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-    if (csv.has_column(kActuatorColumns[k])) c_act[k] = csv.column(kActuatorColumns[k]);
-  constexpr std::array<const char*, 5> kSpread{"max_success_speed_min_mps", "max_success_speed_q1_mps",
-                                                "max_success_speed_median_mps", "max_success_speed_q3_mps",
-                                                "max_success_speed_max_mps"};
-  const bool spread = csv.has_column("samples");
-  const bool has_density = csv.has_column("terrain_density");
-  const std::size_t c_density = has_density ? csv.column("terrain_density") : 0;
-  std::array<std::size_t, 5> c_spread{};
-  std::size_t c_starts = 0;
-  if (spread) {
-    c_starts = csv.column("samples");
-    for (std::size_t k = 0; k < 5; ++k) c_spread[k] = csv.column(kSpread[k]);
-  }
-  if (csv.rows() == 0) throw ConfigError(path, "", "no rows after the header (an unfinished or truncated sweep?)");
-  std::vector<MaxVelocityRow> rows;
-  std::map<std::tuple<std::string, double, std::string, double>, std::size_t> seen;  // density -1: none
-  for (std::size_t i = 0; i < csv.rows(); ++i) {
-    MaxVelocityRow r;
-    r.motion = csv.text(i, c_motion);
-    if (!motion.empty() && r.motion != motion)
-      csv.fail(i, c_motion, "expected motion " + motion + " (the folder's name), found \"" + r.motion + "\"");
-    r.gait = gait_cell(csv, i, c_gait);
-    r.direction = csv.text(i, c_dir);
-    if (!motion.empty() && (motion == "crab") != crab)
-      csv.fail(i, c_param, std::string("a ") + motion + " sweep has column " + (motion == "crab" ? "crab_angle_rad" : "radius_m"));
-    r.param = crab ? csv.number_in(i, c_param, -limits::kMaxAngle, limits::kMaxAngle)
-                   : csv.number_in(i, c_param, limits::kMinRadius, limits::kMaxRadius);
-    r.max_success = csv.number_in(i, c_max, 0.0, limits::kMaxSpeed);
-    r.max_contiguous = csv.number_in(i, c_cont, 0.0, limits::kMaxSpeed);
-    if (r.max_contiguous > r.max_success) csv.fail(i, c_cont, "exceeds max_success_speed_mps (" + csv.text(i, c_max) + ")");
-    r.first_failure_reason = csv.text(i, c_reason);
-    r.vmax = csv.number_in_or_empty(i, c_vmax, 0.0, kMaxReportVmax).value_or(0.0);
-    if (c_alpha)
-      r.vmax_alpha = csv.number_in_or_empty(i, *c_alpha, 0.0, kMaxReportVmax);
-    for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-      r.actuators[k] = c_act[k] ? csv.number_in_or_empty(i, *c_act[k], 0.0, kMaxActuatorValue).value_or(std::nan("")) : std::nan("");
-    if (has_density) r.density = csv.number_in(i, c_density, 0.0, limits::kMaxTerrainDensity);
-    if (spread) {
-      const double n = csv.number_in(i, c_starts, 1, static_cast<int>(limits::kMaxGridRuns));
-      if (n != std::floor(n)) csv.fail(i, c_starts, "expected a whole number of samples");
-      r.starts = static_cast<int>(n);
-      std::array<double, 5> q{};
-      for (std::size_t k = 0; k < 5; ++k) {
-        q[k] = csv.number_in(i, c_spread[k], 0.0, limits::kMaxSpeed);
-        if (k > 0 && q[k] < q[k - 1]) csv.fail(i, c_spread[k], "quantiles must not decrease (min <= q1 <= median <= q3 <= max)");
-      }
-      r.spread = q;
-    }
-    const auto key = std::make_tuple(r.gait, r.param, r.direction, r.density.value_or(-1.0));
-    if (const auto [it, fresh] = seen.emplace(key, i); !fresh)
-      csv.fail(i, c_param, "repeats the row of line " + std::to_string(it->second + 2) + " (same gait, " +
-                               (crab ? "crab angle" : "radius") + ", direction" + (has_density ? ", density" : "") + ")");
-    rows.push_back(r);
-  }
-  return rows;
-}
 
 std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
   const CsvTable csv = CsvTable::load(path);
@@ -119,7 +40,7 @@ std::vector<SuccessRateRow> read_success_rate(const std::string& path) {
   std::vector<SuccessRateRow> rows;
   for (std::size_t i = 0; i < csv.rows(); ++i) {
     SuccessRateRow r;
-    r.gait = gait_cell(csv, i, c_gait);
+    r.gait = read_gait_cell(csv, i, c_gait);
     r.direction = csv.text(i, c_dir);
     r.param = csv.number_in(i, c_param, -limits::kMaxRadius, limits::kMaxRadius);
     r.speed = csv.number_in(i, c_speed, 0.0, limits::kMaxSpeed);

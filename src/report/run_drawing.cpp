@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <variant>
 #include <vector>
 
 #include "crawlsim/core/format.hpp"
@@ -31,17 +33,19 @@ struct Footprints {
   std::vector<std::array<Vec2, 3>> supports;
 };
 
-Footprints collect_footprints(const std::vector<TimelineSample>& samples, const std::vector<EventRow>& events) {
+double or_nan(const std::optional<double>& v) { return v.value_or(std::nan("")); }
+
+Footprints collect_footprints(const std::vector<TimelineSample>& samples, const std::vector<RunEvent>& events) {
   Footprints out;
-  std::array<Vec2, kLegCount> feet = samples.front().feet;
+  std::array<Vec2, kLegCount> feet = samples.front().row.feet_W.array();
   for (int k = 0; k < kLegCount; ++k) out.prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
-  for (const auto& e : events) {
-    if (e.kind == "touchdown") {
-      const int k = index(e.leg);
-      feet[static_cast<std::size_t>(k)] = e.at;
+  for (const RunEvent& e : events) {
+    if (const auto* touchdown = std::get_if<TouchdownEvent>(&e)) {
+      const int k = index(touchdown->leg);
+      feet[static_cast<std::size_t>(k)] = touchdown->at_W;
       out.prints.emplace_back(k, feet[static_cast<std::size_t>(k)]);
-    } else if (e.kind == "lift") {
-      const int k = index(e.leg);
+    } else if (const auto* lift = std::get_if<LiftEvent>(&e)) {
+      const int k = index(lift->leg);
       std::array<Vec2, 3> tri;
       int n = 0;
       for (int j = 0; j < kLegCount; ++j)
@@ -88,17 +92,18 @@ void draw_top_legend(SvgWriter& run, const TopView& v, bool terrain) {
 void draw_failure(SvgWriter& run, const TopView& v, const TimelineSample& last, const RunSummary& summary) {
   const double size = v.size;
   run.begin_group("failure");
-  run.polyline({{v.X(last.com_x) - 9, v.Y(last.com_y) - 9}, {v.X(last.com_x) + 9, v.Y(last.com_y) + 9}}, "#e74c3c", 3.0);
-  run.polyline({{v.X(last.com_x) - 9, v.Y(last.com_y) + 9}, {v.X(last.com_x) + 9, v.Y(last.com_y) - 9}}, "#e74c3c", 3.0);
+  const double x = v.X(last.row.com_W.x()), y = v.Y(last.row.com_W.y());
+  run.polyline({{x - 9, y - 9}, {x + 9, y + 9}}, "#e74c3c", 3.0);
+  run.polyline({{x - 9, y + 9}, {x + 9, y - 9}}, "#e74c3c", 3.0);
   run.text(size + 30, 200, "failure at t = " + f2(*summary.failure_time) + " s:", 12, "start", "#a00", true);
   run.text(size + 30, 216, summary.failure_reason, 11, "start", "#a00");
   if (!summary.failure_leg.empty()) run.text(size + 30, 232, "leg " + summary.failure_leg, 11, "start", "#a00");
   run.end_group();
 }
 
-std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSummary& summary, const std::vector<EventRow>& events) {
+std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSummary& summary, const std::vector<RunEvent>& events) {
   TopView v;
-  for (const TimelineSample& s : samples) v.grow(s.com_x, s.com_y);
+  for (const TimelineSample& s : samples) v.grow(s.row.com_W.x(), s.row.com_W.y());
   const Footprints fp = collect_footprints(samples, events);
   for (const auto& [k, p] : fp.prints) v.grow(p.x(), p.y());
   v.fit();
@@ -117,7 +122,7 @@ std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSu
   run.end_group();
   run.begin_group("com-path");
   std::vector<std::pair<double, double>> path;
-  for (const TimelineSample& s : samples) path.emplace_back(v.X(s.com_x), v.Y(s.com_y));
+  for (const TimelineSample& s : samples) path.emplace_back(v.X(s.row.com_W.x()), v.Y(s.row.com_W.y()));
   run.polyline(path, "#222", 2.0);
   run.end_group();
   for (int k = 0; k < kLegCount; ++k) {
@@ -173,14 +178,14 @@ void plot_panel(SvgWriter& g, const std::vector<TimelineSample>& samples, double
         pts.clear();
         continue;
       }
-      pts.emplace_back(T(s.t), V(v));
+      pts.emplace_back(T(s.row.t), V(v));
     }
     g.polyline(pts, k < 0 ? "#222" : kLegColour[k], 1.2);
   }
   g.end_group();
 }
 
-void draw_lifted_bars(SvgWriter& g, const std::vector<EventRow>& events, double t_end) {
+void draw_lifted_bars(SvgWriter& g, const std::vector<RunEvent>& events, double t_end) {
   const double x0 = kGaitX0, pw = kGaitPlotWidth;
   const auto T = [t_end](double t) { return time_x(t, t_end); };
   g.begin_group("gait-diagram");
@@ -189,9 +194,10 @@ void draw_lifted_bars(SvgWriter& g, const std::vector<EventRow>& events, double 
     const double y = 50 + 30.0 * static_cast<double>(r);
     g.text(x0 - 8, y + 15, std::string(leg_name(rows[r])), 12, "end", "#222", true);
     g.rect(x0, y, pw, 22, "#ddd", "#fafafa");
-    for (const auto& e : events) {
-      if (e.kind != "lift" || e.leg != rows[r]) continue;
-      const double a = e.t, b = std::min(e.touchdown_t, t_end);
+    for (const RunEvent& e : events) {
+      const auto* lift = std::get_if<LiftEvent>(&e);
+      if (!lift || lift->leg != rows[r]) continue;
+      const double a = lift->t, b = std::min(lift->touchdown_t, t_end);
       g.rect(T(a), y + 2, std::max(1.0, T(b) - T(a)), 18, kLegColour[index(rows[r])], kLegColour[index(rows[r])]);
     }
   }
@@ -214,7 +220,7 @@ void draw_time_axis(SvgWriter& g, double t_end, double panels_bottom) {
   g.end_group();
 }
 
-std::string gait_diagram(const RunTimeline& timeline, const std::vector<EventRow>& events, double t_end,
+std::string gait_diagram(const RunTimeline& timeline, const std::vector<RunEvent>& events, double t_end,
                          const std::vector<std::string>& joint_names) {
   const auto& samples = timeline.samples;
   const double W = kGaitWidth;
@@ -228,13 +234,13 @@ std::string gait_diagram(const RunTimeline& timeline, const std::vector<EventRow
              (timeline.forces ? ", normal forces" : "") + (timeline.torques ? ", joint torques" : ""),
          15, "middle", "#222", true);
   draw_lifted_bars(g, events, t_end);
-  plot_panel(g, samples, t_end, {"stability-margin", 190, 130, "margin [m]", false}, [](const TimelineSample& s, int) { return s.margin; });
+  plot_panel(g, samples, t_end, {"stability-margin", 190, 130, "margin [m]", false}, [](const TimelineSample& s, int) { return s.row.stability_margin; });
   plot_panel(g, samples, t_end, {"kinematic-margins", 350, 130, "KM [m]", true},
-             [](const TimelineSample& s, int k) { return s.km[static_cast<std::size_t>(k)]; });
+             [](const TimelineSample& s, int k) { return or_nan(s.row.km[static_cast<LegId>(k)]); });
   double y = 500;
   if (timeline.forces) {
     plot_panel(g, samples, t_end, {"normal-forces", y, 120, "f_z [N]", true},
-               [](const TimelineSample& s, int k) { return s.fz[static_cast<std::size_t>(k)]; });
+               [](const TimelineSample& s, int k) { return or_nan(s.fz[static_cast<LegId>(k)]); });
     y += 150;
   }
   for (std::size_t j = 0; j < timeline.joints; ++j) {
@@ -244,7 +250,7 @@ std::string gait_diagram(const RunTimeline& timeline, const std::vector<EventRow
     std::replace_if(id.begin(), id.end(), [](char c) { return c == '_' || c == ' '; }, '-');
     std::replace(words.begin(), words.end(), '_', ' ');
     plot_panel(g, samples, t_end, {id, y, 100, words + " τ" + number + " [N·m]", true},
-               [j](const TimelineSample& s, int k) { return s.tau[static_cast<std::size_t>(k)][j]; });
+               [j](const TimelineSample& s, int k) { return or_nan(s.tau[static_cast<LegId>(k)][j]); });
     y += 130;
   }
   draw_time_axis(g, t_end, panels_bottom);
@@ -255,11 +261,11 @@ std::string gait_diagram(const RunTimeline& timeline, const std::vector<EventRow
 
 std::vector<std::pair<std::string, std::string>> run_drawings(const std::string& dir, const RunTexts& texts) {
   const RunTimeline timeline = read_timeline(texts.timeline_csv, dir + "/timeline.csv");
-  const RunSummary summary = read_summary(texts.summary_json, dir + "/summary.json", timeline.samples.back().t);
-  const std::vector<EventRow> events = read_events(texts.events_jsonl, dir + "/events.jsonl");
+  const RunSummary summary = read_summary(texts.summary_json, dir + "/summary.json", timeline.samples.back().row.t);
+  const RunEvents events = read_events(texts.events_jsonl, dir + "/events.jsonl");
   check_run_complete(timeline, events, summary, dir);
-  return {{dir + "/run.svg", run_top_view(timeline.samples, summary, events)},
-          {dir + "/gait.svg", gait_diagram(timeline, events, summary.end_time,
+  return {{dir + "/run.svg", run_top_view(timeline.samples, summary, events.steps)},
+          {dir + "/gait.svg", gait_diagram(timeline, events.steps, summary.end_time,
                                            timeline.joints > 0 ? robot_joint_names(summary.robot, dir + "/summary.json")
                                                                : std::vector<std::string>{})}};
 }

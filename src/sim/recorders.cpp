@@ -2,6 +2,7 @@
 #include "crawlsim/sim/recorders.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "crawlsim/gait/path_frame.hpp"
 #include "crawlsim/core/errors.hpp"
@@ -57,12 +58,29 @@ void TimelineRecorder::on_sample(const RunSample& sample) {
   check_readable(csv_.size(), "timeline.csv", "sample less often (--sample-period) or shorten the run");
 }
 
+namespace {
+
+/// An event of the statics layer (ActuatorPeaks::add hands them over as JSON), typed.
+RunEvent actuator_event(const nlohmann::json& e) {
+  const std::string kind = e.at("event").get<std::string>();
+  const double t = e.at("t").get<double>();
+  const LegId leg = parse_leg(e.at("leg").get<std::string>()).value();
+  if (kind == "joint_limit")
+    return JointLimitEvent{t, leg, e.at("joint").get<std::string>(),
+                           e.contains("q") ? std::optional<double>(e.at("q").get<double>()) : std::nullopt,
+                           e.at("phase").get<std::string>() == "swing"};
+  if (kind == "negative_normal_force") return NegativeNormalForceEvent{t, leg, e.at("fz").get<double>()};
+  throw std::logic_error("ActuatorPeaks: an event of no kind events.jsonl records: " + kind);
+}
+
+}  // namespace
+
 ActuatorRecorder::ActuatorRecorder(ActuatorPeaks peaks, std::function<void(const RunEvent&)> emit)
     : peaks_(std::move(peaks)), emit_(std::move(emit)) {}
 
 void ActuatorRecorder::on_sample(const RunSample& sample) {
   if (!sample.actuators) return;
-  for (nlohmann::json& e : peaks_.add(*sample.actuators)) emit_(OtherEvent{std::move(e)});
+  for (const nlohmann::json& e : peaks_.add(*sample.actuators)) emit_(actuator_event(e));
 }
 
 }  // namespace crawlsim

@@ -27,7 +27,8 @@ std::string runs_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs, co
 /// turn ratio are then empty.
 /// With starts (spec.starts.count > 1) these columns describe start 0 and six more follow: the
 /// number of starts and the min, quartiles (linear interpolation, quantile()), median and max over
-/// starts of each start's highest successful speed.
+/// starts of each start's highest successful speed. The rows are the record's
+/// (experiment/max_velocity_record.hpp), which writes them and reads them back.
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
                              const std::vector<RunRecord>& records, std::optional<double> vmax,
                              const std::vector<std::optional<double>>& vmax_alpha = {});

@@ -13,7 +13,8 @@ namespace crawlsim {
 
 /// @brief A CSV file read whole (RFC 4180 quoting): a header line and rows with exactly as many
 /// cells. Every problem is a ConfigError naming `file:line` and the column, so a bad cell in a
-/// timeline.csv or max_velocity.csv is bad input (exit 2), never a crash.
+/// timeline.csv or max_velocity.csv is bad input (exit 2), never a crash. The records of those
+/// files read through it (io/run_reader.hpp, experiment/max_velocity_record.hpp).
 class CsvTable {
  public:
   static CsvTable load(const std::string& path);
@@ -42,6 +43,10 @@ class CsvTable {
   std::vector<std::uint32_t> ends_;  ///< end of each cell in cells_, row by row
   std::vector<std::size_t> lines_;   ///< file line of each row
 };
+
+/// A cell as RFC 4180 writes it: quoted (quotes doubled) when it holds a comma, a quote or a
+/// newline, else as it is (CsvTable reads a cell without a newline back as it was).
+std::string csv_quoted(const std::string& cell);
 
 /// @brief One line of a JSON Lines file: its 1-based line number and the parsed value.
 struct JsonLine {

@@ -8,28 +8,9 @@
 #include <utility>
 #include <vector>
 
-namespace crawlsim {
+#include "crawlsim/experiment/max_velocity_record.hpp"
 
-/// @brief One row of a sweep's max_velocity.csv.
-struct MaxVelocityRow {
-  std::string motion, gait, direction;
-  double param = 0.0;  ///< crab angle [rad] or radius [m]
-  double max_success = 0.0, max_contiguous = 0.0;
-  std::string first_failure_reason;
-  double vmax = 0.0;  ///< eq. (4) [m/s]; 0 where the theory does not apply (empty cell)
-  std::optional<double> vmax_alpha;  ///< crab sweeps: V_max(α) when the theory applies
-  /// Actuator peaks of the curve's fastest successful run (NaN when not computed): peak normal
-  /// force [N], friction coefficient needed, peak |τ| hip yaw, hip pitch, knee [N·m], peak |q̇|
-  /// [rad/s], peak |τ·q̇| [W].
-  std::array<double, 7> actuators{};
-  /// With starts: their number and, over starts, the highest successful speed's min, first
-  /// quartile, median, third quartile and max [m/s]. max_success etc. are then start 0's.
-  int starts = 1;
-  std::optional<std::array<double, 5>> spread;
-  std::optional<double> density;  ///< terrain sweeps: the forbidden-cell density of the row
-  /// The curve drawn in the figures: the median over starts, or the one start's maximum.
-  double curve_speed() const { return spread ? (*spread)[2] : max_success; }
-};
+namespace crawlsim {
 
 /// @brief One row of a sweep's success_rate.csv: the starts run and succeeded at one grid speed.
 struct SuccessRateRow {
@@ -43,8 +24,7 @@ struct SuccessRateRow {
 using VmaxCurve = std::vector<std::pair<double, std::optional<double>>>;
 
 std::vector<SuccessRateRow> read_success_rate(const std::string& path);
-/// With `motion` (crab, turn, crab-turn), every row must be of that motion (ConfigError otherwise).
-std::vector<MaxVelocityRow> read_max_velocity(const std::string& path, const std::string& motion = "");
+// max_velocity.csv is read by read_max_velocity of experiment/max_velocity_record.hpp.
 
 /// Whether some row carries a spread over more than one start (the figures then draw bands).
 bool has_start_spread(const std::vector<MaxVelocityRow>& rows);

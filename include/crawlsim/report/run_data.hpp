@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,34 +8,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/io/run_reader.hpp"
 
 namespace crawlsim {
 
 class Terrain;
 
-/// @brief One row of a run's timeline.csv.
-struct TimelineSample {
-  double t, com_x, com_y, margin;
-  std::array<double, kLegCount> km;
-  std::array<Vec2, kLegCount> feet;
-  std::array<double, kLegCount> fz;                  ///< NaN when the run has no forces
-  std::array<std::vector<double>, kLegCount> tau;    ///< per joint; NaN when absent
-};
-
-/// @brief A run's timeline.csv: its samples and which optional columns it has.
-struct RunTimeline {
-  std::vector<TimelineSample> samples;
-  bool forces = false, torques = false;
-  std::size_t joints = 0;  ///< the most <leg>_tau<k> columns of a leg
-};
-
-/// @brief One line of a run's events.jsonl as the drawings read it (touchdown, lift or another kind).
-struct EventRow {
-  std::string kind;
-  LegId leg = LegId::LF;
-  Vec2 at{0.0, 0.0};
-  double t = 0.0, touchdown_t = 0.0;
+/// @brief What the drawings need of a run's events.jsonl (every line is read and checked): its
+/// lifts and touchdowns in order, its end when that is its last event, and how many it holds.
+struct RunEvents {
+  std::vector<RunEvent> steps;  ///< LiftEvent and TouchdownEvent
+  std::optional<EndEvent> end;  ///< the last event, when it is the run's success or failure
+  std::size_t count = 0;        ///< events in the file
 };
 
 /// @brief What the drawings need of a run's summary.json.
@@ -50,16 +33,16 @@ struct RunSummary {
   std::shared_ptr<const Terrain> terrain;  ///< config.terrain, when the run had one
   nlohmann::json robot;                    ///< config.robot, when present
 };
-/// timeline.csv's text (`path` names it in messages); ConfigError when malformed or empty.
-RunTimeline read_timeline(const std::string& text, const std::string& path);
-/// events.jsonl's text; ConfigError naming path:line for a malformed line.
-std::vector<EventRow> read_events(const std::string& text, const std::string& path);
+// timeline.csv's text is read by read_timeline(text, path) of io/run_reader.hpp.
+/// events.jsonl's text (for_each_event of io/run_reader.hpp); ConfigError naming path:line
+/// and the field for a malformed line.
+RunEvents read_events(const std::string& text, const std::string& path);
 /// summary.json's text; `last_sample_t` is the end time when the summary gives none.
 RunSummary read_summary(const std::string& text, const std::string& path, double last_sample_t);
 /// ConfigError unless the three files are one whole run: events.jsonl ends with the run's end
 /// (a `success` or `failure` event at summary.json's end_time) and timeline.csv reaches it
 /// (its last sample within one sample period of end_time). `dir` names the folder.
-void check_run_complete(const RunTimeline& timeline, const std::vector<EventRow>& events, const RunSummary& summary,
+void check_run_complete(const RunTimeline& timeline, const RunEvents& events, const RunSummary& summary,
                         const std::string& dir);
 /// The joint names of the robot a summary records (`path` names summary.json), or none when
 /// it records none or one crawlsim cannot read.

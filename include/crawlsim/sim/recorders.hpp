@@ -53,8 +53,8 @@ class TimelineRecorder final : public RunObserver {
   std::string csv_;
 };
 
-/// @brief The actuator peaks of summary.json (Fig. 4's layer along the run); the `joint_limit`
-/// events it finds go to `emit`.
+/// @brief The actuator peaks of summary.json (Fig. 4's layer along the run); the events it finds
+/// go to `emit`, typed (JointLimitEvent, NegativeNormalForceEvent).
 class ActuatorRecorder final : public RunObserver {
  public:
   ActuatorRecorder(ActuatorPeaks peaks, std::function<void(const RunEvent&)> emit);
