@@ -14,8 +14,11 @@ add_executable(crawlsim_tests
   test_starts.cpp
   test_terrain.cpp
   test_sim_loop.cpp
+  test_moving_mass.cpp
   test_leg_kinematics.cpp
   test_records.cpp
+  test_commands.cpp
+  test_joint_columns.cpp
   sim_fixture.hpp
   timeline_table.hpp
 )

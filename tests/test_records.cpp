@@ -439,6 +439,7 @@ MaxVelocityTable crab_table() {
   t.crab = true;
   t.vmax_alpha = true;
   t.spread = true;
+  t.torque_joints = {"hip_yaw", "hip_pitch", "knee"};
   MaxVelocityRow a;
   a.motion = "crab";
   a.gait = "wave";
@@ -452,6 +453,7 @@ MaxVelocityTable crab_table() {
   a.ratio_to_vmax = 0.4627487207;
   a.vmax = 1.020408163;
   a.vmax_alpha = 0.6483000094;
+  a.torque_joints = t.torque_joints;
   a.actuators = {58.99184929, 3.274178776e-13, kNoActuatorValue, kNoActuatorValue, kNoActuatorValue, 2.5e-308, 0.0};
   a.starts = 4;
   a.spread = std::array<double, 5>{0.0, 0.0, 0.15, 0.3, 0.3};
@@ -464,7 +466,7 @@ MaxVelocityTable crab_table() {
   b.ratio_to_vmax.reset();
   b.vmax = 0.0;
   b.vmax_alpha.reset();
-  b.actuators.fill(kNoActuatorValue);
+  b.actuators.assign(7, kNoActuatorValue);
   t.rows = {a, b};
   return t;
 }
@@ -483,6 +485,8 @@ void check_same(const MaxVelocityRow& a, const MaxVelocityRow& b, bool crab) {
   CHECK(same(a.ratio_to_vmax, b.ratio_to_vmax));
   CHECK(same(a.vmax, b.vmax));
   CHECK(same(a.vmax_alpha, b.vmax_alpha));
+  CHECK(a.torque_joints == b.torque_joints);
+  REQUIRE(a.actuators.size() == b.actuators.size());
   for (std::size_t k = 0; k < a.actuators.size(); ++k) CHECK((same(a.actuators[k], b.actuators[k]) || (std::isnan(a.actuators[k]) && std::isnan(b.actuators[k]))));
   CHECK(a.starts == b.starts);
   CHECK(a.spread.has_value() == b.spread.has_value());
@@ -506,6 +510,8 @@ TEST_CASE("max_velocity.csv: a table written and read back is the same table, bi
   r.max_contiguous = 0.2;
   r.vmax = 1.020408163;
   r.ratio_to_vmax = 0.196;
+  turn.torque_joints = r.torque_joints = {"swivel", "lift"};
+  r.actuators = {12.5, 0.25, 1.5, kNoActuatorValue, 0.75, 2.0};
   turn.rows = {r};
   for (const MaxVelocityTable& table : {crab_table(), turn}) {
     const std::string text = max_velocity_text(table);
@@ -515,6 +521,7 @@ TEST_CASE("max_velocity.csv: a table written and read back is the same table, bi
     CHECK(back.density == table.density);
     CHECK(back.vmax_alpha == table.vmax_alpha);
     CHECK(back.spread == table.spread);
+    CHECK(back.torque_joints == table.torque_joints);
     REQUIRE(back.rows.size() == table.rows.size());
     for (std::size_t k = 0; k < table.rows.size(); ++k) check_same(back.rows[k], table.rows[k], table.crab);
     CHECK(max_velocity_text(back) == text);

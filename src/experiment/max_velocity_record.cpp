@@ -18,15 +18,33 @@ namespace {
 
 constexpr double kMaxRatio = 1e12;
 
-constexpr std::array<const char*, 7> kActuatorColumns{
-    "peak_normal_force_N",   "max_friction_coefficient", "peak_torque_hip_yaw_Nm", "peak_torque_hip_pitch_Nm",
-    "peak_torque_knee_Nm",   "peak_joint_speed_rad_s",   "peak_power_W"};
+constexpr const char* kTorquePrefix = "peak_torque_";
+constexpr const char* kTorqueSuffix = "_Nm";
 constexpr std::array<const char*, 5> kSpreadColumns{"max_success_speed_min_mps", "max_success_speed_q1_mps",
                                                     "max_success_speed_median_mps", "max_success_speed_q3_mps",
                                                     "max_success_speed_max_mps"};
 
 std::string fmt(double v) { return format_double(v, "%.10g"); }
 std::string cell(const std::optional<double>& v) { return v ? fmt(*v) : std::string(); }
+
+/// The joints of the peak_torque_<joint>_Nm columns, in their order.
+std::vector<std::string> torque_joints(const CsvTable& csv) {
+  const std::string prefix(kTorquePrefix), suffix(kTorqueSuffix);
+  std::vector<std::string> joints;
+  for (const std::string& c : csv.header())
+    if (c.size() > prefix.size() + suffix.size() && c.compare(0, prefix.size(), prefix) == 0 &&
+        c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0)
+      joints.push_back(c.substr(prefix.size(), c.size() - prefix.size() - suffix.size()));
+  return joints;
+}
+
+/// The actuator columns: force, friction, a torque per joint, speed, power.
+std::vector<std::string> actuator_columns(const std::vector<std::string>& joints) {
+  std::vector<std::string> columns{"peak_normal_force_N", "max_friction_coefficient"};
+  for (const std::string& j : joints) columns.push_back(kTorquePrefix + j + kTorqueSuffix);
+  columns.insert(columns.end(), {"peak_joint_speed_rad_s", "peak_power_W"});
+  return columns;
+}
 
 }  // namespace
 
@@ -51,7 +69,8 @@ std::string max_velocity_text(const MaxVelocityTable& table) {
   std::string out = sweep_cell_header(table.crab, table.density) +
                     ",max_success_speed_mps,max_contiguous_speed_mps,first_failure_speed_mps,first_failure_reason,"
                     "ratio_to_vmax,vmax_eq4_mps" + std::string(table.vmax_alpha ? ",vmax_alpha_mps" : "");
-  for (const char* c : kActuatorColumns) out += std::string(",") + c;
+  const std::vector<std::string> actuators = actuator_columns(table.torque_joints);
+  for (const std::string& c : actuators) out += "," + c;
   if (table.spread) {
     out += ",samples";
     for (const char* c : kSpreadColumns) out += std::string(",") + c;
@@ -62,7 +81,8 @@ std::string max_velocity_text(const MaxVelocityTable& table) {
     out += "," + fmt(r.max_success) + "," + fmt(r.max_contiguous) + "," + cell(r.first_failure_speed) + "," +
            csv_quoted(r.first_failure_reason) + "," + cell(r.ratio_to_vmax) + "," + (r.vmax != 0.0 ? fmt(r.vmax) : std::string());
     if (table.vmax_alpha) out += "," + cell(r.vmax_alpha);
-    for (double a : r.actuators) out += "," + (std::isnan(a) ? std::string() : fmt(a));
+    for (std::size_t k = 0; k < actuators.size(); ++k)
+      out += "," + (k < r.actuators.size() && !std::isnan(r.actuators[k]) ? fmt(r.actuators[k]) : std::string());
     if (table.spread) {
       out += "," + std::to_string(r.starts);
       for (double q : r.spread.value()) out += "," + fmt(q);
@@ -79,7 +99,7 @@ namespace {
 struct Columns {
   std::size_t param = 0, gait = 0, direction = 0, max = 0, contiguous = 0, reason = 0, motion = 0, vmax = 0;
   std::optional<std::size_t> alpha, density;
-  std::array<std::optional<std::size_t>, kActuatorColumns.size()> actuators;
+  std::vector<std::optional<std::size_t>> actuators;
   std::size_t starts = 0;
   std::array<std::size_t, kSpreadColumns.size()> spread{};
   std::size_t deg = 0, first_failure = 0, ratio = 0;
@@ -103,7 +123,8 @@ Columns columns_of(const CsvTable& csv, MaxVelocityTable& table) {
   c.vmax = csv.column("vmax_eq4_mps");
   c.alpha = find(csv, "vmax_alpha_mps");
   table.vmax_alpha = c.alpha.has_value();
-  for (std::size_t k = 0; k < kActuatorColumns.size(); ++k) c.actuators[k] = find(csv, kActuatorColumns[k]);
+  table.torque_joints = torque_joints(csv);
+  for (const std::string& name : actuator_columns(table.torque_joints)) c.actuators.push_back(find(csv, name.c_str()));
   table.spread = csv.has_column("samples");
   c.density = find(csv, "terrain_density");
   table.density = c.density.has_value();
@@ -134,8 +155,10 @@ MaxVelocityRow row_of(const CsvTable& csv, const Columns& c, std::size_t i, cons
   r.first_failure_reason = csv.text(i, c.reason);
   r.vmax = csv.number_in_or_empty(i, c.vmax, 0.0, kMaxRecordedVmax).value_or(0.0);
   if (c.alpha) r.vmax_alpha = csv.number_in_or_empty(i, *c.alpha, 0.0, kMaxRecordedVmax);
-  for (std::size_t k = 0; k < kActuatorColumns.size(); ++k)
-    if (c.actuators[k]) r.actuators[k] = csv.number_in_or_empty(i, *c.actuators[k], 0.0, kMaxRecordedActuatorValue).value_or(kNoActuatorValue);
+  r.torque_joints = table.torque_joints;
+  for (const std::optional<std::size_t>& a : c.actuators)
+    r.actuators.push_back(a ? csv.number_in_or_empty(i, *a, 0.0, kMaxRecordedActuatorValue).value_or(kNoActuatorValue)
+                            : kNoActuatorValue);
   if (c.density) r.density = csv.number_in(i, *c.density, 0.0, limits::kMaxTerrainDensity);
   if (table.spread) {
     const double n = csv.number_in(i, c.starts, 1, static_cast<int>(limits::kMaxGridRuns));

@@ -105,17 +105,20 @@ SweepCell cell_of(const SweepSpec& spec, const CellKey& key) {
   return c;
 }
 
-/// The actuator peaks of a run (NaN where not computed).
-std::array<double, 7> actuator_values(const RunRecord* r) {
-  std::array<double, 7> v;
-  v.fill(kNoActuatorValue);
+/// The actuator peaks of a run (NaN where not computed): force, friction, a torque per joint
+/// of the sweep's `joints` names (the envelope's peak_torque_Nm, in that order), speed, power.
+std::vector<double> actuator_values(const RunRecord* r, std::size_t joints) {
+  std::vector<double> v(4 + joints, kNoActuatorValue);
   if (!r || !r->actuators) return v;
   const ActuatorEnvelope& a = *r->actuators;
   const bool f = a.forces, j = a.joints, fj = a.forces && a.joints;
   const auto on = [](bool b, double x) { return b ? x : kNoActuatorValue; };
-  return {on(f, a.peak_normal_force_N), on(f, a.max_friction_coefficient), on(fj, a.peak_torque_Nm[0]),
-          on(fj, a.peak_torque_Nm[1]),  on(fj, a.peak_torque_Nm[2]),       on(j, a.peak_joint_speed_rad_s),
-          on(fj, a.peak_power_W)};
+  v[0] = on(f, a.peak_normal_force_N);
+  v[1] = on(f, a.max_friction_coefficient);
+  for (std::size_t k = 0; k < joints && k < a.peak_torque_Nm.size(); ++k) v[2 + k] = on(fj, a.peak_torque_Nm[k]);
+  v[2 + joints] = on(j, a.peak_joint_speed_rad_s);
+  v[3 + joints] = on(fj, a.peak_power_W);
+  return v;
 }
 
 }  // namespace
@@ -130,13 +133,14 @@ double quantile(std::vector<double> values, double p) {
 }
 
 std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& runs,
-                             const std::vector<RunRecord>& records, std::optional<double> vmax,
-                             const std::vector<std::optional<double>>& vmax_alpha) {
+                             const std::vector<RunRecord>& records, const std::vector<std::string>& joint_names,
+                             std::optional<double> vmax, const std::vector<std::optional<double>>& vmax_alpha) {
   MaxVelocityTable table;
   table.crab = spec.motion == MotionType::Crab;
   table.density = spec.terrain.generated();
   table.vmax_alpha = !vmax_alpha.empty();
   table.spread = spec.starts.count > 1 || (spec.terrain.generated() && spec.terrain.seeds > 1);
+  table.torque_joints = joint_names;
   for (const auto& [key, starts] : cells_of(spec, runs, records)) {
     std::vector<double> bests;
     for (const auto& [k, list] : starts) bests.push_back(curve_of(list).best);
@@ -153,7 +157,8 @@ std::string max_velocity_csv(const SweepSpec& spec, const std::vector<RunSpec>& 
       r.vmax_alpha = vmax_alpha[key.param_index];
       r.ratio_to_vmax = r.vmax_alpha ? std::optional<double>(c.best / *r.vmax_alpha) : std::nullopt;
     }
-    r.actuators = actuator_values(c.fastest);
+    r.torque_joints = joint_names;
+    r.actuators = actuator_values(c.fastest, joint_names.size());
     if (table.spread) {
       r.starts = static_cast<int>(bests.size());
       r.spread = std::array<double, 5>{quantile(bests, 0.0), quantile(bests, 0.25), quantile(bests, 0.5),

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/io/moving_mass_config.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
@@ -113,7 +115,7 @@ void read_body(const JsonNode& root, RobotModel& r) {
   const JsonNode body = root.at("body");
   body.allow_only({"com", "mass", "com_height"});
   if (body.has("com")) r.com_B = bounded_point(body.at("com"));
-  if (body.has("mass")) r.body.mass_kg = body.number_in("mass", 1e-6, 1e6);
+  if (body.has("mass")) r.body.mass_kg = body.number_in("mass", limits::kMinBodyMass, limits::kMaxBodyMass);
   if (body.has("com_height")) r.body.com_height_m = length_or(body, "com_height", std::nullopt, NumberRule::Positive);
   else if (r.body.mass_kg && n == 0)
     throw ConfigError(body.file(), body.pointer() + "/com_height",
@@ -201,7 +203,8 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
 RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
-  root.allow_only({"$schema", "name", "description", "legs", "body", "transfer", "safety_margin", "initial_stance"});
+  root.allow_only({"$schema", "name", "description", "legs", "body", "transfer", "safety_margin", "initial_stance",
+                   "moving_mass", "controller"});
   if (root.has("$schema")) root.string("$schema");
   if (root.has("description")) root.string("description");
   RobotConfig cfg;
@@ -211,13 +214,15 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   r.name = root.string_or("name", "robot");
   const JsonNode legs = root.at("legs");
   if (legs.array_size() != 4) legs.fail("expected exactly 4 legs (LF, RF, RR, LR), found " + std::to_string(legs.array_size()));
-  std::array<bool, kLegCount> seen{};
+  PerLeg<bool> seen;
+  PerLeg<LegModel> by_id;
   for (std::size_t i = 0; i < 4; ++i) {
     LegModel m = read_leg(legs.at(i));
-    if (seen[static_cast<std::size_t>(index(m.id))]) legs.at(i).at("name").fail("leg listed twice");
-    seen[static_cast<std::size_t>(index(m.id))] = true;
-    r.legs[static_cast<std::size_t>(index(m.id))] = m;
+    if (seen[m.id]) legs.at(i).at("name").fail("leg listed twice");
+    seen[m.id] = true;
+    by_id[m.id] = m;
   }
+  r.legs = by_id.array();
   if (root.has("transfer")) {
     const JsonNode t = root.at("transfer");
     t.allow_only({"foot_speed", "clearance", "theory_t_step"});
@@ -227,6 +232,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   }
   r.safety_margin = length_or(root, "safety_margin", 0.0, NumberRule::NonNegative);
   read_body(root, r);
+  read_moving_mass(root, r);
   read_initial_stance(root, r);
   std::vector<Vec2> feet;
   for (const LegModel& m : r.legs) feet.push_back(m.initial_foot_B);

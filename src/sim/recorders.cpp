@@ -24,14 +24,15 @@ void EventLog::on_event(const RunEvent& event) {
   check_readable(bytes_, "events.jsonl", "shorten the run or lengthen the control period");
 }
 
-TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionProfile& motion,
+TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionSource& motion,
                                    const StabilityMonitor& monitor, std::shared_ptr<const KernelAreas> areas,
                                    double arc_sample_step, const ActuatorSampler* actuators,
-                                   std::size_t expected_rows)
+                                   std::vector<const TimelineColumns*> columns, std::size_t expected_rows)
     : robot_(robot), motion_(motion), monitor_(monitor), areas_(std::move(areas)), arc_sample_step_(arc_sample_step),
-      actuators_(actuators) {
+      actuators_(actuators), columns_(std::move(columns)) {
   csv_ = timeline_header();
   if (actuators_) csv_ += actuators_->csv_header();
+  for (const TimelineColumns* c : columns_) csv_ += c->csv_header();
   csv_ += '\n';
   constexpr std::size_t kBytesPerCell = 24;
   const auto cells = static_cast<std::size_t>(std::count(csv_.begin(), csv_.end(), ',')) + 1;
@@ -40,20 +41,22 @@ TimelineRecorder::TimelineRecorder(const RobotModel& robot, const MotionProfile&
 
 void TimelineRecorder::on_sample(const RunSample& sample) {
   const SimState& st = sample.state;
-  const double s = motion_.path_length(sample.t);
   TimelineRow row;
   row.t = sample.t;
   if (st.transfer) row.transfer_leg = st.transfer->leg;
-  row.com_W = motion_.com_W(s);
-  row.yaw = motion_.yaw(s);
+  row.com_W = motion_.com_at(sample.t);
+  row.yaw = motion_.pose_at(sample.t).yaw;
   row.feet_W = st.feet_at(sample.t, robot_.transfer.clearance, robot_.transfer.foot_speed);
   row.contact = st.contact;
   row.stability_margin = monitor_.margin(st, sample.t);
-  const BasicPathFrame<filtered::FT> frame(robot_, motion_, s, arc_sample_step_, &areas_->filtered_areas);
+  const MotionProfile& path = motion_.path_ahead();
+  const BasicPathFrame<filtered::FT> frame(robot_, path, path.path_length(sample.t), arc_sample_step_,
+                                           &areas_->filtered_areas);
   for (LegId leg : kAllLegs)
     if (st.in_contact(leg)) row.km[leg] = frame.km_double(leg, st.foot_W(leg));
   append_timeline_row(csv_, row);
   if (actuators_ && sample.actuators) csv_ += actuators_->csv_fields(*sample.actuators);
+  for (const TimelineColumns* c : columns_) c->append_fields(csv_, sample);
   csv_ += '\n';
   check_readable(csv_.size(), "timeline.csv", "sample less often (--sample-period) or shorten the run");
 }

@@ -47,10 +47,11 @@ struct MaxVelocityRow : SweepCell {
   double vmax = 0.0;  ///< eq. (4) [m/s]; 0 where the theory does not apply (an empty cell)
   std::optional<double> vmax_alpha;  ///< crab sweeps: V_max(α) when the theory applies
   /// Actuator peaks of the curve's fastest successful run (NaN, an empty cell, when not
-  /// computed): peak normal force [N], friction coefficient needed, peak |τ| hip yaw, hip
-  /// pitch, knee [N·m], peak |q̇| [rad/s], peak |τ·q̇| [W].
-  std::array<double, 7> actuators{kNoActuatorValue, kNoActuatorValue, kNoActuatorValue, kNoActuatorValue,
-                                  kNoActuatorValue, kNoActuatorValue, kNoActuatorValue};
+  /// computed): peak normal force [N], friction coefficient needed, peak |τ| per joint of
+  /// `torque_joints` [N·m], peak |q̇| [rad/s], peak |τ·q̇| [W] (4 + torque_joints.size() values).
+  std::vector<double> actuators;
+  /// The joints of the file's peak_torque_<joint>_Nm columns, in their order.
+  std::vector<std::string> torque_joints;
   /// With starts: their number and, over starts, the highest successful speed's min, first
   /// quartile, median, third quartile and max [m/s]. max_success etc. are then start 0's.
   int starts = 1;
@@ -65,11 +66,13 @@ struct MaxVelocityTable {
   bool density = false;     ///< terrain_density (terrain sweeps)
   bool vmax_alpha = false;  ///< vmax_alpha_mps (crab sweeps)
   bool spread = false;      ///< samples and the five quantiles over starts
+  std::vector<std::string> torque_joints;  ///< a peak_torque_<joint>_Nm column per name, in this order
   std::vector<MaxVelocityRow> rows;
 };
 
 /// max_velocity.csv's text. Numbers print "%.10g": a row read back is the row written,
-/// rounded so; a text read and written again is the same text.
+/// rounded so; a text read and written again is the same text. A row's actuator values past
+/// its `actuators` are empty cells.
 std::string max_velocity_text(const MaxVelocityTable& table);
 /// max_velocity.csv's text (`file` names it in messages). With `motion` (crab, turn,
 /// crab-turn), every row must be of that motion. ConfigError naming `file:line` and the column

@@ -13,6 +13,7 @@
 #include "crawlsim/sim/failure.hpp"
 #include "crawlsim/sim/gait_policy.hpp"
 #include "crawlsim/sim/run_events.hpp"
+#include "crawlsim/sim/run_observer.hpp"
 #include "crawlsim/sim/sim_state.hpp"
 #include "crawlsim/sim/stability_monitor.hpp"
 #include "crawlsim/statics/actuator_peaks.hpp"
@@ -34,6 +35,10 @@ struct SimOptions {
   /// Forbidden ground (nullptr or empty: all ground allowed). The free gaits choose footholds
   /// off it; a foot landing on it (the periodic gait's schedule) ends the run.
   std::shared_ptr<const Terrain> terrain;
+  /// The caller's own observers (they must outlive the run), told after the simulator's, and
+  /// the timeline columns they add (recorded runs only).
+  std::vector<RunObserver*> observers;
+  std::vector<const TimelineColumns*> timeline_columns;
 };
 
 /// @brief How a run ended and what happened in it.
@@ -61,6 +66,7 @@ struct RunResult {
   /// event, where it is extremal) of the CoM's distance to the support boundary along the motion [m].
   double min_longitudinal_margin = 0.0;
   nlohmann::json periodic;          ///< periodic mode: duty factor, period, stride, stroke, chord
+  nlohmann::json command;           ///< commanded motions: summary.json's `command` block (set by the caller)
   std::optional<ActuatorPeaks> actuators;  ///< when SimOptions::actuators applied
   KernelStats kernel;               ///< decisions and exact fallbacks (not part of any output file)
 };
@@ -79,9 +85,14 @@ struct RunResult {
 /// any number of times, with identical results.
 class Simulator {
  public:
-  /// The robot must outlive the simulator (it is not copied).
+  /// One of the paper's prescribed motions (a PrescribedMotion the simulator owns) for
+  /// motion.duration. The robot must outlive the simulator (it is not copied).
   Simulator(const RobotModel& robot, const MotionSpec& motion, const GaitParams& gait, SimOptions options = {});
+  /// Any motion source for `duration` [s]; the robot and the source must outlive the simulator.
+  Simulator(const RobotModel& robot, MotionSource& motion, double duration, const GaitParams& gait,
+            SimOptions options = {});
   Simulator(RobotModel&&, const MotionSpec&, const GaitParams&, SimOptions = {}) = delete;
+  Simulator(RobotModel&&, MotionSource&, double, const GaitParams&, SimOptions = {}) = delete;
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -105,6 +116,8 @@ class Simulator {
 
  private:
   struct Run;
+  Simulator(const RobotModel& robot, std::unique_ptr<PrescribedMotion> owned, MotionSource* motion, double duration,
+            const GaitParams& gait, SimOptions options);
   Run& current();
   void lift(SimState& s, const LiftCommand& cmd);
   void land(SimState& s);
@@ -115,11 +128,11 @@ class Simulator {
   PerLeg<FootInput> foot_inputs(const SimState& s, double t) const;
 
   const RobotModel& robot_;
-  MotionSpec spec_;
+  std::unique_ptr<PrescribedMotion> owned_source_;  ///< the MotionSpec constructor's
+  MotionSource& source_;
+  double duration_;  ///< [s]
   GaitParams gait_;
   SimOptions options_;
-  PrescribedMotion source_;
-  const MotionProfile* motion_;  ///< the source's path ahead (its profile: the future is known)
   std::shared_ptr<const KernelAreas> areas_;
   StabilityMonitor monitor_;
   std::unique_ptr<ActuatorSampler> actuators_;
