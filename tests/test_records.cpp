@@ -237,6 +237,8 @@ std::vector<RunEvent> awkward_events(FootholdDecision& found, FootholdDecision& 
           JointLimitEvent{1.25, LegId::LF, "hip_pitch", -2.5000000000000004, true},
           JointLimitEvent{1.2500000000000002, LegId::RR, kReachExcursion, std::nullopt, false},
           NegativeNormalForceEvent{3599.9999999999995, LegId::LR, -1e-12},
+          PlannerEvent{0.30000000000000004, "stop", "the KM of LF (0.024 m) is within \"the\" stopping distance"},
+          PlannerEvent{0.5, "shift", ""},
           EndEvent{4.0, false, "stance foot left its reachable area", LegId::RF},
           EndEvent{4.0, false, "the CoM left the support pattern", std::nullopt},
           EndEvent{25.0, true, {}, std::nullopt}};
@@ -304,6 +306,9 @@ void check_same(const RunEvent& a, const RunEvent& b) {
     CHECK(j->joint == k.joint);
     CHECK(same(j->q, k.q));
     CHECK(j->swing == k.swing);
+  } else if (const auto* p = std::get_if<PlannerEvent>(&a)) {
+    CHECK(p->action == std::get<PlannerEvent>(b).action);
+    CHECK(p->reason == std::get<PlannerEvent>(b).reason);
   } else {
     const auto& n = std::get<NegativeNormalForceEvent>(a);
     CHECK(n.leg == std::get<NegativeNormalForceEvent>(b).leg);

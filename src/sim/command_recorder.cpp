@@ -17,8 +17,8 @@ void CommandRecorder::on_start() {
 }
 
 void CommandRecorder::on_event(const RunEvent& event) {
-  if (const auto* e = std::get_if<OtherEvent>(&event))
-    if (e->json.value("event", "") == "planner" && e->json.value("action", "") == "shift") ++shifts_;
+  if (const auto* e = std::get_if<PlannerEvent>(&event))
+    if (e->action == "shift") ++shifts_;
 }
 
 void CommandRecorder::on_sample(const RunSample& sample) {

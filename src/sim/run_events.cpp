@@ -62,6 +62,10 @@ nlohmann::json to_json(const NegativeNormalForceEvent& e) {
   return {{"t", e.t}, {"event", "negative_normal_force"}, {"leg", name(e.leg)}, {"fz", e.fz}};
 }
 
+nlohmann::json to_json(const PlannerEvent& e) {
+  return {{"t", e.t}, {"event", "planner"}, {"action", e.action}, {"reason", e.reason}};
+}
+
 // ---- the reader: the same fields, through the io layer's checked view ----
 
 /// The field, which must be one of `choices` (JsonNode::one_of's message).
@@ -158,7 +162,11 @@ RunEvent read_event(const EventFields& e) {
     const LegId leg = e.leg("leg");
     return NegativeNormalForceEvent{t, leg, e.number("fz")};
   }
-  e.fail("event", "expected one of decision, lift, touchdown, joint_limit, negative_normal_force, success, failure, found \"" +
+  if (kind == "planner") {
+    const std::string action = choice(e, "action", {"stop", "resume", "shift"});
+    return PlannerEvent{t, action, e.text("reason")};
+  }
+  e.fail("event", "expected one of decision, lift, touchdown, joint_limit, negative_normal_force, planner, success, failure, found \"" +
                       kind + "\"");
 }
 

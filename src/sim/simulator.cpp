@@ -144,7 +144,7 @@ void Simulator::plan(SimState& s) {
   if (a.lift) lift(s, *a.lift);
   if (options_.planner)
     if (auto i = options_.planner->plan(s, a))
-      emit(OtherEvent{nlohmann::json{{"t", s.t}, {"event", "planner"}, {"action", i->action}, {"reason", i->reason}}});
+      emit(PlannerEvent{s.t, i->action, i->reason});
 }
 
 void Simulator::advance(SimState& s) {

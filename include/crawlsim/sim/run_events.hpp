@@ -69,8 +69,17 @@ struct NegativeNormalForceEvent {
   double fz = 0.0;
 };
 
+/// @brief A body-motion planner changed course (commanded runs, sim/body_planner.hpp):
+/// `action` stop, resume or shift, and why.
+struct PlannerEvent {
+  double t = 0.0;
+  std::string action;
+  std::string reason;
+};
+
 /// @brief What happened during a run, one value per line of events.jsonl (docs/outputs.md).
-using RunEvent = std::variant<LiftEvent, TouchdownEvent, DecisionEvent, EndEvent, JointLimitEvent, NegativeNormalForceEvent>;
+using RunEvent = std::variant<LiftEvent, TouchdownEvent, DecisionEvent, EndEvent, JointLimitEvent, NegativeNormalForceEvent,
+                              PlannerEvent>;
 
 /// The events.jsonl line of an event (one JSON document, no newline; keys sorted).
 std::string event_line(const RunEvent& event);
