@@ -103,6 +103,7 @@ add_library(crawlsim_core STATIC
   src/sim/recorders.cpp
   src/sim/command_recorder.cpp
   src/sim/motion_guard.cpp
+  src/sim/guard_outlook.cpp
   src/sim/body_shift.cpp
   src/sim/simulator.cpp
   src/core/errors.cpp

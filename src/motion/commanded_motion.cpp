@@ -120,9 +120,11 @@ void CommandedMotion::begin_period() {
   rate_dot_ = 0.0;
   if (rate_ != rate_target_) {
     const double period = controller_.params().period_s;
-    const double speed = std::max(reference_.at(tau_).v_W.norm(), kCreepSpeed);
-    const double step = braking_deceleration() * period / speed;
-    const double next = rate_target_ > rate_ ? std::min(rate_target_, rate_ + step) : std::max(rate_target_, rate_ - step);
+    const double now = rate_ * reference_.at(tau_).v_W.norm();
+    const double ahead = std::max(reference_.at(tau_ + rate_ * period).v_W.norm(), kCreepSpeed);
+    const double dv = braking_deceleration() * period;
+    const double next = rate_target_ > rate_ ? std::clamp((now + dv) / ahead, rate_, rate_target_)
+                                             : std::clamp((now - dv) / ahead, rate_target_, rate_);
     rate_dot_ = (next - rate_) / period;
     rate_ = next;
   }
@@ -228,6 +230,8 @@ double transfer_deviation_bound(const RobotModel& robot) {
   const double a = linear_acceleration_bound(robot) + robot.controller.max_yaw_acceleration_rad_s2 * reach;
   return 0.5 * a * t * t;
 }
+
+double longest_transfer_s(const RobotModel& robot) { return longest_transfer(robot).first; }
 
 double com_deviation_bound(const RobotModel& robot) {
   const double t = longest_transfer(robot).first;

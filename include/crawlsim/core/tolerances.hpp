@@ -66,9 +66,10 @@ inline constexpr double kGuardMargin = 0.01;
 /// A commanded body slower than this [m/s] counts as stopped in summary.json's time_stopped_s.
 inline constexpr double kStoppedSpeed = 0.005;
 
-/// The guard shifts a body that has stood this many control ticks with no leg lifted, over at
-/// least kMinShiftDuration [s].
+/// The guard shifts a stopped body that has stood at rest this many control ticks unable to
+/// resume, over at least kMinShiftDuration [s], at most kMaxShiftsPerStop times per stop.
 inline constexpr int kShiftIdleTicks = 20;
+inline constexpr int kMaxShiftsPerStop = 4;
 inline constexpr double kMinShiftDuration = 0.3;
 
 }  // namespace crawlsim

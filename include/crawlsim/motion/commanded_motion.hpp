@@ -107,6 +107,8 @@ class CommandedMotion final : public MotionSource {
 /// vertex from the CoM, v_max 2 m/s. The free gaits plan commanded runs with the areas eroded
 /// by it, so a foothold chosen at the edge of reach is still in reach when the foot lands.
 double transfer_deviation_bound(const RobotModel& robot);
+/// The longest transfer [s]: the largest reachable-area diameter plus 2h, at the foot speed.
+double longest_transfer_s(const RobotModel& robot);
 /// The CoM's part of it, ½·(a_max + c·v_max/m)·T² [m]: the free gaits plan commanded runs with
 /// the safety margin raised by it, so the CoM stays supported while a foot is in the air.
 double com_deviation_bound(const RobotModel& robot);

@@ -7,6 +7,7 @@
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/sim/body_planner.hpp"
+#include "crawlsim/sim/guard_outlook.hpp"
 #include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/sim/stability_monitor.hpp"
 
@@ -16,17 +17,16 @@ struct KernelAreas;
 
 
 /// @brief The run-time guard of a commanded motion (docs/model.md, "Body-motion planner").
-/// Room: the smallest kinematic margin of the stance feet along the predicted path, and the
-/// CoM's distance to the support boundary. Stopping distance: the reference's lead over the
-/// CoM plus v²/(2·a_b) + v·(2/ω + 2·T) + kGuardMargin, v = max(|v_body|, |v_ref|), a_b the
-/// source's braking deceleration (fed forward to the controller), ω the controller's natural
-/// frequency (v·2/ω bounds the body's lag behind a braking reference, with room to spare), T
-/// its period — conservative: it stops early rather than late.
-/// Stop (the reference clock held, CommandedMotion::set_progress_target) when the room is
-/// within the stopping distance and a leg is in the air (the margins would run out before it
-/// lands) or the gait lifted no leg at this tick. Resume once a leg has landed since the stop
-/// and the room exceeds the stopping distance from rest by kGuardMargin. Shift once per stop
-/// (sim/body_shift.hpp) when the body has stood kShiftIdleTicks ticks with no leg lifted.
+/// At every step it reads the stance ahead (sim/guard_outlook.hpp: the stance legs' kinematic
+/// margins along the path the body will take, when the leg in the air lands, the CoM's room in
+/// the support triangle) against two travel bounds of the moving mass: going on (accelerating at
+/// a_max up to the command's speed) and braking after one more controller period (the reference
+/// clock held: v²/(2·a_b) + 2·v·T + kGuardMargin, plus the reference's lead).
+/// Stop (the reference clock brought to a halt, CommandedMotion::set_progress_target) when the
+/// stance fails under both: going on would run a margin out, and braking later would too.
+/// Resume once a leg has landed since the stop, no leg is in the air and the stance holds under
+/// braking with kGuardMargin to spare. Shift (sim/body_shift.hpp; up to kMaxShiftsPerStop per
+/// stop) when the stopped body has stood at rest kShiftIdleTicks ticks unable to resume.
 class MotionGuard final : public BodyPlanner {
  public:
   /// The robot and the source (and the terrain, when given) must outlive the guard.
@@ -39,24 +39,24 @@ class MotionGuard final : public BodyPlanner {
   std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait) override;
 
  private:
-  /// The smallest margin ahead [m] and the leg it belongs to (none: the support boundary).
-  std::pair<double, std::optional<LegId>> room(const SimState& state) const;
-  /// How far the body may travel from t on when the reference clock is held now [m], the
-  /// reference moving at `ref_speed`.
-  double stopping_distance(double t, double ref_speed) const;
+  /// The stance ahead at state.t: along the body's predicted path, or, for a body at rest
+  /// that is commanded to move, along the command's direction.
+  StanceOutlook outlook(const SimState& state) const;
+  /// The body's travel bounds from t on.
+  TravelBound travel(double t) const;
 
   const RobotModel& robot_;
   CommandedMotion& source_;
   StabilityMonitor monitor_;
   double arc_step_;
   std::shared_ptr<const KernelAreas> areas_;
-  /// A body shift when the body has stood still this long with no leg lifted.
-  std::optional<PlannerIntervention> shift(const SimState& state);
+  /// A body shift when the stopped body has stood at rest this long, `blocked` from resuming.
+  std::optional<PlannerIntervention> shift(const SimState& state, const Shortfall& blocked, const StanceOutlook& o);
 
   double reach_margin_m_, support_margin_m_;
   bool stopped_ = false;
-  bool shifted_ = false;  ///< a shift since the stop
-  int idle_ticks_ = 0;    ///< ticks stopped at rest with no lift
+  int blocked_ticks_ = 0;  ///< ticks stopped at rest unable to resume, since the last shift
+  int shifts_ = 0;         ///< shifts since the stop
   int lifts_seen_ = 0, landings_at_stop_ = 0;
   double last_lift_t_ = -1.0;  ///< the lift instant of the last transfer seen [s]
 };
