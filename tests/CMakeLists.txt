@@ -15,6 +15,7 @@ add_executable(crawlsim_tests
   test_terrain.cpp
   test_sim_loop.cpp
   test_moving_mass.cpp
+  test_guard.cpp
   test_leg_kinematics.cpp
   test_records.cpp
   test_commands.cpp
