@@ -104,6 +104,7 @@ add_library(crawlsim_core STATIC
   src/sim/command_recorder.cpp
   src/sim/motion_guard.cpp
   src/sim/guard_outlook.cpp
+  src/sim/rehearsal.cpp
   src/sim/body_shift.cpp
   src/sim/simulator.cpp
   src/core/errors.cpp

@@ -12,6 +12,13 @@ FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionSource& moti
     : motion_(motion), generator_(robot, motion.path_ahead(), params, kernel, terrain),
       control_period_(params.control_period) {}
 
+FreeGaitPolicy::FreeGaitPolicy(const FreeGaitPolicy& other, const MotionSource& motion)
+    : motion_(motion), generator_(other.generator_), control_period_(other.control_period_) {}
+
+std::unique_ptr<GaitPolicy> FreeGaitPolicy::clone_for(const MotionSource& motion) const {
+  return std::unique_ptr<GaitPolicy>(new FreeGaitPolicy(*this, motion));
+}
+
 GaitAction FreeGaitPolicy::act(const SimState& state) {
   GaitAction a;
   if (!state.tick_due || state.transfer) return a;

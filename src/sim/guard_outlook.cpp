@@ -33,6 +33,7 @@ double TravelBound::stopping_distance() const {
 std::string Shortfall::what() const {
   const std::string r = " (" + format_double(room, "%.3f") + " m)";
   const std::string n = " (" + format_double(need, "%.3f") + " m)";
+  if (kind == Kind::Landing) return "the KM of the foot in the air where it lands" + r + " is within the stopping distance" + n;
   if (kind == Kind::Support) return "the CoM's room in the support triangle" + r + " is within its travel" + n + " before the leg in the air lands";
   return "the KM of " + std::string(leg_name(*leg)) + r + " is within the stopping distance" + n;
 }

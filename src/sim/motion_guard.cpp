@@ -27,12 +27,14 @@ std::vector<Vec2> ccw_triangle(std::vector<Vec2> p) {
 MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain,
                          double reach_margin_m, double support_margin_m)
     : robot_(robot), source_(source), monitor_(robot, source, terrain), arc_step_(gait.arc_sample_step),
-      areas_(std::make_shared<KernelAreas>(robot)), reach_margin_m_(reach_margin_m), support_margin_m_(support_margin_m) {}
+      areas_(std::make_shared<KernelAreas>(robot)), gait_(gait), terrain_(terrain), reach_margin_m_(reach_margin_m),
+      support_margin_m_(support_margin_m) {}
 
 MotionGuard::~MotionGuard() = default;
 
 void MotionGuard::reset() {
   stopped_ = false;
+  brake_at_ = next_check_ = next_resume_check_ = 0.0;
   blocked_ticks_ = shifts_ = 0;
   landings_at_stop_ = lifts_seen_ = 0;
   last_lift_t_ = -1.0;
@@ -70,6 +72,7 @@ StanceOutlook MotionGuard::outlook(const SimState& s) const {
   StanceOutlook o;
   for (LegId leg : kAllLegs)
     if (s.in_contact(leg)) o.km.emplace_back(frame.km_double(leg, s.foot_W(leg)), leg);
+  if (s.transfer) o.landing_km = frame.km_double(s.transfer->leg, s.transfer->to_W);
   std::stable_sort(o.km.begin(), o.km.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   const Vec2 com = source_.com_at(s.t);
   if (s.transfer) {
@@ -82,7 +85,16 @@ StanceOutlook MotionGuard::outlook(const SimState& s) const {
   return o;
 }
 
-std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const GaitAction& /*gait*/) {
+RehearsalOutcome MotionGuard::rehearse_from(const SimState& s, const GaitPolicy& policy, bool resume) const {
+  const double brake_at = s.t + kRehearsalWindow;
+  const double speed = std::max(travel(s.t).cap, source_.commanded_at(s.t).v_W.norm());
+  RehearsalPlan plan{resume, brake_at, std::numeric_limits<double>::infinity(),
+                     brake_at + speed / source_.braking_deceleration() + kRehearsalSettle};
+  return rehearse(robot_, source_, policy, s, gait_, terrain_, plan);
+}
+
+std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const GaitAction& /*gait*/,
+                                                     const GaitPolicy& policy) {
   const bool in_air = s.transfer.has_value();
   if (in_air && s.transfer->t_lift != last_lift_t_) {
     ++lifts_seen_;
@@ -93,24 +105,56 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
   const TravelBound tb = travel(s.t);
   const auto braking = [&](double dt) { return tb.braking_after(tb.period, dt); };
   const double stop = tb.braking_after(tb.period, std::numeric_limits<double>::infinity());
+  const auto bound = first_shortfall(o, braking, stop);
   if (!stopped_) {
-    const auto going = first_shortfall(o, braking, stop);
-    if (!going) return std::nullopt;
-    stopped_ = true;
-    blocked_ticks_ = shifts_ = 0;
-    landings_at_stop_ = landings;
-    source_.set_progress_target(0.0);
-    return PlannerIntervention{"stop", going->what() + " one controller period from now"};
+    if (!bound) {
+      brake_at_ = s.t;
+      next_check_ = s.t;
+      return std::nullopt;
+    }
+    const bool due = s.t >= brake_at_;
+    if (!due && s.t < next_check_) return std::nullopt;
+    const RehearsalOutcome r = rehearse_from(s, policy, false);
+    if (r.held) {
+      brake_at_ = s.t + kRehearsalWindow;
+      next_check_ = s.t + 0.5 * kRehearsalWindow;
+      return std::nullopt;
+    }
+    const std::string why = bound->what() + ", and a rehearsal that stops " + format_double(kRehearsalWindow, "%.2f") +
+                            " s later fails (" + r.failure + " at " + format_double(r.t_end, "%.3f") + " s)";
+    if (due) return halt(s, landings, why);
+    next_check_ = std::numeric_limits<double>::infinity();
+    return std::nullopt;
   }
   const auto blocked = first_shortfall(o, [&](double dt) { return braking(dt) + kGuardMargin; }, stop + kGuardMargin);
-  if (!blocked && !in_air && landings > landings_at_stop_ && !source_.shifting(s.t)) {
-    stopped_ = false;
-    source_.set_progress_target(1.0);
-    return PlannerIntervention{"resume", "a leg has landed since the stop, and every margin outlasts braking by " +
-                                             format_double(kGuardMargin, "%.3f") + " m"};
+  if (!in_air && landings > landings_at_stop_ && !source_.shifting(s.t)) {
+    std::optional<std::string> why;
+    if (!blocked) {
+      why = "every margin outlasts braking by " + format_double(kGuardMargin, "%.3f") + " m";
+    } else if (s.t >= next_resume_check_) {
+      next_resume_check_ = s.t + kRehearsalRetry;
+      if (rehearse_from(s, policy, true).held)
+        why = "a rehearsal of going on for " + format_double(kRehearsalWindow, "%.2f") + " s, then stopping, holds";
+    }
+    if (why) {
+      stopped_ = false;
+      source_.set_progress_target(1.0);
+      brake_at_ = blocked ? s.t + kRehearsalWindow : s.t;
+      next_check_ = blocked ? s.t + 0.5 * kRehearsalWindow : s.t;
+      return PlannerIntervention{"resume", "a leg has landed since the stop, and " + *why};
+    }
   }
   if (blocked && !in_air && s.tick_due) return shift(s, *blocked, o);
   return std::nullopt;
+}
+
+std::optional<PlannerIntervention> MotionGuard::halt(const SimState& s, int landings, const std::string& why) {
+  stopped_ = true;
+  blocked_ticks_ = shifts_ = 0;
+  landings_at_stop_ = landings;
+  next_resume_check_ = s.t;
+  source_.set_progress_target(0.0);
+  return PlannerIntervention{"stop", why};
 }
 
 std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s, const Shortfall& blocked, const StanceOutlook& o) {

@@ -107,6 +107,13 @@ SimState Simulator::start() {
   return s;
 }
 
+void Simulator::continue_with(std::unique_ptr<GaitPolicy> policy) {
+  run_ = std::make_unique<Run>();
+  run_->policy = std::move(policy);
+  run_->out.min_margin = std::numeric_limits<double>::infinity();
+  run_->out.min_longitudinal_margin = std::numeric_limits<double>::infinity();
+}
+
 Simulator::Run& Simulator::current() {
   if (!run_) throw std::logic_error("Simulator: no run under way (call start() first)");
   return *run_;
@@ -143,7 +150,7 @@ void Simulator::plan(SimState& s) {
   }
   if (a.lift) lift(s, *a.lift);
   if (options_.planner)
-    if (auto i = options_.planner->plan(s, a))
+    if (auto i = options_.planner->plan(s, a, *r.policy))
       emit(PlannerEvent{s.t, i->action, i->reason});
 }
 

@@ -70,6 +70,13 @@ inline constexpr double kStoppedSpeed = 0.005;
 /// resume, over at least kMinShiftDuration [s], at most kMaxShiftsPerStop times per stop.
 inline constexpr int kShiftIdleTicks = 20;
 inline constexpr int kMaxShiftsPerStop = 4;
+/// The guard's rehearsals (sim/rehearsal.hpp): each goes on this long [s] before it stops; a
+/// new one every half of it while the travel bound alone cannot promise a stop. A stopped body
+/// rehearses resuming at most every kRehearsalRetry [s]; a rehearsal gives up when the body is
+/// not at rest kRehearsalSettle [s] after the time its braking needs.
+inline constexpr double kRehearsalWindow = 0.25;
+inline constexpr double kRehearsalRetry = 0.1;
+inline constexpr double kRehearsalSettle = 2.0;
 inline constexpr double kMinShiftDuration = 0.3;
 
 }  // namespace crawlsim

@@ -26,7 +26,7 @@ class ImpedanceController {
 
  private:
   ImpedanceParams params_;
-  const MovingMass& body_;
+  MovingMass body_;  ///< a copy: a controller copied with its body stays whole
 };
 
 }  // namespace crawlsim

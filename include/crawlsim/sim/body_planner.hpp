@@ -23,8 +23,10 @@ class BodyPlanner {
   virtual ~BodyPlanner() = default;
   /// A new run begins.
   virtual void reset() {}
-  /// Acts at state.t, having seen what the gait did; an intervention when it changed course.
-  virtual std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait) = 0;
+  /// Acts at state.t, having seen what the gait did (`gait`, and the policy that did it, in the
+  /// state it is in now); an intervention when it changed course.
+  virtual std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait,
+                                                  const GaitPolicy& policy) = 0;
 };
 
 }  // namespace crawlsim

@@ -19,8 +19,10 @@ class FreeGaitPolicy final : public GaitPolicy {
   /// The next control tick, (tick + 1)·T_c, or `horizon` when sooner.
   Wakeup next_wakeup(const SimState& state, double horizon) const override;
   KernelStats stats() const override { return generator_.stats(); }
+  std::unique_ptr<GaitPolicy> clone_for(const MotionSource& motion) const override;
 
  private:
+  FreeGaitPolicy(const FreeGaitPolicy& other, const MotionSource& motion);
   const MotionSource& motion_;
   GaitGenerator generator_;
   double control_period_;

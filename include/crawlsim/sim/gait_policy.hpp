@@ -61,6 +61,9 @@ class GaitPolicy {
   virtual nlohmann::json summary() const { return nullptr; }
   /// Decisions and exact-kernel fallbacks so far.
   virtual KernelStats stats() const { return {}; }
+  /// A copy in the same state that follows `motion` instead (a body-motion planner rehearses the
+  /// run ahead with it, sim/rehearsal.hpp); nullptr when the policy cannot be copied.
+  virtual std::unique_ptr<GaitPolicy> clone_for(const MotionSource& /*motion*/) const { return nullptr; }
 };
 
 /// The policy of a gait mode (free crab gait for wave and random, periodic otherwise). The free

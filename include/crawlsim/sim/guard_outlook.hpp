@@ -40,6 +40,8 @@ struct TravelBound {
 struct StanceOutlook {
   std::vector<std::pair<double, LegId>> km;  ///< the stance legs' KMs [m], rising (ties in leg order)
   double free_in = 0.0;  ///< until the leg in the air lands [s] (0 with none)
+  /// The KM [m] of the foot in the air where it will land (from now along the path), if any.
+  std::optional<double> landing_km;
   /// With a leg in the air: how far the CoM may go along its heading inside the support
   /// triangle (eroded by the safety margin) [m].
   std::optional<double> support_exit;
@@ -48,7 +50,7 @@ struct StanceOutlook {
 /// @brief Why the outlook does not hold under a travel bound: the margin that runs out, its
 /// room and what the travel needs [m].
 struct Shortfall {
-  enum class Kind { Support, Reach };
+  enum class Kind { Support, Reach, Landing };
   Kind kind = Kind::Reach;
   std::optional<LegId> leg;  ///< none: the support
   double room = 0.0, need = 0.0;
@@ -58,7 +60,7 @@ struct Shortfall {
 
 /// The first shortfall of `o` when the body travels `travel(dt)` in dt [s] from now and stops
 /// after `stop` [m]: the CoM stays in the support triangle until the leg in the air lands, and
-/// every stance leg outlasts the stop (the guard does not count on the gait lifting it first:
+/// every stance leg, and the foot in the air where it lands, outlasts the stop (the guard does not count on the gait lifting it first:
 /// the gait's next lift may fail, S1 finding no foothold).
 template <class Travel>
 std::optional<Shortfall> first_shortfall(const StanceOutlook& o, const Travel& travel, double stop) {
@@ -68,6 +70,7 @@ std::optional<Shortfall> first_shortfall(const StanceOutlook& o, const Travel& t
   }
   for (const auto& [km, leg] : o.km)
     if (stop >= km) return Shortfall{Shortfall::Kind::Reach, leg, km, stop};
+  if (o.landing_km && stop >= *o.landing_km) return Shortfall{Shortfall::Kind::Landing, std::nullopt, *o.landing_km, stop};
   return std::nullopt;
 }
 

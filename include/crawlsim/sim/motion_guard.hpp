@@ -8,6 +8,7 @@
 #include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/sim/body_planner.hpp"
 #include "crawlsim/sim/guard_outlook.hpp"
+#include "crawlsim/sim/rehearsal.hpp"
 #include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/sim/stability_monitor.hpp"
 
@@ -36,7 +37,8 @@ class MotionGuard final : public BodyPlanner {
               double reach_margin_m = 0.0, double support_margin_m = 0.0);
   ~MotionGuard() override;
   void reset() override;
-  std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait) override;
+  std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait,
+                                          const GaitPolicy& policy) override;
 
  private:
   /// The stance ahead at state.t: along the body's predicted path, or, for a body at rest
@@ -44,6 +46,11 @@ class MotionGuard final : public BodyPlanner {
   StanceOutlook outlook(const SimState& state) const;
   /// The body's travel bounds from t on.
   TravelBound travel(double t) const;
+
+  /// Rehearses from `state`: (resuming,) going on for kRehearsalWindow, then stopping.
+  RehearsalOutcome rehearse_from(const SimState& state, const GaitPolicy& policy, bool resume) const;
+  /// Stops the body, for `why`.
+  std::optional<PlannerIntervention> halt(const SimState& state, int landings, const std::string& why);
 
   const RobotModel& robot_;
   CommandedMotion& source_;
@@ -53,7 +60,12 @@ class MotionGuard final : public BodyPlanner {
   /// A body shift when the stopped body has stood at rest this long, `blocked` from resuming.
   std::optional<PlannerIntervention> shift(const SimState& state, const Shortfall& blocked, const StanceOutlook& o);
 
+  GaitParams gait_;
+  const Terrain* terrain_;
   double reach_margin_m_, support_margin_m_;
+  double brake_at_ = 0.0;    ///< going on is safe until here, and stopping here [s]
+  double next_check_ = 0.0;  ///< the next rehearsal (+inf: the last failed; stop at brake_at_) [s]
+  double next_resume_check_ = 0.0;  ///< the next resumption rehearsal while stopped [s]
   bool stopped_ = false;
   int blocked_ticks_ = 0;  ///< ticks stopped at rest unable to resume, since the last shift
   int shifts_ = 0;         ///< shifts since the stop

@@ -121,6 +121,11 @@ class Simulator {
   /// The result of the run that start() began (after the state is finished); the records
   /// so far when a recorder stopped the run with a UsageError (a file over what crawlsim reads).
   RunResult take_result();
+  /// A run that goes on from a state another run reached, with `policy` (a copy of that run's,
+  /// GaitPolicy::clone_for this simulator's source): no recorders, and the source is not reset
+  /// (it must be where that state left it). Then advance() and step() as usual (a body-motion
+  /// planner's rehearsal, sim/rehearsal.hpp).
+  void continue_with(std::unique_ptr<GaitPolicy> policy);
 
  private:
   struct Run;

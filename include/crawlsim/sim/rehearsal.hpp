@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+/// @file
+/// @brief The guard's rehearsal (docs/model.md, "Body-motion planner"): the run ahead, simulated
+/// on copies of the moving mass and the gait, to see whether the body can go on for a while and
+/// then stop without a fall. Everything in a run is deterministic, so the run itself does what
+/// its rehearsal did for as long as the planner does not change course.
+
+#include <memory>
+#include <string>
+
+#include "crawlsim/gait/gait_params.hpp"
+#include "crawlsim/motion/commanded_motion.hpp"
+#include "crawlsim/robot/robot_model.hpp"
+#include "crawlsim/sim/gait_policy.hpp"
+#include "crawlsim/sim/sim_state.hpp"
+
+namespace crawlsim {
+
+class Terrain;
+
+/// @brief What a rehearsal asks: from the state the planner sees now, resume (the reference
+/// clock's rate back to 1) or not, go on, and bring the clock to a halt at the first step at or
+/// after `brake_at`.
+struct RehearsalPlan {
+  bool resume = false;
+  double brake_at = 0.0;  ///< [s]
+  double duration = 0.0;  ///< the run's duration [s]: reaching it holds
+  double limit = 0.0;     ///< give up (not held) when the body is not at rest by then [s]
+};
+
+/// @brief How a rehearsal ended: held (the body at rest, every foot down, or the run's end
+/// reached, with every check of the stability monitor passed) or not, when, and why not.
+struct RehearsalOutcome {
+  bool held = false;
+  double t_end = 0.0;   ///< [s]
+  std::string failure;  ///< Failure::reason() or "no rest by …"
+};
+
+/// Rehearses `plan` from `state` (as the loop has it after the gait acted at state.t, before it
+/// advances), on copies of `source` and `policy`; `robot` and `terrain` (may be null) as the
+/// run's.
+RehearsalOutcome rehearse(const RobotModel& robot, const CommandedMotion& source, const GaitPolicy& policy,
+                          const SimState& state, const GaitParams& gait, const Terrain* terrain,
+                          const RehearsalPlan& plan);
+
+}  // namespace crawlsim
