@@ -130,8 +130,6 @@ TEST_CASE("guarded runs from random stances at 0.5 m/s never fall", "[guard][sim
     MotionGuard guard(robot, source, GaitParams{}, nullptr, transfer_deviation_bound(robot), com_deviation_bound(robot));
     SimOptions o;
     o.planner = &guard;
-    o.gait_reach_margin = transfer_deviation_bound(robot);
-    o.gait_support_margin = com_deviation_bound(robot);
     o.record = false;
     const RunResult r = Simulator(robot, source, 8.0, GaitParams{}, o).run();
     INFO("start " << k << ": " << r.failure_reason << " at " << r.end_time);

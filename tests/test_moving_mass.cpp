@@ -179,11 +179,7 @@ GuardedRun guarded_mission(GaitMode mode, bool guard) {
   GaitParams g;
   g.mode = mode;
   SimOptions o;
-  if (guard) {  // as `simulate --planner guard`: the guard and the planning margins
-    o.planner = &planner;
-    o.gait_reach_margin = transfer_deviation_bound(robot);
-    o.gait_support_margin = com_deviation_bound(robot);
-  }
+  if (guard) o.planner = &planner;  // as `simulate --planner guard`
   GuardedRun out{Simulator(robot, source, 25.0, g, o).run(), {}};
   out.events = out.result.events();
   return out;
@@ -191,33 +187,35 @@ GuardedRun guarded_mission(GaitMode mode, bool guard) {
 
 }  // namespace
 
-TEST_CASE("the guard stops a commanded body before a margin runs out, and resumes only after a landing", "[sim][guard]") {
+TEST_CASE("the guard slows or stops a commanded body, and resumes only after a landing", "[sim][guard]") {
   for (GaitMode mode : {GaitMode::Wave, GaitMode::Random}) {
     const GuardedRun run = guarded_mission(mode, true);
     INFO(static_cast<int>(mode) << ": " << run.result.failure_reason << " at " << run.result.end_time);
     CHECK(run.result.success);  // no fall: every stance check of the monitor held for 25 s
-    int stops = 0;
+    int interventions = 0;
     bool stopped = false, landed = false;
     for (const nlohmann::json& e : run.events) {
       if (e.at("event") == "touchdown" && stopped) landed = true;
       if (e.at("event") != "planner") continue;
-      if (e.at("action") == "shift") {
+      ++interventions;
+      const std::string action = e.at("action");
+      INFO(action << " at " << e.at("t"));
+      if (action == "shift") {
         CHECK(stopped);  // a shift moves a stopped body, with every foot down
-        continue;
-      }
-      if (e.at("action") == "stop") {
+      } else if (action == "stop") {
         CHECK_FALSE(stopped);
         stopped = true;
         landed = false;
-        ++stops;
-      } else {
-        CHECK(e.at("action") == "resume");
+      } else if (action == "resume") {
         CHECK(stopped);
         CHECK(landed);  // a stop is followed by a landing before the body moves on
         stopped = false;
+      } else {
+        CHECK((action == "slow" || action == "speed up"));
+        CHECK_FALSE(stopped);  // a stopped body only resumes
       }
     }
-    CHECK(stops > 0);
+    CHECK(interventions > 0);
   }
   // Without the guard the same command makes the random gait fall (the planner's worth).
   CHECK_FALSE(guarded_mission(GaitMode::Random, false).result.success);
@@ -234,8 +232,6 @@ TEST_CASE("a commanded Simulator with its guard and recorder runs twice with ide
   o.planner = &guard;
   o.observers.push_back(&recorder);
   o.timeline_columns.push_back(&recorder);
-  o.gait_reach_margin = transfer_deviation_bound(robot);
-  o.gait_support_margin = com_deviation_bound(robot);
   Simulator sim(robot, source, 6.0, GaitParams{}, o);
   const RunResult first = sim.run();
   const nlohmann::json first_summary = recorder.summary(first);

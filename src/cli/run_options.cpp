@@ -11,7 +11,6 @@
 #include "crawlsim/io/command_config.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
-#include "crawlsim/robot/eroded_reach.hpp"
 #include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/sim/motion_guard.hpp"
 #include "crawlsim/io/terrain_config.hpp"
@@ -116,13 +115,6 @@ void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
     bounded_option(vm, "duration", limits::kMinDuration, limits::kMaxDuration, in.motion.duration);
   }
   in.start_crab_angle = CommandedMotion(in.robot.model, *reference).start_crab_angle_B();
-  if (!in.guard) return;
-  try {
-    with_eroded_reach(in.robot.model, transfer_deviation_bound(in.robot.model));
-  } catch (const UsageError& e) {
-    throw ConfigError(in.robot.file, "/controller/max_acceleration",
-                      std::string(e.what()) + " (docs/model.md, \"Planning margin\"; or run --planner none)");
-  }
 }
 
 }  // namespace
@@ -165,11 +157,7 @@ RunResult run_inputs(const RunInputs& in) {
   MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get(), transfer_deviation_bound(in.robot.model),
                     com_deviation_bound(in.robot.model));
   SimOptions options = in.options;
-  if (in.guard) {
-    options.planner = &guard;
-    options.gait_reach_margin = transfer_deviation_bound(in.robot.model);
-    options.gait_support_margin = com_deviation_bound(in.robot.model);
-  }
+  if (in.guard) options.planner = &guard;
   options.observers.push_back(&recorder);
   if (options.record) options.timeline_columns.push_back(&recorder);
   RunResult r = Simulator(in.robot.model, source, in.motion.duration, in.gait, options).run();

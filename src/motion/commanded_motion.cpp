@@ -30,12 +30,13 @@ std::optional<ReferenceSample> first_motion(const MotionReference& ref) {
 BodyState prediction_input(BodyState b, const Vec2& heading_W) {
   Vec2 v = planar(b.v_com_W);
   double speed = v.norm();
-  if (speed < kRestSpeed) {
-    speed = std::max(kCreepSpeed, std::abs(b.yaw_rate) / kMaxPredictedCurvature);
+  const bool slow = speed < kRestSpeed;
+  if (slow) {
+    speed = std::max({speed, kCreepSpeed, std::abs(b.yaw_rate) / kMaxPredictedCurvature});
     v = speed * heading_W;
   }
   const Vec2 u = v / speed, n(-u.y(), u.x());
-  double kappa = n.dot(planar(b.a_com_W)) / (speed * speed);
+  double kappa = slow ? 0.0 : n.dot(planar(b.a_com_W)) / (speed * speed);
   if (std::abs(kappa) < kStraightCurvature) kappa = 0.0;
   kappa = std::clamp(kappa, -kMaxPredictedCurvature, kMaxPredictedCurvature);
   double yaw_per_m = b.yaw_rate / speed;

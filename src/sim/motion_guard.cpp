@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "crawlsim/core/format.hpp"
@@ -33,23 +35,11 @@ MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const
 MotionGuard::~MotionGuard() = default;
 
 void MotionGuard::reset() {
-  stopped_ = false;
-  brake_at_ = next_check_ = next_resume_check_ = 0.0;
+  rate_ = 1.0;
+  next_check_ = verified_until_ = 0.0;
   blocked_ticks_ = shifts_ = 0;
   landings_at_stop_ = lifts_seen_ = 0;
   last_lift_t_ = -1.0;
-}
-
-TravelBound MotionGuard::travel(double t) const {
-  const BodyState b = source_.state_at(t);
-  TravelBound tb;
-  tb.speed = std::max(planar(b.v_com_W).norm(), source_.reference_at(t).v_W.norm());
-  tb.cap = std::max(tb.speed, source_.commanded_at(t).v_W.norm());
-  tb.accel = robot_.controller.max_acceleration_mps2;
-  tb.braking = source_.braking_deceleration();
-  tb.period = robot_.controller.period_s;
-  tb.lead = (source_.reference_at(t).com_W - source_.com_at(t)).norm();
-  return tb;
 }
 
 StanceOutlook MotionGuard::outlook(const SimState& s) const {
@@ -85,11 +75,8 @@ StanceOutlook MotionGuard::outlook(const SimState& s) const {
   return o;
 }
 
-RehearsalOutcome MotionGuard::rehearse_from(const SimState& s, const GaitPolicy& policy, bool resume) const {
-  const double brake_at = s.t + kRehearsalWindow;
-  const double speed = std::max(travel(s.t).cap, source_.commanded_at(s.t).v_W.norm());
-  RehearsalPlan plan{resume, brake_at, std::numeric_limits<double>::infinity(),
-                     brake_at + speed / source_.braking_deceleration() + kRehearsalSettle};
+RehearsalOutcome MotionGuard::rehearse_from(const SimState& s, const GaitPolicy& policy, double rate) const {
+  const RehearsalPlan plan{rate, s.t + kRehearsalHorizon, std::numeric_limits<double>::infinity()};
   return rehearse(robot_, source_, policy, s, gait_, terrain_, plan);
 }
 
@@ -101,76 +88,64 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
     last_lift_t_ = s.transfer->t_lift;
   }
   const int landings = lifts_seen_ - (in_air ? 1 : 0);
-  const StanceOutlook o = outlook(s);
-  const TravelBound tb = travel(s.t);
-  const auto braking = [&](double dt) { return tb.braking_after(tb.period, dt); };
-  const double stop = tb.braking_after(tb.period, std::numeric_limits<double>::infinity());
-  const auto bound = first_shortfall(o, braking, stop);
-  if (!stopped_) {
-    if (!bound) {
-      brake_at_ = s.t;
-      next_check_ = s.t;
-      return std::nullopt;
+  const bool may_move = rate_ > 0.0 || (!in_air && landings > landings_at_stop_ && !source_.shifting(s.t));
+  if (s.t >= next_check_ && (may_move || s.t >= verified_until_)) {
+    next_check_ = s.t + kReplanPeriod;
+    std::string failed;
+    for (double rate : kGuardRates) {
+      if (rate > 0.0 && !may_move) continue;
+      const RehearsalOutcome r = rehearse_from(s, policy, rate);
+      if (r.held) {
+        verified_until_ = s.t + kRehearsalHorizon;
+        return change_rate(s, rate, landings, failed);
+      }
+      if (failed.empty())
+        failed = "rate " + format_double(rate, "%.2f") + ": " + r.failure + " at " + format_double(r.t_end, "%.3f") + " s";
     }
-    const bool due = s.t >= brake_at_;
-    if (!due && s.t < next_check_) return std::nullopt;
-    const RehearsalOutcome r = rehearse_from(s, policy, false);
-    if (r.held) {
-      brake_at_ = s.t + kRehearsalWindow;
-      next_check_ = s.t + 0.5 * kRehearsalWindow;
-      return std::nullopt;
-    }
-    const std::string why = bound->what() + ", and a rehearsal that stops " + format_double(kRehearsalWindow, "%.2f") +
-                            " s later fails (" + r.failure + " at " + format_double(r.t_end, "%.3f") + " s)";
-    if (due) return halt(s, landings, why);
-    next_check_ = std::numeric_limits<double>::infinity();
-    return std::nullopt;
+    if (s.t >= verified_until_) return change_rate(s, 0.0, landings, failed + "; no rate holds, stopping");
   }
-  const auto blocked = first_shortfall(o, [&](double dt) { return braking(dt) + kGuardMargin; }, stop + kGuardMargin);
-  if (!in_air && landings > landings_at_stop_ && !source_.shifting(s.t)) {
-    std::optional<std::string> why;
-    if (!blocked) {
-      why = "every margin outlasts braking by " + format_double(kGuardMargin, "%.3f") + " m";
-    } else if (s.t >= next_resume_check_) {
-      next_resume_check_ = s.t + kRehearsalRetry;
-      if (rehearse_from(s, policy, true).held)
-        why = "a rehearsal of going on for " + format_double(kRehearsalWindow, "%.2f") + " s, then stopping, holds";
-    }
-    if (why) {
-      stopped_ = false;
-      source_.set_progress_target(1.0);
-      brake_at_ = blocked ? s.t + kRehearsalWindow : s.t;
-      next_check_ = blocked ? s.t + 0.5 * kRehearsalWindow : s.t;
-      return PlannerIntervention{"resume", "a leg has landed since the stop, and " + *why};
-    }
-  }
-  if (blocked && !in_air && s.tick_due) return shift(s, *blocked, o);
+  if (rate_ == 0.0 && !in_air && s.tick_due) return shift(s);
   return std::nullopt;
 }
 
-std::optional<PlannerIntervention> MotionGuard::halt(const SimState& s, int landings, const std::string& why) {
-  stopped_ = true;
-  blocked_ticks_ = shifts_ = 0;
-  landings_at_stop_ = landings;
-  next_resume_check_ = s.t;
-  source_.set_progress_target(0.0);
-  return PlannerIntervention{"stop", why};
+std::optional<PlannerIntervention> MotionGuard::change_rate(const SimState& s, double rate, int landings,
+                                                            const std::string& why) {
+  if (rate == rate_) return std::nullopt;
+  const double was = rate_;
+  rate_ = rate;
+  source_.set_progress_target(rate);
+  const std::string reason = "a rehearsal of the next " + format_double(kRehearsalHorizon, "%.2f") + " s at rate " +
+                             format_double(rate, "%.2f") + " holds" + (why.empty() ? "" : " (" + why + ")");
+  if (rate == 0.0) {
+    blocked_ticks_ = shifts_ = 0;
+    landings_at_stop_ = landings;
+    return PlannerIntervention{"stop", why.empty() ? reason : why};
+  }
+  if (was == 0.0) {
+    blocked_ticks_ = 0;
+    return PlannerIntervention{"resume", "a leg has landed since the stop, and " + reason};
+  }
+  return PlannerIntervention{rate < was ? "slow" : "speed up", reason};
 }
 
-std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s, const Shortfall& blocked, const StanceOutlook& o) {
+std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
   const BodyState b = source_.state_at(s.t);
   if (source_.shifting(s.t) || planar(b.v_com_W).norm() >= kStoppedSpeed || shifts_ >= kMaxShiftsPerStop) return std::nullopt;
   if (++blocked_ticks_ < kShiftIdleTicks) return std::nullopt;
   blocked_ticks_ = 0;
   ++shifts_;
-  const LegId leg = blocked.leg.value_or(o.km.front().second);
-  const auto target = body_shift_target(robot_, s, b.yaw, leg, reach_margin_m_,
-                                        robot_.safety_margin + support_margin_m_ + kGuardMargin);
+  const StanceOutlook o = outlook(s);
+  std::optional<Vec2> target;
+  LegId leg = o.km.front().second;
+  for (double support : {robot_.safety_margin + support_margin_m_ + kGuardMargin, robot_.safety_margin})
+    for (const auto& [km, j] : o.km)
+      if (!target && (target = body_shift_target(robot_, s, b.yaw, j, reach_margin_m_, support))) leg = j;
   if (!target) return std::nullopt;
   const Vec2 offset = *target - source_.com_at(s.t);
   const double duration = std::max(kMinShiftDuration, std::sqrt(6.0 * offset.norm() / source_.braking_deceleration()));
   source_.shift_by(offset, duration);
-  return PlannerIntervention{"shift", blocked.what() + " at rest: the body moves " + format_double(offset.norm(), "%.3f") +
+  return PlannerIntervention{"shift", "the body has stood at rest " + std::to_string(kShiftIdleTicks) +
+                                          " control ticks unable to resume: it moves " + format_double(offset.norm(), "%.3f") +
                                           " m in " + format_double(duration, "%.2f") + " s, every foot down, so that " +
                                           std::string(leg_name(leg)) + " can lift"};
 }

@@ -1,21 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/sim/rehearsal.hpp"
 
-#include "crawlsim/core/format.hpp"
 #include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/sim/simulator.hpp"
 
 namespace crawlsim {
-
-namespace {
-
-bool at_rest(const CommandedMotion& m, const SimState& s) {
-  const BodyState b = m.state_at(s.t);
-  return !s.transfer && m.progress_rate() == 0.0 && Vec2(b.v_com_W.x(), b.v_com_W.y()).norm() < kStoppedSpeed &&
-         (m.reference_at(s.t).com_W - m.com_at(s.t)).norm() < kGuardMargin;
-}
-
-}  // namespace
 
 RehearsalOutcome rehearse(const RobotModel& robot, const CommandedMotion& source, const GaitPolicy& policy,
                           const SimState& state, const GaitParams& gait, const Terrain* terrain,
@@ -30,16 +19,10 @@ RehearsalOutcome rehearse(const RobotModel& robot, const CommandedMotion& source
   Simulator sim(robot, motion, plan.duration, gait, o);
   sim.continue_with(std::move(copy));
   SimState s = state;
-  if (plan.resume) motion.set_progress_target(1.0);
+  motion.set_progress_target(plan.rate);
   sim.advance(s);
-  bool braking = false;
   while (!s.finished) {
-    if (!braking && s.t >= plan.brake_at) {
-      motion.set_progress_target(0.0);
-      braking = true;
-    }
-    if (braking && at_rest(motion, s)) return {true, s.t, {}};
-    if (s.t > plan.limit) return {false, s.t, "no rest by " + format_double(plan.limit, "%.2f") + " s"};
+    if (s.t >= plan.until) return {true, s.t, {}};
     sim.step(s);
   }
   const RunResult r = sim.take_result();

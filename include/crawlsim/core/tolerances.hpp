@@ -43,7 +43,7 @@ inline constexpr double kEventTimeSlack = 1e-12;
 
 /// A commanded body slower than this [m/s] is at rest: its heading is the last direction it
 /// moved in, and the gait predicts it creeping on at kCreepSpeed along it.
-inline constexpr double kRestSpeed = 1e-6;
+inline constexpr double kRestSpeed = 0.01;
 /// The speed [m/s] of the path the gait predicts for a body at rest (its KMs then last
 /// kilometres of time, and no leg is pressed to lift).
 inline constexpr double kCreepSpeed = 1e-3;
@@ -68,15 +68,14 @@ inline constexpr double kStoppedSpeed = 0.005;
 
 /// The guard shifts a stopped body that has stood at rest this many control ticks unable to
 /// resume, over at least kMinShiftDuration [s], at most kMaxShiftsPerStop times per stop.
-inline constexpr int kShiftIdleTicks = 20;
+inline constexpr int kShiftIdleTicks = 60;
 inline constexpr int kMaxShiftsPerStop = 4;
-/// The guard's rehearsals (sim/rehearsal.hpp): each goes on this long [s] before it stops; a
-/// new one every half of it while the travel bound alone cannot promise a stop. A stopped body
-/// rehearses resuming at most every kRehearsalRetry [s]; a rehearsal gives up when the body is
-/// not at rest kRehearsalSettle [s] after the time its braking needs.
-inline constexpr double kRehearsalWindow = 0.25;
-inline constexpr double kRehearsalRetry = 0.1;
-inline constexpr double kRehearsalSettle = 2.0;
+/// The guard's rehearsals (sim/rehearsal.hpp): every kReplanPeriod [s] it rehearses the next
+/// kRehearsalHorizon [s] at each reference-clock rate of kGuardRates in turn and takes the
+/// first that holds.
+inline constexpr double kRehearsalHorizon = 1.5;
+inline constexpr double kReplanPeriod = 0.125;
+inline constexpr double kGuardRates[] = {1.0, 0.5, 0.25, 0.0};
 inline constexpr double kMinShiftDuration = 0.3;
 
 }  // namespace crawlsim

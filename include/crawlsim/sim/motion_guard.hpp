@@ -44,31 +44,27 @@ class MotionGuard final : public BodyPlanner {
   /// The stance ahead at state.t: along the body's predicted path, or, for a body at rest
   /// that is commanded to move, along the command's direction.
   StanceOutlook outlook(const SimState& state) const;
-  /// The body's travel bounds from t on.
-  TravelBound travel(double t) const;
 
-  /// Rehearses from `state`: (resuming,) going on for kRehearsalWindow, then stopping.
-  RehearsalOutcome rehearse_from(const SimState& state, const GaitPolicy& policy, bool resume) const;
-  /// Stops the body, for `why`.
-  std::optional<PlannerIntervention> halt(const SimState& state, int landings, const std::string& why);
+  /// Rehearses from `state` at reference-clock rate `rate` for kRehearsalHorizon.
+  RehearsalOutcome rehearse_from(const SimState& state, const GaitPolicy& policy, double rate) const;
+  /// Sets the rate target; the event that says so, when it changed.
+  std::optional<PlannerIntervention> change_rate(const SimState& state, double rate, int landings, const std::string& why);
+  /// A body shift when the stopped body has stood at rest kShiftIdleTicks ticks.
+  std::optional<PlannerIntervention> shift(const SimState& state);
 
   const RobotModel& robot_;
   CommandedMotion& source_;
   StabilityMonitor monitor_;
   double arc_step_;
   std::shared_ptr<const KernelAreas> areas_;
-  /// A body shift when the stopped body has stood at rest this long, `blocked` from resuming.
-  std::optional<PlannerIntervention> shift(const SimState& state, const Shortfall& blocked, const StanceOutlook& o);
-
   GaitParams gait_;
   const Terrain* terrain_;
   double reach_margin_m_, support_margin_m_;
-  double brake_at_ = 0.0;    ///< going on is safe until here, and stopping here [s]
-  double next_check_ = 0.0;  ///< the next rehearsal (+inf: the last failed; stop at brake_at_) [s]
-  double next_resume_check_ = 0.0;  ///< the next resumption rehearsal while stopped [s]
-  bool stopped_ = false;
-  int blocked_ticks_ = 0;  ///< ticks stopped at rest unable to resume, since the last shift
-  int shifts_ = 0;         ///< shifts since the stop
+  double rate_ = 1.0;           ///< the reference clock's rate target now
+  double next_check_ = 0.0;     ///< the next rehearsal [s]
+  double verified_until_ = 0.0;  ///< the last rehearsal that held covers the run until here [s]
+  int blocked_ticks_ = 0;       ///< ticks stopped at rest, since the stop or the last shift
+  int shifts_ = 0;              ///< shifts since the stop
   int lifts_seen_ = 0, landings_at_stop_ = 0;
   double last_lift_t_ = -1.0;  ///< the lift instant of the last transfer seen [s]
 };

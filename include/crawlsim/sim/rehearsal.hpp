@@ -20,18 +20,16 @@ namespace crawlsim {
 
 class Terrain;
 
-/// @brief What a rehearsal asks: from the state the planner sees now, resume (the reference
-/// clock's rate back to 1) or not, go on, and bring the clock to a halt at the first step at or
-/// after `brake_at`.
+/// @brief What a rehearsal asks: from the state the planner sees now, set the reference
+/// clock's rate target to `rate` and go on until `until`.
 struct RehearsalPlan {
-  bool resume = false;
-  double brake_at = 0.0;  ///< [s]
+  double rate = 1.0;      ///< CommandedMotion::set_progress_target
+  double until = 0.0;     ///< [s]
   double duration = 0.0;  ///< the run's duration [s]: reaching it holds
-  double limit = 0.0;     ///< give up (not held) when the body is not at rest by then [s]
 };
 
-/// @brief How a rehearsal ended: held (the body at rest, every foot down, or the run's end
-/// reached, with every check of the stability monitor passed) or not, when, and why not.
+/// @brief How a rehearsal ended: held (`until` or the run's end reached, every check of the
+/// stability monitor passed) or not, when, and why not.
 struct RehearsalOutcome {
   bool held = false;
   double t_end = 0.0;   ///< [s]
