@@ -103,7 +103,6 @@ add_library(crawlsim_core STATIC
   src/sim/recorders.cpp
   src/sim/command_recorder.cpp
   src/sim/motion_guard.cpp
-  src/sim/guard_outlook.cpp
   src/sim/rehearsal.cpp
   src/sim/body_shift.cpp
   src/sim/simulator.cpp

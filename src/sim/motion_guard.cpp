@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "crawlsim/core/format.hpp"
@@ -18,17 +16,11 @@ namespace {
 
 Vec2 planar(const Eigen::Vector3d& v) { return Vec2(v.x(), v.y()); }
 
-std::vector<Vec2> ccw_triangle(std::vector<Vec2> p) {
-  const Vec2 a = p[1] - p[0], b = p[2] - p[0];
-  if (a.x() * b.y() - a.y() * b.x() < 0.0) std::swap(p[1], p[2]);
-  return p;
-}
-
 }  // namespace
 
 MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain,
                          double reach_margin_m, double support_margin_m)
-    : robot_(robot), source_(source), monitor_(robot, source, terrain), arc_step_(gait.arc_sample_step),
+    : robot_(robot), source_(source), arc_step_(gait.arc_sample_step),
       areas_(std::make_shared<KernelAreas>(robot)), gait_(gait), terrain_(terrain), reach_margin_m_(reach_margin_m),
       support_margin_m_(support_margin_m) {}
 
@@ -42,12 +34,11 @@ void MotionGuard::reset() {
   last_lift_t_ = -1.0;
 }
 
-StanceOutlook MotionGuard::outlook(const SimState& s) const {
+std::vector<LegId> MotionGuard::legs_by_margin(const SimState& s) const {
   const BodyState b = source_.state_at(s.t);
   const ReferenceSample c = source_.commanded_at(s.t);
-  const bool moving = planar(b.v_com_W).norm() >= kStoppedSpeed || c.v_W.norm() < kRestSpeed;
   std::optional<ArcPrediction> commanded;
-  if (!moving) {
+  if (planar(b.v_com_W).norm() < kStoppedSpeed && c.v_W.norm() >= kRestSpeed) {
     BodyState p = b;
     const double speed = c.v_W.norm();
     const Vec2 v = std::max(kCreepSpeed, speed) * c.v_W / speed;
@@ -57,22 +48,14 @@ StanceOutlook MotionGuard::outlook(const SimState& s) const {
     commanded.emplace(p, s.t, source_.distance_at(s.t), robot_.com_B);
   }
   const MotionProfile& path = commanded ? static_cast<const MotionProfile&>(*commanded) : source_.path_ahead();
-  const Vec2 heading = commanded ? Vec2(c.v_W.normalized()) : source_.heading_at(s.t);
   const BasicPathFrame<filtered::FT> frame(robot_, path, path.path_length(s.t), arc_step_, &areas_->filtered_areas);
-  StanceOutlook o;
+  std::vector<std::pair<double, LegId>> km;
   for (LegId leg : kAllLegs)
-    if (s.in_contact(leg)) o.km.emplace_back(frame.km_double(leg, s.foot_W(leg)), leg);
-  if (s.transfer) o.landing_km = frame.km_double(s.transfer->leg, s.transfer->to_W);
-  std::stable_sort(o.km.begin(), o.km.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  const Vec2 com = source_.com_at(s.t);
-  if (s.transfer) {
-    o.free_in = std::max(0.0, s.transfer->t_touchdown - s.t);
-    std::vector<Vec2> feet;
-    for (const auto& [km, leg] : o.km) feet.push_back(s.foot_W(leg));
-    const auto r = ray_inside(ccw_triangle(feet), com, heading, robot_.safety_margin);
-    o.support_exit = r && r->first == 0.0 ? r->second : 0.0;
-  }
-  return o;
+    if (s.in_contact(leg)) km.emplace_back(frame.km_double(leg, s.foot_W(leg)), leg);
+  std::stable_sort(km.begin(), km.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<LegId> out;
+  for (const auto& [m, leg] : km) out.push_back(leg);
+  return out;
 }
 
 RehearsalOutcome MotionGuard::rehearse_from(const SimState& s, const GaitPolicy& policy, double rate) const {
@@ -97,18 +80,18 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
       const RehearsalOutcome r = rehearse_from(s, policy, rate);
       if (r.held) {
         verified_until_ = s.t + kRehearsalHorizon;
-        return change_rate(s, rate, landings, failed);
+        return change_rate(rate, landings, failed);
       }
       if (failed.empty())
         failed = "rate " + format_double(rate, "%.2f") + ": " + r.failure + " at " + format_double(r.t_end, "%.3f") + " s";
     }
-    if (s.t >= verified_until_) return change_rate(s, 0.0, landings, failed + "; no rate holds, stopping");
+    if (s.t >= verified_until_) return change_rate(0.0, landings, failed + "; no rate holds, stopping");
   }
   if (rate_ == 0.0 && !in_air && s.tick_due) return shift(s);
   return std::nullopt;
 }
 
-std::optional<PlannerIntervention> MotionGuard::change_rate(const SimState& s, double rate, int landings,
+std::optional<PlannerIntervention> MotionGuard::change_rate(double rate, int landings,
                                                             const std::string& why) {
   if (rate == rate_) return std::nullopt;
   const double was = rate_;
@@ -134,11 +117,11 @@ std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
   if (++blocked_ticks_ < kShiftIdleTicks) return std::nullopt;
   blocked_ticks_ = 0;
   ++shifts_;
-  const StanceOutlook o = outlook(s);
+  const std::vector<LegId> legs = legs_by_margin(s);
   std::optional<Vec2> target;
-  LegId leg = o.km.front().second;
+  LegId leg = legs.front();
   for (double support : {robot_.safety_margin + support_margin_m_ + kGuardMargin, robot_.safety_margin})
-    for (const auto& [km, j] : o.km)
+    for (LegId j : legs)
       if (!target && (target = body_shift_target(robot_, s, b.yaw, j, reach_margin_m_, support))) leg = j;
   if (!target) return std::nullopt;
   const Vec2 offset = *target - source_.com_at(s.t);

@@ -7,27 +7,21 @@
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/robot/robot_model.hpp"
 #include "crawlsim/sim/body_planner.hpp"
-#include "crawlsim/sim/guard_outlook.hpp"
 #include "crawlsim/sim/rehearsal.hpp"
 #include "crawlsim/core/tolerances.hpp"
-#include "crawlsim/sim/stability_monitor.hpp"
 
 namespace crawlsim {
 
 struct KernelAreas;
 
 
-/// @brief The run-time guard of a commanded motion (docs/model.md, "Body-motion planner").
-/// At every step it reads the stance ahead (sim/guard_outlook.hpp: the stance legs' kinematic
-/// margins along the path the body will take, when the leg in the air lands, the CoM's room in
-/// the support triangle) against two travel bounds of the moving mass: going on (accelerating at
-/// a_max up to the command's speed) and braking after one more controller period (the reference
-/// clock held: v²/(2·a_b) + 2·v·T + kGuardMargin, plus the reference's lead).
-/// Stop (the reference clock brought to a halt, CommandedMotion::set_progress_target) when the
-/// stance fails under both: going on would run a margin out, and braking later would too.
-/// Resume once a leg has landed since the stop, no leg is in the air and the stance holds under
-/// braking with kGuardMargin to spare. Shift (sim/body_shift.hpp; up to kMaxShiftsPerStop per
-/// stop) when the stopped body has stood at rest kShiftIdleTicks ticks unable to resume.
+/// @brief The run-time guard of a commanded motion (docs/model.md, "Body-motion planner"): a
+/// receding-horizon planner over the reference clock's rate. Every kReplanPeriod it rehearses
+/// (sim/rehearsal.hpp) the next kRehearsalHorizon at each rate of kGuardRates (1, 0.5, 0.25, 0)
+/// in turn and sets the first that holds; when none holds, the last plan that did goes on until
+/// its horizon, then the body stops. A stopped body resumes only once a leg has landed since the
+/// stop; it shifts (sim/body_shift.hpp; up to kMaxShiftsPerStop per stop) when it has stood at
+/// rest kShiftIdleTicks control ticks without resuming. Every change is a planner event.
 class MotionGuard final : public BodyPlanner {
  public:
   /// The robot and the source (and the terrain, when given) must outlive the guard.
@@ -41,20 +35,19 @@ class MotionGuard final : public BodyPlanner {
                                           const GaitPolicy& policy) override;
 
  private:
-  /// The stance ahead at state.t: along the body's predicted path, or, for a body at rest
-  /// that is commanded to move, along the command's direction.
-  StanceOutlook outlook(const SimState& state) const;
+  /// The stance legs by rising kinematic margin at state.t: along the body's predicted path,
+  /// or, for a body at rest that is commanded to move, along the command's direction.
+  std::vector<LegId> legs_by_margin(const SimState& state) const;
 
   /// Rehearses from `state` at reference-clock rate `rate` for kRehearsalHorizon.
   RehearsalOutcome rehearse_from(const SimState& state, const GaitPolicy& policy, double rate) const;
   /// Sets the rate target; the event that says so, when it changed.
-  std::optional<PlannerIntervention> change_rate(const SimState& state, double rate, int landings, const std::string& why);
+  std::optional<PlannerIntervention> change_rate(double rate, int landings, const std::string& why);
   /// A body shift when the stopped body has stood at rest kShiftIdleTicks ticks.
   std::optional<PlannerIntervention> shift(const SimState& state);
 
   const RobotModel& robot_;
   CommandedMotion& source_;
-  StabilityMonitor monitor_;
   double arc_step_;
   std::shared_ptr<const KernelAreas> areas_;
   GaitParams gait_;
