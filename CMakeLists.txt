@@ -80,6 +80,8 @@ add_library(crawlsim_core STATIC
   src/motion/twist_piece.cpp
   src/motion/motion_reference.cpp
   src/motion/joystick_stream.cpp
+  src/motion/velocity_envelope.cpp
+  src/motion/velocity_limiter.cpp
   src/gait/gait_params.cpp
   src/gait/path_frame.cpp
   src/gait/foothold_areas.cpp
@@ -111,6 +113,7 @@ add_library(crawlsim_core STATIC
   src/io/moving_mass_config.cpp
   src/io/motion_config.cpp
   src/io/command_config.cpp
+  src/io/envelope_config.cpp
   src/io/gait_config.cpp
   src/io/atomic_file.cpp
   src/io/run_writer.cpp
@@ -131,6 +134,7 @@ add_library(crawlsim_core STATIC
   src/experiment/sweep_runner.cpp
   src/experiment/sweep_merge.cpp
   src/experiment/start_stance.cpp
+  src/experiment/sweep_envelope.cpp
   src/terrain/terrain.cpp
   src/terrain/forbidden_cut.cpp
   src/io/terrain_config.cpp
@@ -164,6 +168,7 @@ add_executable(crawlsim
   src/cli/cmd_vmax.cpp
   src/cli/cmd_terrain.cpp
   src/cli/cmd_commands.cpp
+  src/cli/cmd_envelope.cpp
   src/cli/cmd_simulate.cpp
   src/cli/sweep_options.cpp
   src/cli/cmd_sweep.cpp

@@ -75,5 +75,6 @@ int cmd_explain(const std::vector<std::string>& args);
 int cmd_draw(const std::vector<std::string>& args);
 int cmd_actuators(const std::vector<std::string>& args);
 int cmd_commands(const std::vector<std::string>& args);
+int cmd_envelope(const std::vector<std::string>& args);
 
 }  // namespace crawlsim::cli

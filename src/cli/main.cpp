@@ -30,7 +30,8 @@ void print_usage() {
                "  report     render report.html / report.md with SVG figures from sweep results\n"
                "  actuators  one run's actuator requirements: leg forces, joint torques, speeds, power\n"
                "  terrain    write a terrain of random forbidden cells (for --terrain)\n"
-               "  commands   write a seeded joystick-like command stream (CSV), or check a commanded motion file\n\n"
+               "  commands   write a seeded joystick-like command stream (CSV), or check a commanded motion file\n"
+               "  envelope   the highest safe speed per crab angle and curvature from sweeps (simulate --envelope)\n\n"
                "options: --help, --version\n"
             << crawlsim::cli::kExitCodesHelp;
 }
@@ -61,6 +62,7 @@ int run_command(const std::string& command, const std::vector<std::string>& args
   if (command == "actuators") return cli::cmd_actuators(args);
   if (command == "terrain") return cli::cmd_terrain(args);
   if (command == "commands") return cli::cmd_commands(args);
+  if (command == "envelope") return cli::cmd_envelope(args);
   std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
   return cli::kExitBadInput;
 }

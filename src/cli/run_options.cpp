@@ -9,8 +9,11 @@
 #include "crawlsim/io/gait_config.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/command_config.hpp"
+#include "crawlsim/io/envelope_config.hpp"
+#include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/motion_config.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
+#include "crawlsim/motion/velocity_limiter.hpp"
 #include "crawlsim/robot/eroded_reach.hpp"
 #include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/sim/motion_guard.hpp"
@@ -31,6 +34,10 @@ nlohmann::json RunInputs::config() const {
   if (!terrain_source.is_null()) {
     j["terrain"] = terrain_source;
     j["terrain_file"] = terrain_file;
+  }
+  if (!envelope_source.is_null()) {
+    j["envelope"] = envelope_source;
+    j["envelope_file"] = envelope_file;
   }
   if (start) {
     j["start"] = start->to_json();
@@ -55,7 +62,8 @@ void add_run_options(po::options_description& desc) {
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)")
       ("terrain", po::value<std::string>(), "terrain config T.json: forbidden zones the feet must avoid (crawlsim terrain)")
-      ("planner", po::value<std::string>(), "commanded motions: guard (default: stop the body before a margin runs out) | none");
+      ("planner", po::value<std::string>(), "commanded motions: guard (default: stop the body before a margin runs out) | none")
+      ("envelope", po::value<std::string>(), "commanded motions: clamp the command to E.json's speeds (crawlsim envelope)");
   add_start_options(desc, false);
 }
 
@@ -73,9 +81,10 @@ void read_motion_option(const po::variables_map& vm, RunInputs& in) {
 }
 
 void read_fig12_options(const po::variables_map& vm, RunInputs& in) {
-  if (vm.count("planner"))
-    throw UsageError("--planner applies to commanded motions (segments, path, a .csv stream): Fig. 12's motions keep the "
-                     "paper's experiment, at full speed from t = 0");
+  for (const char* o : {"planner", "envelope"})
+    if (vm.count(o))
+      throw UsageError(std::string("--") + o + " applies to commanded motions (segments, path, a .csv stream): Fig. 12's motions keep the "
+                       "paper's experiment, at full speed from t = 0");
   if (in.motion.type == MotionType::Crab)
     for (const char* o : {"radius", "direction"})
       if (vm.count(o)) throw UsageError(std::string("--") + o + " applies to turns (turn, crab-turn); a crab motion has none");
@@ -90,6 +99,25 @@ void read_fig12_options(const po::variables_map& vm, RunInputs& in) {
     in.motion.direction = d == "left" ? 1 : -1;
   }
   in.start_crab_angle = in.motion.crab_angle;
+}
+
+/// --envelope E.json: the command clamped to the table of the run's gait.
+void apply_envelope(const std::string& path, RunInputs& in) {
+  const nlohmann::json doc = load_json_file(path, kMaxConfigBytes);
+  const VelocityEnvelope env = parse_envelope(doc, path);
+  const std::string gait = gait_mode_name(in.gait.mode);
+  const EnvelopeTable* table = env.table_for(gait);
+  if (!table) {
+    std::string have;
+    for (const EnvelopeTable& t : env.tables) have += (have.empty() ? "" : ", ") + t.gait;
+    throw ConfigError(path, "/tables", "holds the envelope of the " + have + " gait, not of the run's " + gait +
+                                           " gait (build one from a sweep of that gait: crawlsim envelope)");
+  }
+  ClampedCommand clamped = clamp_command(*in.command, *table, in.robot.model.com_B, 0.0, limits::kMaxDuration);
+  in.command = std::move(clamped.spec);
+  in.clamps = clamped.clamps;
+  in.envelope_source = doc;
+  in.envelope_file = path;
 }
 
 /// A commanded run lasts --duration, else until its reference has come to rest plus this [s].
@@ -108,6 +136,7 @@ void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
   if (in.gait.mode == GaitMode::Periodic)
     throw UsageError("the periodic gait's schedule needs a motion known in advance: " + in.command->file +
                      " is commanded (use --gait wave or random)");
+  if (vm.count("envelope")) apply_envelope(vm["envelope"].as<std::string>(), in);
   const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
   const double end = reference->end_time();
   in.motion.duration = std::isfinite(end) ? std::min(end + kSettleTime, limits::kMaxDuration) : paper::kRunDuration;
@@ -161,7 +190,7 @@ RunResult run_inputs(const RunInputs& in) {
   if (!in.command) return Simulator(in.robot.model, in.motion, in.gait, in.options).run();
   const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
   CommandedMotion source(in.robot.model, *reference);
-  CommandRecorder recorder(source);
+  CommandRecorder recorder(source, in.clamps);
   MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get(), transfer_deviation_bound(in.robot.model),
                     com_deviation_bound(in.robot.model));
   SimOptions options = in.options;

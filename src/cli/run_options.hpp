@@ -9,6 +9,7 @@
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/motion/command_spec.hpp"
+#include "crawlsim/motion/velocity_envelope.hpp"
 #include "crawlsim/sim/simulator.hpp"
 
 namespace crawlsim::cli {
@@ -28,6 +29,11 @@ struct RunInputs {
   /// --motion FILE of a commanded type (segments, path, a .csv stream): the run is paper
   /// Fig. 1's loop from rest (`motion` then holds only the run's duration).
   std::optional<CommandSpec> command;
+  /// --envelope E.json (commanded motions): its document and file for summary.json; `command` is
+  /// then the clamped command, and `clamps` counts its entries the envelope slowed.
+  nlohmann::json envelope_source;
+  std::string envelope_file;
+  int clamps = 0;
   /// The direction of motion in B the start stance is laid out for [rad].
   double start_crab_angle = 0.0;
   /// --planner guard|none: commanded runs stop the body before a margin runs out (MotionGuard).
@@ -43,7 +49,7 @@ RunResult run_inputs(const RunInputs& in);
 std::string motion_label(const RunInputs& in);
 
 /// --robot, --motion, --gait, --speed, --crab-angle, --radius, --direction, --duration, --sample-period,
-/// --kernel, --start with --seed, --perturb, --start-margin, --terrain.
+/// --kernel, --start with --seed, --perturb, --start-margin, --terrain, --planner, --envelope.
 void add_run_options(po::options_description& desc);
 RunInputs read_run_inputs(const po::variables_map& vm, const std::string& command);
 

@@ -86,7 +86,8 @@ std::unique_ptr<MotionReference> path_reference(const PathCommand& cmd, const Re
   for (std::size_t i = 0; i < cmd.waypoints_W.size(); ++i) {
     const Vec2 d = cmd.waypoints_W[i] - com_W;
     const double turn = cmd.headings.empty() ? 0.0 : wrap_angle(cmd.headings[i] - yaw);
-    const double length = std::max(d.norm() / cmd.speed, std::abs(turn) / cmd.turn_rate);
+    const double speed = cmd.leg_speeds.empty() ? cmd.speed : cmd.leg_speeds[i];
+    const double length = std::max(d.norm() / speed, std::abs(turn) / cmd.turn_rate);
     if (length > 0.0) {
       TwistPiece p;
       p.t0 = t;

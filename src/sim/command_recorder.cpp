@@ -65,7 +65,7 @@ nlohmann::json CommandRecorder::summary(const RunResult& r) const {
                         {"time_stopped_s", stopped_},
                         {"controller_limited_periods", source_.limited_periods()},
                         {"body_shifts", shifts_},
-                        {"clamps", 0}};
+                        {"clamps", clamps_}};
 }
 
 }  // namespace crawlsim

@@ -72,6 +72,8 @@ inline constexpr double kMaxCommandAccel = 100.0;
 inline constexpr double kMinCommandYawAccel = 1e-3;  ///< yaw_accel_deg_s2, as [rad/s²]
 inline constexpr double kMaxCommandYawAccel = 100.0;
 inline constexpr std::size_t kMaxCommandItems = 10000;  ///< segments, waypoints or stream rows
+inline constexpr std::size_t kMaxEnvelopeAxis = 10000;  ///< crab angles or curvatures of an envelope table
+inline constexpr std::size_t kMaxEnvelopeCells = 1000000;  ///< crab angles × curvatures of an envelope table
 inline constexpr double kMaxSeed = 9007199254740991.0;  ///< --seed: 0 … 2^53 − 1 (exact in JSON)
 
 /// A point [x, y] in W with both coordinates within ±kMaxWorldCoordinate (ConfigError otherwise).

@@ -41,6 +41,9 @@ struct PathCommand {
   std::vector<Vec2> waypoints_W;  ///< waypoints [m]
   std::vector<double> headings;   ///< headings_deg: the yaw at each waypoint [rad]; empty: keep the start yaw
   double speed = 0.0;             ///< speed: cruise speed of the CoM [m/s]
+  /// The cruise speed of the leg to each waypoint [m/s] (the velocity limiter's; not in the
+  /// file): empty, every leg cruises at `speed`.
+  std::vector<double> leg_speeds;
   double turn_rate = 30.0 * kPi / 180;  ///< turn_rate_deg_s: cruise yaw rate where a leg's heading changes [rad/s]
   RampLimits ramp;
 };

@@ -20,8 +20,9 @@ struct RunResult;
 /// path length, trapezoids over the samples).
 class CommandRecorder final : public RunObserver, public TimelineColumns {
  public:
-  /// The source must outlive the recorder.
-  explicit CommandRecorder(const CommandedMotion& source) : source_(source) {}
+  /// The source must outlive the recorder; `clamps` is the velocity limiter's count (the
+  /// command's entries an envelope slowed, motion/velocity_limiter.hpp), summary's `clamps`.
+  explicit CommandRecorder(const CommandedMotion& source, int clamps = 0) : source_(source), clamps_(clamps) {}
   void on_start() override;
   void on_sample(const RunSample& sample) override;
   void on_event(const RunEvent& event) override;
@@ -35,6 +36,7 @@ class CommandRecorder final : public RunObserver, public TimelineColumns {
   bool started_ = false;
   double last_t_ = 0.0, last_ref_speed_ = 0.0, last_speed_ = 0.0;
   double ref_distance_ = 0.0, max_error_ = 0.0, stopped_ = 0.0;
+  int clamps_ = 0;
   int shifts_ = 0;
 };
 
