@@ -18,6 +18,7 @@ add_executable(crawlsim_tests
   test_leg_kinematics.cpp
   test_records.cpp
   test_commands.cpp
+  test_envelope.cpp
   test_joint_columns.cpp
   sim_fixture.hpp
   timeline_table.hpp
