@@ -113,7 +113,12 @@ void apply_envelope(const std::string& path, RunInputs& in) {
     throw ConfigError(path, "/tables", "holds the envelope of the " + have + " gait, not of the run's " + gait +
                                            " gait (build one from a sweep of that gait: crawlsim envelope)");
   }
-  ClampedCommand clamped = clamp_command(*in.command, *table, in.robot.model.com_B, 0.0, limits::kMaxDuration);
+  ClampedCommand clamped;
+  try {
+    clamped = clamp_command(*in.command, *table, in.robot.model.com_B, 0.0, limits::kMaxDuration);
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.file(), e.pointer(), e.problem() + " (--envelope " + path + ")");
+  }
   in.command = std::move(clamped.spec);
   in.clamps = clamped.clamps;
   in.envelope_source = doc;

@@ -36,6 +36,9 @@ done
 for f in "$dir"/commands/*.json "$dir"/commands/*.csv; do
   check "$f" "${f%.*}.expect" "$tmp/run" "$bin" commands --check "$f"
 done
+for f in "$dir"/envelope/*.json; do
+  check "$f" "${f%.json}.expect" "$tmp/run" "$bin" simulate --motion "$dir/../../../configs/motions/mission.json" --envelope "$f" --out "$tmp/out" --quiet
+done
 for f in "$dir"/events/*.jsonl; do
   rm -rf "$tmp/case"; cp -r "$tmp/run" "$tmp/case"; cp "$f" "$tmp/case/events.jsonl"
   check "$f" "${f%.jsonl}.expect" "$tmp/case" "$bin" explain --run "$tmp/case" --time 3600 --out "$tmp/out"

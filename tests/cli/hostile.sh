@@ -178,6 +178,22 @@ case_ 2 "--speed applies to Fig. 12's motions" simulate --motion "$src/configs/m
 case_ 2 "needs a motion known in advance" simulate --motion "$src/configs/motions/mission.json" --gait periodic --out OUT
 cp "$src/configs/motions/joystick-seed1.csv" "$tmp/cmd/timeline.csv"
 case_ 2 "is a file simulate writes into --out" simulate --motion "$tmp/cmd/timeline.csv" --out "$tmp/cmd"
+# envelopes: a folder without sweep results, a bad quantile, a malformed max_velocity.csv, a constant motion
+mkdir -p "$tmp/in/empty-sweep" "$tmp/in/bad-sweep" "$tmp/in/periodic-sweep"
+cp "$src/tests/data/bad/max_velocity/letters.csv" "$tmp/in/bad-sweep/max_velocity.csv"
+grep -v ',wave,\|,random,' "$src/tests/data/envelope/reproduce/crab/max_velocity.csv" > "$tmp/in/periodic-sweep/max_velocity.csv"
+env_ok=$src/tests/data/envelope/reproduce
+case_ 2 "absent-sweep: no such folder" envelope "$tmp/in/absent-sweep" --out OUT/e.json
+case_ 2 "empty-sweep/max_velocity.csv: no such file" envelope "$tmp/in/empty-sweep" --out OUT/e.json
+case_ 2 "run/max_velocity.csv: no such file" envelope "$R" --out OUT/e.json
+case_ 2 "bad-sweep/max_velocity.csv:2: column max_success_speed_mps" envelope "$tmp/in/bad-sweep" --out OUT/e.json
+case_ 2 "periodic-sweep/max_velocity.csv: no rows of the wave or random gait" envelope "$tmp/in/periodic-sweep" --out OUT/e.json
+case_ 2 "--quantile must be between 0 and 1" envelope "$env_ok" --quantile 1.5 --out OUT/e.json
+case_ 2 "--quantile must be between 0 and 1" envelope "$env_ok" --quantile -0.1 --out OUT/e.json
+case_ 2 "--out E.json is required" envelope "$env_ok"
+case_ 2 "give the sweep or reproduce folder DIR" envelope --out OUT/e.json
+case_ 2 "--envelope applies to commanded motions" simulate --envelope "$tmp/in/e.json" --out OUT
+case_ 2 "e-missing.json: cannot open file" simulate --motion "$src/configs/motions/mission.json" --envelope "$tmp/in/e-missing.json" --out OUT
 # a temporary file that a killed crawlsim left (kill -9 between write and rename) goes at the next write
 mkdir -p "$tmp/stale" && "$bin" simulate --speed 0.3 --duration 1 --out "$tmp/stale" -q
 stale_pid=999999; while kill -0 "$stale_pid" 2>/dev/null; do stale_pid=$((stale_pid - 1)); done
