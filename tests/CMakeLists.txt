@@ -46,6 +46,7 @@ add_test(NAME cli.terrain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/terrain.s
 add_test(NAME cli.layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sizes.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.envelope COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/envelope.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.omni COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/omni.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
