@@ -33,7 +33,7 @@ int cmd_envelope(const std::vector<std::string>& args) {
                "crab-turn rows at crab angle 0; with starts the chosen quantile of the highest successful speed over them\n"
                "(linear between the min, q1, median, q3, max columns), else max_success_speed_mps. A combination not\n"
                "measured takes the lowest measured value of its crab angle or its curvature (docs/model.md,\n"
-               "\"Body-motion planner\"; the file: docs/configs.md, \"Envelope\").\n");
+               "\"Velocity limiter\"; the file: docs/configs.md, \"Envelope\").\n");
     return kExitOk;
   }
   if (!vm.count("dir")) throw UsageError("crawlsim envelope: give the sweep or reproduce folder DIR (see --help)");

@@ -42,7 +42,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
     print_help("crawlsim simulate [--robot R.json] [--motion crab|turn|crab-turn|M.json] [--gait wave|random|periodic|G.json]\n"
                "                         [--speed v] [--crab-angle a] [--radius m] [--direction left|right]\n"
                "                         [--duration s] [--sample-period s] [--kernel filtered|exact] [--terrain T.json]\n"
-               "                         [--start K [--seed S] [--perturb E | --start-margin M]] [--svg] [-q] --out DIR",
+               "                         [--start K [--seed S] [--perturb E | --start-margin M]]\n"
+               "                         [--planner guard|none] [--envelope E.json] [--svg] [-q] --out DIR",
                desc,
                "  crawlsim simulate --motion crab --speed 0.3 --out runs/forward\n"
                "  crawlsim simulate --motion crab --crab-angle 45deg --gait random --speed 0.6 --out runs/crab45   # fails (exit 1)\n"
@@ -50,6 +51,11 @@ int cmd_simulate(const std::vector<std::string>& args) {
                "  crawlsim simulate --robot configs/robots/three-dof-leg.json --speed 0.3 --out runs/3dof --svg\n"
                "  crawlsim simulate --speed 0.3 --kernel exact --out runs/forward-exact   # same files as runs/forward\n"
                "  crawlsim simulate --speed 0.5 --start 3 --seed 1 --out runs/s3   # start 3 of a sweep with --seed 1\n"
+               "  crawlsim simulate --motion configs/motions/mission.json --out runs/mission   # commanded, from rest, guarded\n"
+               "  crawlsim envelope results --out envelope.json && \\\n"
+               "    crawlsim simulate --motion configs/motions/mission.json --envelope envelope.json --out runs/limited\n"
+               "--envelope (commanded motions only) slows each segment, stream row or path leg to the envelope of the run's\n"
+               "gait at its crab angle and curvature; summary.json#/command/clamps counts them.\n"
                "writes DIR/timeline.csv, DIR/events.jsonl, DIR/summary.json (and with --svg run.svg, gait.svg; without it\n"
                "older drawings in DIR are removed); exit 1 when the run fails.\n"
                "With body.mass in the robot: leg forces (and for three-dof legs torques) in the timeline and summary;\n"
