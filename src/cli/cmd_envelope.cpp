@@ -11,6 +11,21 @@
 
 namespace crawlsim::cli {
 
+namespace {
+
+/// --out must not be one of the sweep files the envelope is read from.
+void refuse_overwriting_sweeps(const std::string& dir, const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const char* sub : {"", "/crab", "/turn", "/crab-turn"}) {
+    const std::string csv = dir + sub + "/max_velocity.csv";
+    if (fs::exists(out, ec) && fs::exists(csv, ec) && fs::equivalent(out, csv, ec))
+      throw UsageError("--out " + out + " is the sweep file " + csv + " the envelope is read from: give another file");
+  }
+}
+
+}  // namespace
+
 int cmd_envelope(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim envelope options");
   EnvelopeBuildParams params;
@@ -41,6 +56,7 @@ int cmd_envelope(const std::vector<std::string>& args) {
   bounded_option(vm, "quantile", 0.0, 1.0, params.quantile);
   const std::string out = vm["out"].as<std::string>();
   if (out.back() == '/') throw UsageError("--out must name the envelope file (E.json), not a folder: " + out);
+  refuse_overwriting_sweeps(vm["dir"].as<std::string>(), out);
   const VelocityEnvelope env = build_envelope(vm["dir"].as<std::string>(), params);
   const std::string text = envelope_text(env);
   parse_envelope(parse_json_text(text, out), out);

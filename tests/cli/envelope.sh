@@ -23,6 +23,20 @@ assert e["quantile"] == 0.5 and [x["gait"] for x in t] == ["wave"], e
 assert t[0]["crab_angles_deg"] == [0, 90, 180, 270] and t[0]["curvatures_per_m"] == [0], t
 assert all(0 <= r[0] <= 0.3 for r in t[0]["speeds_mps"]), t
 PY
+"$bin" reproduce --out "$tmp/rep" --angles 0:270deg:90deg --radii 0.5:1:0.5 --speeds 0.1:0.3:0.1 --duration 2 --gait both \
+  --starts 2 --seed 1 --jobs 2 >/dev/null 2>&1 || fail "reproduce"
+"$bin" envelope "$tmp/rep" --out "$tmp/rep.json" >/dev/null || fail "envelope of a reproduce folder"
+python3 - "$tmp/rep.json" <<'PY' || fail "the reproduce folder's envelope"
+import json, sys
+e = json.load(open(sys.argv[1]))
+assert [t["gait"] for t in e["tables"]] == ["wave", "random"], e
+for t in e["tables"]:  # crab angles of the crab sweep; curvatures 0 (crab) and 1/r of the turn and crab-turn sweeps
+    assert t["crab_angles_deg"] == [0, 90, 180, 270] and t["curvatures_per_m"] == [0, 1, 2], t
+    assert all(0 <= v <= 0.3 for row in t["speeds_mps"] for v in row), t
+PY
+cp "$tmp/rep/crab/max_velocity.csv" "$tmp/before.csv"
+"$bin" envelope "$tmp/rep" --out "$tmp/rep/crab/max_velocity.csv" >/dev/null 2>&1 && fail "envelope --out over a sweep file"
+cmp -s "$tmp/before.csv" "$tmp/rep/crab/max_velocity.csv" || fail "envelope --out overwrote a sweep file"
 cat > "$tmp/slow.json" <<'JSON'
 {"$schema": "configs/schema/envelope.schema.json", "source": "by hand", "quantile": 0.25,
  "tables": [{"gait": "wave", "crab_angles_deg": [0, 180], "curvatures_per_m": [-1, 1], "speeds_mps": [[0.15, 0.15], [0.15, 0.15]]}]}
