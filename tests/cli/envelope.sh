@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The velocity limiter (docs/model.md, "Body-motion planner"): crawlsim envelope builds the same
-# bytes twice from tests/data/envelope/reproduce and from a real sweep; simulate --envelope with a
-# commanded motion (the mission, a joystick stream) counts clamps > 0 in summary.json#/command,
+# The velocity limiter (docs/model.md, "Velocity limiter"): crawlsim envelope builds the same
+# bytes twice from tests/data/envelope/reproduce, and an envelope from a real sweep and a real
+# reproduce folder (never writing over a sweep file); simulate --envelope with a commanded
+# motion (the mission, a joystick stream, a path) counts clamps > 0 in summary.json#/command,
 # records the envelope in config, and its reference speed (timeline ref_vx, ref_vy) never exceeds
 # the envelope (a constant 0.15 m/s); without --envelope the same run's reference is faster.
 set -u

@@ -183,6 +183,9 @@ mkdir -p "$tmp/in/empty-sweep" "$tmp/in/bad-sweep" "$tmp/in/periodic-sweep"
 cp "$src/tests/data/bad/max_velocity/letters.csv" "$tmp/in/bad-sweep/max_velocity.csv"
 grep -v ',wave,\|,random,' "$src/tests/data/envelope/reproduce/crab/max_velocity.csv" > "$tmp/in/periodic-sweep/max_velocity.csv"
 env_ok=$src/tests/data/envelope/reproduce
+mkdir -p "$tmp/in/terrain-sweep"
+awk -F, -v OFS=, '{ $5 = $5 OFS (NR == 1 ? "terrain_density" : "0.1"); print }' "$env_ok/crab/max_velocity.csv" > "$tmp/in/terrain-sweep/max_velocity.csv"
+case_ 2 "terrain-sweep/max_velocity.csv:1: a terrain sweep" envelope "$tmp/in/terrain-sweep" --out OUT/e.json
 case_ 2 "absent-sweep: no such folder" envelope "$tmp/in/absent-sweep" --out OUT/e.json
 case_ 2 "empty-sweep/max_velocity.csv: no such file" envelope "$tmp/in/empty-sweep" --out OUT/e.json
 case_ 2 "run/max_velocity.csv: no such file" envelope "$R" --out OUT/e.json
