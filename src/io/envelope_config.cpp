@@ -86,6 +86,29 @@ nlohmann::json envelope_to_json(const VelocityEnvelope& envelope) {
   return {{"$schema", kEnvelopeSchema}, {"source", envelope.source}, {"quantile", envelope.quantile}, {"tables", tables}};
 }
 
-std::string envelope_text(const VelocityEnvelope& envelope) { return envelope_to_json(envelope).dump(2) + "\n"; }
+namespace {
+
+std::string row_text(const std::vector<double>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + nlohmann::json(values[i]).dump();
+  return out + "]";
+}
+
+}  // namespace
+
+std::string envelope_text(const VelocityEnvelope& envelope) {
+  const nlohmann::json doc = envelope_to_json(envelope);
+  std::string out = "{\n  \"$schema\": " + doc["$schema"].dump() + ",\n  \"source\": " + doc["source"].dump() +
+                    ",\n  \"quantile\": " + doc["quantile"].dump() + ",\n  \"tables\": [";
+  for (std::size_t k = 0; k < envelope.tables.size(); ++k) {
+    const EnvelopeTable& t = envelope.tables[k];
+    out += std::string(k ? "," : "") + "\n    {\n      \"gait\": " + nlohmann::json(t.gait).dump() +
+           ",\n      \"crab_angles_deg\": " + row_text(t.crab_angles_deg) + ",\n      \"curvatures_per_m\": " +
+           row_text(t.curvatures) + ",\n      \"speeds_mps\": [";
+    for (std::size_t i = 0; i < t.speeds.size(); ++i) out += std::string(i ? "," : "") + "\n        " + row_text(t.speeds[i]);
+    out += "\n      ]\n    }";
+  }
+  return out + "\n  ]\n}\n";
+}
 
 }  // namespace crawlsim

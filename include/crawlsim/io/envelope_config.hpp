@@ -24,7 +24,8 @@ VelocityEnvelope parse_envelope(const nlohmann::json& doc, const std::string& fi
 VelocityEnvelope load_envelope_file(const std::string& path);
 /// The envelope's document (`file` is not part of it).
 nlohmann::json envelope_to_json(const VelocityEnvelope& envelope);
-/// The envelope file's text: the document indented by 2, a final newline.
+/// The envelope file's text: the document, one line per key, per axis and per table row (a
+/// crab angle's speeds over the curvatures), a final newline.
 std::string envelope_text(const VelocityEnvelope& envelope);
 
 }  // namespace crawlsim
