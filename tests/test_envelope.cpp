@@ -184,6 +184,15 @@ TEST_CASE("the limiter clamps each stream row and each path leg", "[envelope]") 
   CHECK(p.leg_speeds[3] == Approx(0.2));
   const auto ref = make_reference(cp.spec, Vec2(0, 0), 0.0);
   for (double time = 0.0; time < ref->end_time(); time += 0.01) CHECK(ref->at(time).v_W.norm() <= 0.35 + 1e-12);
+  // a leg that turns the body by 90° left: its crab angle sweeps 0° … −90° (270°), the lowest 0.2;
+  // at 30 deg/s the turn takes 3 s, so the leg cruises at 1/3 m/s, above 0.2
+  const CommandSpec turning = parse_command(
+      parse_json_text(R"({"type": "path", "speed": 0.35, "waypoints": [[1, 0]], "headings_deg": [90]})", "h.json"), "h.json");
+  const ClampedCommand ch = clamp_command(turning, t, Vec2(0, 0), 0.0, 3600.0);
+  CHECK(ch.clamps == 1);
+  CHECK(std::get<PathCommand>(ch.spec.kind).leg_speeds == std::vector<double>{0.2});
+  const auto href = make_reference(ch.spec, Vec2(0, 0), 0.0);
+  CHECK(href->end_time() == Approx(5.0 + 0.2 / 0.5).margin(1e-9));  // 1 m at 0.2 m/s, plus one ramp
   EnvelopeTable zero = t;
   zero.speeds[1] = {0.0, 0.0, 0.0, 0.0};
   CHECK_THROWS_WITH(clamp_command(path, zero, Vec2(0, 0), 0.0, 3600.0),
