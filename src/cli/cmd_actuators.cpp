@@ -9,6 +9,7 @@
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/io/run_writer.hpp"
 #include "run_options.hpp"
+#include "crawlsim/io/command_config.hpp"
 
 namespace crawlsim::cli {
 
@@ -58,7 +59,9 @@ int cmd_actuators(const std::vector<std::string>& args) {
   in.options.record = write;
   const RunResult r = run_inputs(in);
   if (write) {
-    write_run(vm["out"].as<std::string>(), r, in.config());
+    nlohmann::json config = in.config();
+    if (in.command) config["motion"]["command"] = command_document(*in.command);
+    write_run(vm["out"].as<std::string>(), r, config);
     draw_run(vm["out"].as<std::string>());
   }
   const nlohmann::json a = r.actuators ? r.actuators->to_json() : nlohmann::json::object();

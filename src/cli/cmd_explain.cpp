@@ -1,5 +1,4 @@
 // SPDX-License-Identifier: MIT
-#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -33,25 +32,6 @@ void check_explain_options(const po::variables_map& vm) {
 }
 }  // namespace
 
-namespace {
-
-/// explain replays a decision along a Fig. 12 motion; a commanded run's path was predicted anew
-/// at every instant, which explain cannot rebuild from the folder yet.
-void refuse_commanded_run(const std::string& dir) {
-  const std::string path = dir + "/summary.json";
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return;
-  const nlohmann::json doc = load_json_file(path, kMaxConfigBytes);
-  const auto* motion = doc.is_object() && doc.contains("config") && doc["config"].is_object() && doc["config"].contains("motion")
-                           ? &doc["config"]["motion"]
-                           : nullptr;
-  if (motion && motion->is_object() && motion->contains("file") && motion->contains("planner"))
-    throw UsageError("crawlsim explain: " + dir + " is a commanded run (" + motion->value("type", std::string("?")) +
-                     "); explain replays runs of Fig. 12's motions (crab, turn, crab-turn) only");
-}
-
-}  // namespace
-
 int cmd_explain(const std::vector<std::string>& args) {
   po::options_description desc("crawlsim explain options");
   desc.add_options()("help,h", "show this help")
@@ -79,7 +59,6 @@ int cmd_explain(const std::vector<std::string>& args) {
   check_explain_options(vm);
   ExplainInput in;
   if (vm.count("run")) {
-    refuse_commanded_run(vm["run"].as<std::string>());
     in = explain_input_from_run(vm["run"].as<std::string>(),
                                 vm.count("decision") ? std::optional<int>(vm["decision"].as<int>()) : std::nullopt,
                                 vm.count("time") ? std::optional<double>(vm["time"].as<double>()) : std::nullopt);

@@ -9,6 +9,7 @@
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/io/run_writer.hpp"
 #include "run_options.hpp"
+#include "crawlsim/io/command_config.hpp"
 
 namespace crawlsim::cli {
 
@@ -60,7 +61,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
   const RunInputs in = read_run_inputs(vm, "crawlsim simulate");
   refuse_overwriting_inputs(vm, vm["out"].as<std::string>());
   RunResult r = run_inputs(in);
-  const nlohmann::json config = in.config();
+  nlohmann::json config = in.config();
+  if (in.command) config["motion"]["command"] = command_document(*in.command);
   const std::string out = vm["out"].as<std::string>();
   auto files = take_run_files(out, r, config);
   if (vm.count("svg")) {

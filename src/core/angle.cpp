@@ -2,6 +2,7 @@
 #include "crawlsim/core/angle.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace crawlsim {
@@ -9,15 +10,10 @@ namespace crawlsim {
 std::optional<double> parse_number(std::string_view text) {
   if (text.empty()) return std::nullopt;
   if (text.find_first_not_of("0123456789+-.eE") != std::string_view::npos) return std::nullopt;  // no hex, inf, nan, spaces
-  std::string s(text);
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(s, &used);
-  } catch (...) {
-    return std::nullopt;
-  }
-  if (used != s.size() || !std::isfinite(value)) return std::nullopt;
+  const std::string s(text);
+  char* end = nullptr;
+  const double value = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
 

@@ -129,6 +129,7 @@ CommandSpec parse_command(const nlohmann::json& doc, const std::string& file) {
   if (root.has("$schema")) root.string("$schema");
   CommandSpec spec;
   spec.file = file;
+  spec.source = doc.dump();
   if (root.one_of("type", {"segments", "path"}) == "segments") spec.kind = parse_segments(root);
   else spec.kind = parse_path(root);
   return spec;
@@ -157,7 +158,7 @@ CommandSpec parse_command_stream(const std::string& text, const std::string& fil
     row.omega = csv.number_in(i, 3, -limits::kMaxCommandYawRate, limits::kMaxCommandYawRate, "rad/s");
     stream.rows.push_back(row);
   }
-  return CommandSpec{stream, file};
+  return CommandSpec{stream, file, text};
 }
 
 CommandSpec load_command_file(const std::string& path) {
@@ -172,6 +173,12 @@ std::variant<MotionSpec, CommandSpec> load_any_motion_file(const std::string& pa
   const std::string type = root.one_of("type", {"crab", "turn", "crab-turn", "segments", "path"});
   if (type == "segments" || type == "path") return parse_command(doc, path);
   return parse_motion(doc, path);
+}
+
+nlohmann::json command_document(const CommandSpec& spec) {
+  if (spec.source.empty()) return nullptr;
+  if (std::holds_alternative<StreamCommand>(spec.kind)) return spec.source;
+  return nlohmann::json::parse(spec.source);
 }
 
 std::string command_stream_to_csv(const StreamCommand& stream) {

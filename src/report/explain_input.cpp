@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/per_leg.hpp"
 #include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/core/errors.hpp"
@@ -26,13 +27,24 @@ StartStance start_stance(const JsonNode& start, const RobotModel& robot) {
   StartStance stance;
   stance.kind = start.one_of("kind", {"config", "random", "perturbed"}, std::string("config"));
   const JsonNode feet = start.at("feet_B");
+  PerLeg<Vec2> feet_B;
   for (LegId l : kAllLegs) {
     const JsonNode f = feet.at(std::string(leg_name(l)));
-    Vec2& foot = stance.feet_B[static_cast<std::size_t>(index(l))];
-    foot = f.as_vec2();
-    if (!robot.leg(l).area.contains_B(foot)) f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area");
+    feet_B[l] = f.as_vec2();
+    if (!robot.leg(l).area.contains_B(feet_B[l])) f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area");
   }
+  stance.feet_B = feet_B.array();
   return stance;
+}
+
+/// A commanded run's path was predicted anew at every instant, which explain cannot rebuild
+/// from the folder: it replays Fig. 12's motions only.
+void refuse_commanded_run(const JsonNode& config, const std::string& dir) {
+  if (!config.has("motion")) return;
+  const JsonNode motion = config.at("motion");
+  if (motion.raw().is_object() && motion.has("file") && motion.has("planner"))
+    throw UsageError("crawlsim explain: " + dir + " is a commanded run (" + motion.raw().value("type", std::string("?")) +
+                     "); explain replays runs of Fig. 12's motions (crab, turn, crab-turn) only");
 }
 
 }  // namespace
@@ -59,9 +71,8 @@ ExplainInput explain_input_from_state(const std::string& path, const RobotConfig
   const Pose2 pose = profile->body_pose(profile->path_length(in.t));
   for (LegId l : kAllLegs) {
     const JsonNode f = feet.at(std::string(leg_name(l)));
-    Vec2& foot = in.feet_W[static_cast<std::size_t>(index(l))];
-    foot = limits::world_point(f);
-    if (!robot.model.leg(l).area.contains_B(pose.to_body(foot)))
+    in.feet_W[l] = limits::world_point(f);
+    if (!robot.model.leg(l).area.contains_B(pose.to_body(in.feet_W[l])))
       f.fail("the foot is outside " + std::string(leg_name(l)) + "'s reachable area at t = " + format_double(in.t, "%.6g") + " s");
   }
   in.source = "state " + path;
@@ -72,6 +83,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   const nlohmann::json summary = load_json_file(dir + "/summary.json");
   const JsonNode cfg(summary, dir + "/summary.json", "");
   const JsonNode config = cfg.at("config");
+  refuse_commanded_run(config, dir);
   ExplainInput in;
   in.robot = parse_robot(config.at("robot").raw(), dir + "/summary.json#/config/robot");
   in.motion = parse_motion(config.at("motion").raw(), dir + "/summary.json#/config/motion");
@@ -86,7 +98,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   int count = 0;
   bool found = false;
   std::string found_where;
-  std::array<Vec2, kLegCount> feet = in.feet_W;
+  PerLeg<Vec2> feet = in.feet_W;
   bool done = false;  // every line is still read, so that a malformed one is reported
   double last_event_t = 0.0;
   bool ended = false;  // the last event is the run's end
@@ -98,7 +110,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
     last_event_t = std::max(last_event_t, t);
     if (done) return true;
     if (const auto* touchdown = std::get_if<TouchdownEvent>(&e)) {
-      feet[static_cast<std::size_t>(index(touchdown->leg))] = touchdown->at_W;
+      feet[touchdown->leg] = touchdown->at_W;
     } else if (const auto* d = std::get_if<DecisionEvent>(&e)) {
       ++count;
       if ((decision && count == *decision) || (time && t <= *time + kEventTimeSlack)) {
@@ -123,7 +135,7 @@ ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> d
   const auto profile = make_motion(in.motion, in.robot.model.com_B);
   const Pose2 pose = profile->body_pose(profile->path_length(in.t));
   for (LegId l : kAllLegs)
-    if (!in.robot.model.leg(l).area.contains_B(pose.to_body(in.feet_W[static_cast<std::size_t>(index(l))])))
+    if (!in.robot.model.leg(l).area.contains_B(pose.to_body(in.feet_W[l])))
       throw ConfigError(found_where, "", "the feet rebuilt from the run put " + std::string(leg_name(l)) +
                                              " outside its reachable area at this decision (an edited run folder?)");
   in.source = "from " + dir + (decision ? ", decision " + std::to_string(*decision) : ", t <= " + f3(*time) + " s");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/io/run_reader.hpp"
@@ -41,6 +42,11 @@ RunSummary read_summary(const std::string& text, const std::string& path, double
     s.failure_reason = f.string_or("reason", "");
     if (f.has("leg") && !f.at("leg").raw().is_null()) s.failure_leg = f.string("leg");
   }
+  if (root.has("command") && root.at("command").raw().is_object()) {
+    const JsonNode c = root.at("command");
+    s.command = CommandOutcome{c.boolean_or("reached_end", false),
+                               c.has("reference_clock_s") ? c.number_in("reference_clock_s", 0.0, limits::kMaxDuration) : 0.0};
+  }
   const JsonNode config = root.at("config");
   if (config.has("sample_period")) s.sample_period = config.number_in("sample_period", limits::kMinPeriod, limits::kMaxSamplePeriod);
   s.motion_type = config.at("motion").string_or("type", "");
@@ -64,7 +70,7 @@ void check_run_complete(const RunTimeline& timeline, const RunEvents& events, co
                           format_shortest(summary.end_time) + " s: files of different runs?");
   const double last = timeline.samples.back().row.t;
   const double period = summary.sample_period.value_or(last > 0.0 ? last : 0.0);
-  if (summary.end_time - last > period * (1.0 + 1e-9) || last > summary.end_time + period * 1e-9)
+  if (summary.end_time - last > period * (1.0 + kSamplePeriodSlack) || last > summary.end_time + period * kSamplePeriodSlack)
     throw ConfigError(dir + "/timeline.csv", "line " + std::to_string(timeline.samples.size() + 1),
                       "the last sample is at t = " + format_shortest(last) + " s, but the run ends at " +
                           format_shortest(summary.end_time) + " s (samples every " + format_shortest(period) +

@@ -13,6 +13,7 @@
 
 #include "crawlsim/core/format.hpp"
 #include "crawlsim/core/leg_id.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/json_reader.hpp"
@@ -26,6 +27,11 @@ namespace crawlsim {
 namespace {
 
 constexpr const char* kLegColour[kLegCount] = {"#1f5fbf", "#c0392b", "#27ae60", "#8e44ad"};
+constexpr const char* kReferenceColour = "#e67e22";
+constexpr const char* kReferenceDash = "6,4";
+constexpr double kReferenceWidth = 1.6;
+/// A commanded run's legend has the reference path's row under the CoM path's: the rows below move down by it.
+constexpr double kReferenceLegendRow = 22.0;
 
 std::string f2(double v) { return format_double(std::abs(v) < 0.005 ? 0.0 : v, "%.2f"); }
 
@@ -71,8 +77,8 @@ struct TopView {
   double Y(double y) const { return top + plot_h - (y - ymin + pad) * scale; }
 };
 
-void draw_top_legend(SvgWriter& run, const TopView& v, bool terrain) {
-  const double size = v.size;
+void draw_top_legend(SvgWriter& run, const TopView& v, bool terrain, bool reference) {
+  const double size = v.size, dy = reference ? kReferenceLegendRow : 0.0;
   run.begin_group("legend");
   for (int k = 0; k < kLegCount; ++k) {
     run.circle(size + 36, 80 + 18.0 * k, 4, kLegColour[k], kLegColour[k]);
@@ -80,31 +86,46 @@ void draw_top_legend(SvgWriter& run, const TopView& v, bool terrain) {
   }
   run.line(size + 28, 158, size + 44, 158, "#222", 2.0);
   run.text(size + 48, 162, "CoM path", 11);
-  if (terrain) {
-    run.rect(size + 28, 188, 14, 12, "none", "#5d4037");
-    run.text(size + 48, 198, "forbidden ground (terrain)", 11);
+  if (reference) {
+    run.line(size + 28, 158 + dy, size + 44, 158 + dy, kReferenceColour, kReferenceWidth, kReferenceDash);
+    run.text(size + 48, 162 + dy, "reference path (as tracked)", 11);
   }
-  run.text(size + 30, 180, "grey triangles: support at each lift-off", 11);
+  if (terrain) {
+    run.rect(size + 28, 188 + dy, 14, 12, "none", "#5d4037");
+    run.text(size + 48, 198 + dy, "forbidden ground (terrain)", 11);
+  }
+  run.text(size + 30, 180 + dy, "grey triangles: support at each lift-off", 11);
   run.line(20, v.top + v.plot_h + 30, 20 + v.scale * 0.5, v.top + v.plot_h + 30, "#111", 3.0);
   run.text(20 + v.scale * 0.25, v.top + v.plot_h + 24, "0.5 m", 11, "middle");
   run.end_group();
 }
 
-void draw_failure(SvgWriter& run, const TopView& v, const TimelineSample& last, const RunSummary& summary) {
+void draw_failure(SvgWriter& run, const TopView& v, const TimelineSample& last, const RunSummary& summary, double dy) {
   const double size = v.size;
   run.begin_group("failure");
   const double x = v.X(last.row.com_W.x()), y = v.Y(last.row.com_W.y());
   run.polyline({{x - 9, y - 9}, {x + 9, y + 9}}, "#e74c3c", 3.0);
   run.polyline({{x - 9, y + 9}, {x + 9, y - 9}}, "#e74c3c", 3.0);
-  run.text(size + 30, 200, "failure at t = " + f2(*summary.failure_time) + " s:", 12, "start", "#a00", true);
-  run.text(size + 30, 216, summary.failure_reason, 11, "start", "#a00");
-  if (!summary.failure_leg.empty()) run.text(size + 30, 232, "leg " + summary.failure_leg, 11, "start", "#a00");
+  run.text(size + 30, 200 + dy, "failure at t = " + f2(*summary.failure_time) + " s:", 12, "start", "#a00", true);
+  run.text(size + 30, 216 + dy, summary.failure_reason, 11, "start", "#a00");
+  if (!summary.failure_leg.empty()) run.text(size + 30, 232 + dy, "leg " + summary.failure_leg, 11, "start", "#a00");
   run.end_group();
+}
+
+std::string run_verdict(const RunSummary& s) {
+  if (!s.success) return "Run failed";
+  if (!s.command || s.command->reached_end) return "Run succeeded";
+  if (s.command->reference_clock < s.end_time - kReferenceClockSlack)
+    return "Run held (did not reach the command's end: the planner held its reference at " + f2(s.command->reference_clock) +
+           " s)";
+  return "Run ended before the command's end";
 }
 
 std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSummary& summary, const std::vector<RunEvent>& events) {
   TopView v;
   for (const TimelineSample& s : samples) v.grow(s.row.com_W.x(), s.row.com_W.y());
+  for (const TimelineSample& s : samples)
+    if (s.ref_W) v.grow(s.ref_W->x(), s.ref_W->y());
   const Footprints fp = collect_footprints(samples, events);
   for (const auto& [k, p] : fp.prints) v.grow(p.x(), p.y());
   v.fit();
@@ -112,8 +133,7 @@ std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSu
   SvgWriter run(size + 260, v.plot_h + 110, "crawlsim run: top view");
   const bool fig12 = parse_motion_type(summary.motion_type).has_value();
   const std::string motion = fig12 ? summary.motion_type + " at " + f2(summary.speed) + " m/s" : "commanded " + summary.motion_type;
-  const std::string title = std::string(summary.success ? "Run succeeded" : "Run failed") + " — " + motion + ", " +
-                            summary.gait_mode + " gait, " + f2(summary.end_time) + " s";
+  const std::string title = run_verdict(summary) + " — " + motion + ", " + summary.gait_mode + " gait, " + f2(summary.end_time) + " s";
   run.text((size + 260) / 2, 28, title, 15, "middle", "#222", true);
   if (summary.terrain)
     draw_terrain(run, *summary.terrain, Vec2(v.xmin - v.pad, v.ymin - v.pad), Vec2(v.xmax + v.pad, v.ymax + v.pad),
@@ -123,11 +143,19 @@ std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSu
     run.polyline({{v.X(tri[0].x()), v.Y(tri[0].y())}, {v.X(tri[1].x()), v.Y(tri[1].y())}, {v.X(tri[2].x()), v.Y(tri[2].y())}}, "#999",
                  0.6, true, "#999", "", 0.04);
   run.end_group();
+  const bool reference = samples.front().ref_W.has_value();
   run.begin_group("com-path");
   std::vector<std::pair<double, double>> path;
   for (const TimelineSample& s : samples) path.emplace_back(v.X(s.row.com_W.x()), v.Y(s.row.com_W.y()));
   run.polyline(path, "#222", 2.0);
   run.end_group();
+  if (reference) {
+    run.begin_group("reference-path");
+    std::vector<std::pair<double, double>> ref;
+    for (const TimelineSample& s : samples) ref.emplace_back(v.X(s.ref_W->x()), v.Y(s.ref_W->y()));
+    run.polyline(ref, kReferenceColour, kReferenceWidth, false, "none", kReferenceDash);
+    run.end_group();
+  }
   for (int k = 0; k < kLegCount; ++k) {
     run.begin_group("footprints-" + std::string(leg_name(static_cast<LegId>(k))));
     std::vector<std::pair<double, double>> seq;
@@ -137,8 +165,8 @@ std::string run_top_view(const std::vector<TimelineSample>& samples, const RunSu
     for (const auto& [x, y] : seq) run.circle(x, y, 3.5, kLegColour[k], kLegColour[k]);
     run.end_group();
   }
-  if (!summary.success && summary.failure_time) draw_failure(run, v, samples.back(), summary);
-  draw_top_legend(run, v, summary.terrain != nullptr);
+  if (!summary.success && summary.failure_time) draw_failure(run, v, samples.back(), summary, reference ? kReferenceLegendRow : 0.0);
+  draw_top_legend(run, v, summary.terrain != nullptr, reference);
   return run.str();
 }
 

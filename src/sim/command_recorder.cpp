@@ -9,7 +9,13 @@
 
 namespace crawlsim {
 
+const CommandRecorder::AtSample& CommandRecorder::at_sample(double t) const {
+  if (!at_ || at_->t != t) at_ = AtSample{t, source_.reference_at(t), source_.state_at(t)};
+  return *at_;
+}
+
 void CommandRecorder::on_start() {
+  at_.reset();
   started_ = false;
   last_t_ = last_ref_speed_ = last_speed_ = 0.0;
   ref_distance_ = max_error_ = stopped_ = 0.0;
@@ -22,10 +28,10 @@ void CommandRecorder::on_event(const RunEvent& event) {
 }
 
 void CommandRecorder::on_sample(const RunSample& sample) {
-  const ReferenceSample ref = source_.reference_at(sample.t);
-  const BodyState b = source_.state_at(sample.t);
+  const AtSample& at = at_sample(sample.t);
+  const BodyState& b = at.body;
   const double ref_speed = source_.on_schedule_at(sample.t).v_W.norm(), speed = Vec2(b.v_com_W.x(), b.v_com_W.y()).norm();
-  max_error_ = std::max(max_error_, (source_.com_at(sample.t) - ref.com_W).norm());
+  max_error_ = std::max(max_error_, (Vec2(b.com_W.x(), b.com_W.y()) - at.ref.com_W).norm());
   if (started_) {
     const double dt = sample.t - last_t_;
     ref_distance_ += 0.5 * dt * (ref_speed + last_ref_speed_);
@@ -35,6 +41,7 @@ void CommandRecorder::on_sample(const RunSample& sample) {
   last_t_ = sample.t;
   last_ref_speed_ = ref_speed;
   last_speed_ = speed;
+  at_.reset();
 }
 
 std::string CommandRecorder::csv_header() const {
@@ -42,8 +49,9 @@ std::string CommandRecorder::csv_header() const {
 }
 
 void CommandRecorder::append_fields(std::string& out, const RunSample& sample) const {
-  const ReferenceSample ref = source_.reference_at(sample.t);
-  const BodyState b = source_.state_at(sample.t);
+  const AtSample& at = at_sample(sample.t);
+  const ReferenceSample& ref = at.ref;
+  const BodyState& b = at.body;
   const PlanarWrench& w = source_.control().wrench;
   for (double v : {ref.com_W.x(), ref.com_W.y(), ref.yaw, ref.v_W.x(), ref.v_W.y(), ref.yaw_rate, b.v_com_W.x(),
                    b.v_com_W.y(), b.yaw_rate, w.force_W.x(), w.force_W.y(), w.torque}) {

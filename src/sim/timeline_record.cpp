@@ -54,6 +54,7 @@ struct Columns {
   PerLeg<std::size_t> x, y, km, contact;
   PerLeg<std::optional<std::size_t>> fz;
   PerLeg<std::vector<std::size_t>> tau;
+  std::optional<std::size_t> ref_x, ref_y;
 };
 
 Columns columns_of(const TimelineCells& c, RunTimeline& out) {
@@ -73,6 +74,11 @@ Columns columns_of(const TimelineCells& c, RunTimeline& out) {
     out.joints = std::max(out.joints, k.tau[l].size());
   }
   out.torques = out.joints > 0;
+  if (const auto ref_x = c.find("ref_x"), ref_y = c.find("ref_y"); ref_x && ref_y) {
+    k.ref_x = ref_x;
+    k.ref_y = ref_y;
+    out.reference = true;
+  }
   k.state = c.column("state");
   k.transfer = c.column("transfer_leg");
   k.yaw = c.column("yaw");
@@ -107,6 +113,10 @@ TimelineSample sample_of(const TimelineCells& c, const Columns& k, std::size_t r
     if (k.fz[l]) s.fz[l] = c.number_in_or_empty(r, *k.fz[l], -kMaxLoad, kMaxLoad, "N");
     s.tau[l].assign(joints, std::nullopt);
     for (std::size_t j = 0; j < k.tau[l].size(); ++j) s.tau[l][j] = c.number_in_or_empty(r, k.tau[l][j], -kMaxLoad, kMaxLoad, "N m");
+  }
+  if (k.ref_x) {
+    const double ref_x = c.coordinate(r, *k.ref_x);
+    s.ref_W = Vec2(ref_x, c.coordinate(r, *k.ref_y));
   }
   row.transfer_leg = transfer_leg(c, k, r);
   row.yaw = c.number(r, k.yaw);

@@ -17,6 +17,10 @@ inline constexpr int kFailureBisectionSteps = 60;
 /// Timeline samples due within this of an interval's end [s] are taken in it (sample instants
 /// are k·period, rounded).
 inline constexpr double kSampleTimeSlack = 1e-12;
+/// A run folder's timeline reaches the run's end when its last sample is at most one sample
+/// period before the end and not after it, both up to this fraction of the period (sample
+/// instants are k·period, rounded; `draw` and `explain --run` check it).
+inline constexpr double kSamplePeriodSlack = 1e-9;
 /// The periodic gait's touchdown and next lift coincide in exact arithmetic; a touchdown this
 /// close after the next scheduled lift [s] comes first.
 inline constexpr double kPeriodicScheduleSlack = 1e-9;
@@ -63,6 +67,9 @@ inline constexpr double kYawRateChange = 0.01;
 /// Room [m] the commanded runs' guard keeps between the body's stopping distance and the
 /// nearest margin (sim/motion_guard.hpp).
 inline constexpr double kGuardMargin = 0.01;
+/// A commanded run's reference clock this close below the run's end [s] kept pace with it (the
+/// planner never held it; the clock is a sum of controller periods, rounded): run.svg's title.
+inline constexpr double kReferenceClockSlack = 1e-9;
 /// A commanded body slower than this [m/s] counts as stopped in summary.json's time_stopped_s.
 inline constexpr double kStoppedSpeed = 0.005;
 

@@ -24,6 +24,10 @@ CommandSpec load_command_file(const std::string& path);
 /// Any motion file: Fig. 12's types (crab, turn, crab-turn) as MotionSpec, the commanded ones
 /// (segments, path, a `.csv` stream) as CommandSpec.
 std::variant<MotionSpec, CommandSpec> load_any_motion_file(const std::string& path);
+/// What summary.json records of a commanded motion file (config.motion.command), so that the
+/// run can be repeated from the summary alone: a segments or path file's JSON document as
+/// read, a command stream's CSV text as a string; null for a spec made in code.
+nlohmann::json command_document(const CommandSpec& spec);
 /// A command stream as CSV text (header `t,vx,vy,omega`, shortest round-trip numbers).
 std::string command_stream_to_csv(const StreamCommand& stream);
 

@@ -61,6 +61,9 @@ struct StreamCommand {
 struct CommandSpec {
   std::variant<SegmentsCommand, PathCommand, StreamCommand> kind;
   std::string file;  ///< where it was read (messages)
+  /// What the file said, for summary.json's config.motion.command: a JSON document's text
+  /// (compact) or a command stream's CSV text as read; empty for a spec made in code.
+  std::string source;
 };
 
 /// "segments", "path" or "stream".

@@ -31,7 +31,7 @@ struct ExplainInput {
   GaitParams gait;
   double t = 0.0;
   LegId lt = LegId::LF;
-  std::array<Vec2, kLegCount> feet_W{};
+  PerLeg<Vec2> feet_W;
   std::string source;  ///< where the state came from (for the figure's caption)
   /// The areas are always traced with the exact kernel; with `filtered` the decision is also
   /// taken untraced by the filtered kernel and must agree (an internal error otherwise).

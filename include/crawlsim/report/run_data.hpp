@@ -22,6 +22,12 @@ struct RunEvents {
   std::size_t count = 0;        ///< events in the file
 };
 
+/// @brief What the drawings need of a commanded run's summary.json#/command.
+struct CommandOutcome {
+  bool reached_end = false;      ///< reached_end: the reference clock reached the command's end
+  double reference_clock = 0.0;  ///< reference_clock_s [s]: less than the run's time when the planner held it
+};
+
 /// @brief What the drawings need of a run's summary.json.
 struct RunSummary {
   bool success = false;
@@ -32,6 +38,7 @@ struct RunSummary {
   double speed = 0.0;
   std::shared_ptr<const Terrain> terrain;  ///< config.terrain, when the run had one
   nlohmann::json robot;                    ///< config.robot, when present
+  std::optional<CommandOutcome> command;   ///< command, for a commanded run
 };
 // timeline.csv's text is read by read_timeline(text, path) of io/run_reader.hpp.
 /// events.jsonl's text (for_each_event of io/run_reader.hpp); ConfigError naming path:line

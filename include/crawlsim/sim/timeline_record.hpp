@@ -36,19 +36,22 @@ std::string timeline_header();
 void append_timeline_row(std::string& out, const TimelineRow& row);
 
 /// @brief One sample of timeline.csv as read back: its TimelineRow and, of the statics layer's
-/// columns, those the drawings plot (nothing where the file has no such column or the cell is
-/// empty).
+/// columns and a commanded run's, those the drawings plot (nothing where the file has no such
+/// column or the cell is empty).
 struct TimelineSample {
   TimelineRow row;
   PerLeg<std::optional<double>> fz;                ///< <leg>_fz, normal force [N]
   PerLeg<std::vector<std::optional<double>>> tau;  ///< <leg>_tau<k>, k = 1..RunTimeline::joints [N·m]
+  std::optional<Vec2> ref_W;                       ///< ref_x, ref_y: a commanded run's reference CoM [m]
 };
 
-/// @brief A run's timeline.csv: its samples and which of the statics layer's columns it has.
+/// @brief A run's timeline.csv: its samples and which of the statics layer's and a commanded
+/// run's columns it has.
 struct RunTimeline {
   std::vector<TimelineSample> samples;
   bool forces = false, torques = false;
   std::size_t joints = 0;  ///< the most <leg>_tau<k> columns of a leg
+  bool reference = false;  ///< it has ref_x and ref_y (sim/command_recorder.hpp), in every sample
 };
 
 /// @brief timeline.csv as read_timeline asks for its cells (columns by name). The io layer
@@ -80,7 +83,8 @@ class TimelineCells {
 
 /// The samples of a timeline.csv: every TimelineRow column is required, times must not
 /// decrease; the statics layer's `<leg>_fz` and `<leg>_tau<k>` are read where present
-/// (|value| <= 1e12). ConfigError for a malformed cell or a file with no samples.
+/// (|value| <= 1e12), and a commanded run's `ref_x`, `ref_y` where both are (positions in W,
+/// no empty cell). ConfigError for a malformed cell or a file with no samples.
 RunTimeline read_timeline(const TimelineCells& cells);
 
 }  // namespace crawlsim
