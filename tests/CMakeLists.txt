@@ -19,6 +19,7 @@ add_executable(crawlsim_tests
   test_records.cpp
   test_commands.cpp
   test_joint_columns.cpp
+  test_run_drawing.cpp
   sim_fixture.hpp
   timeline_table.hpp
 )

@@ -34,6 +34,21 @@ TEST_CASE("JSON nesting is limited to 64 levels and syntax errors name line and 
   CHECK_THROWS_WITH(parse_json_text("[1e999]", "f.json"), Catch::Contains("number overflow"));
 }
 
+TEST_CASE("a subnormal number is a number: taken where the bounds allow it, refused with the bounds otherwise", "[hardening]") {
+  // 1e-310 < DBL_MIN = 2.2250738585072014e-308: a finite double, stored subnormal.
+  REQUIRE(parse_number("1e-310").has_value());
+  CHECK(*parse_number("1e-310") == 1e-310);
+  CHECK(std::fpclassify(*parse_number("1e-310")) == FP_SUBNORMAL);
+  CHECK(*parse_number("-4.9406564584124654e-324") == -std::numeric_limits<double>::denorm_min());
+  CHECK(*parse_number("1e-400") == 0.0);  // below half the smallest subnormal: the nearest double is 0
+  CHECK(*parse_angle("1e-310deg") == 1e-310 * kPi / 180.0);
+  CHECK_FALSE(parse_number("1e309").has_value());  // above DBL_MAX = 1.7976931348623157e308
+  CHECK_FALSE(parse_number("1e-310x").has_value());
+  const CsvTable t = CsvTable::parse("v\n1e-310\n", "t.csv");
+  CHECK(t.number_in(0, 0, 0.0, 1.0, "m") == 1e-310);
+  CHECK_THROWS_WITH(t.number_in(0, 0, 1e-3, 1.0, "m"), Catch::Contains("t.csv:2: column v: must be between 0.001 and 1 m, found 1e-310"));
+}
+
 TEST_CASE("a CSV cell that is not a finite number names the file, line and column", "[hardening]") {
   const CsvTable t = CsvTable::parse("a,b\n1,\"x,y\"\n\n2,3\n4,nan\n", "t.csv");
   REQUIRE(t.rows() == 3);

@@ -75,7 +75,7 @@ std::vector<std::string> golden_files(const std::string& under, const std::strin
 }
 
 // ---- timeline.csv ----
-// (CSV cells are read by parse_number, which refuses subnormal numbers: the rows use normal ones.)
+// (CSV cells are read by parse_number, which takes subnormal numbers too: b has one.)
 
 std::vector<TimelineRow> awkward_rows() {
   TimelineRow a;
@@ -94,7 +94,7 @@ std::vector<TimelineRow> awkward_rows() {
   b.yaw = -3.0 * kPi;
   b.contact = std::array<bool, kLegCount>{true, true, true, true};
   b.stability_margin = -1e-17;
-  b.km = std::array<std::optional<double>, kLegCount>{0.1, 0.2, 0.30000000000000004, 99999.999999999985};
+  b.km = std::array<std::optional<double>, kLegCount>{0.1, -4.9406564584124654e-324, 0.30000000000000004, 99999.999999999985};
   return {a, b};
 }
 

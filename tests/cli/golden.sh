@@ -34,6 +34,7 @@ run sim-turn2 0 simulate --motion turn --radius 2 --speed 0.1 --out runs/turn2 -
 run sim-crabturn 0 simulate --motion crab-turn --radius 1 --speed 0.1 --duration 8 --out runs/crabturn -q
 run sim-periodic 0 simulate --gait periodic --speed 0.1 --out runs/periodic --svg -q
 run sim-3dof 0 simulate --robot "$R/three-dof-leg.json" --motion "$M/forward.json" --out runs/3dof --svg -q
+run sim-mission 0 simulate --motion "$M/mission.json" --duration 6 --out runs/mission --svg -q
 run sim-fast 1 simulate --speed 1.0 --out runs/fast -q
 run sim-start 1 simulate --speed 0.5 --start 3 --seed 1 --duration 8 --out runs/s3 -q
 run sim-rear 1 simulate --robot "$R/dresscher2014-rear-com.json" --gait "$G/wave-design-reading.json" --duration 6 --out runs/rear -q
