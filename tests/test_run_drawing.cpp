@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
-// run.svg of a commanded run: the reference path beside the CoM path, and a title that says
-// whether the run reached the command's end (summary.json#/command).
+// The report layer's view of a commanded run: run.svg draws the reference path beside the CoM
+// path and says whether the run reached the command's end (summary.json#/command); explain
+// refuses the folder.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -11,13 +14,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "crawlsim/core/errors.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/io/command_config.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/io/run_reader.hpp"
 #include "crawlsim/io/run_writer.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
 #include "crawlsim/motion/motion_reference.hpp"
+#include "crawlsim/report/explain.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/sim/command_recorder.hpp"
 #include "crawlsim/sim/motion_guard.hpp"
@@ -146,4 +152,17 @@ TEST_CASE("run.svg's title says whether a commanded run reached the command's en
   summary["command"]["reached_end"] = true;
   texts.summary_json = summary.dump();
   CHECK(title(run_svg(texts)) == "Run succeeded" + rest);
+}
+
+TEST_CASE("explain --run refuses a commanded run's folder, naming its motion type", "[report][commanded]") {
+  const RunTexts texts = mission_texts();
+  const std::string dir = (std::filesystem::temp_directory_path() / "crawlsim-test-explain-commanded").string();
+  std::filesystem::create_directories(dir);
+  write_files_atomic({{dir + "/timeline.csv", texts.timeline_csv},
+                      {dir + "/events.jsonl", texts.events_jsonl},
+                      {dir + "/summary.json", texts.summary_json}});
+  CHECK_THROWS_AS(explain_input_from_run(dir, 1, std::nullopt), UsageError);
+  CHECK_THROWS_WITH(explain_input_from_run(dir, 1, std::nullopt),
+                    Catch::Contains(dir + " is a commanded run (segments); explain replays runs of Fig. 12's motions"));
+  std::filesystem::remove_all(dir);
 }

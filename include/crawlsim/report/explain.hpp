@@ -62,6 +62,8 @@ std::string explain_time_note(const ExplainInput& in);
 ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
                                       const GaitParams& gait);
 /// The N-th (1-based) S1 decision of a `simulate` folder, or the last one at or before `time`.
+/// UsageError for a commanded run's folder (summary.json, read once, says so): explain replays
+/// Fig. 12's motions only.
 ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> decision, std::optional<double> time);
 
 }  // namespace crawlsim
