@@ -196,6 +196,26 @@ TEST_CASE("a motion file is told apart as Fig. 12 motion or commanded motion", "
                     Catch::Contains("/type: expected one of crab, turn, crab-turn, segments, path"));
 }
 
+TEST_CASE("summary.json records a commanded motion file's content, and it reads back to the same reference", "[commands]") {
+  const std::string mission_file = CRAWLSIM_SOURCE_DIR "/configs/motions/mission.json";
+  const CommandSpec mission = load_command_file(mission_file);
+  const nlohmann::json recorded = command_document(mission);
+  CHECK(recorded == load_json_file(mission_file));  // the document as read
+  // Read back from the record, it is the same command: the same reference at every instant.
+  const auto a = make_reference(mission, Vec2(0, 0), 0.0);
+  const auto b = make_reference(parse_command(recorded, "summary.json#/config/motion/command"), Vec2(0, 0), 0.0);
+  REQUIRE(a->end_time() == b->end_time());
+  for (double t = 0.0; t <= a->end_time(); t += 0.25) CHECK(a->at(t).com_W == b->at(t).com_W);
+  // A command stream is recorded as its CSV text, as read (here with a CRLF and a "+").
+  const std::string csv = "t,vx,vy,omega\r\n0,+0.1,0,0\n2.5,0,-0.2,0.1\n";
+  const CommandSpec stream = parse_command_stream(csv, "s.csv");
+  CHECK(command_document(stream) == nlohmann::json(csv));
+  CHECK(command_stream_to_csv(std::get<StreamCommand>(parse_command_stream(command_document(stream).get<std::string>(), "r.csv").kind)) ==
+        command_stream_to_csv(std::get<StreamCommand>(stream.kind)));
+  // A spec made in code has no file content to record.
+  CHECK(command_document(CommandSpec{}).is_null());
+}
+
 TEST_CASE("the joystick stream is deterministic, within its documented ranges and readable", "[commands]") {
   JoystickStreamParams p;
   p.seed = 7;
