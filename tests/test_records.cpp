@@ -75,7 +75,7 @@ std::vector<std::string> golden_files(const std::string& under, const std::strin
 }
 
 // ---- timeline.csv ----
-// (CSV cells are read by parse_number, which refuses subnormal numbers: the rows use normal ones.)
+// (CSV cells are read by parse_number, which takes subnormal numbers too: b has one.)
 
 std::vector<TimelineRow> awkward_rows() {
   TimelineRow a;
@@ -94,7 +94,7 @@ std::vector<TimelineRow> awkward_rows() {
   b.yaw = -3.0 * kPi;
   b.contact = std::array<bool, kLegCount>{true, true, true, true};
   b.stability_margin = -1e-17;
-  b.km = std::array<std::optional<double>, kLegCount>{0.1, 0.2, 0.30000000000000004, 99999.999999999985};
+  b.km = std::array<std::optional<double>, kLegCount>{0.1, -4.9406564584124654e-324, 0.30000000000000004, 99999.999999999985};
   return {a, b};
 }
 
@@ -237,8 +237,9 @@ std::vector<RunEvent> awkward_events(FootholdDecision& found, FootholdDecision& 
           JointLimitEvent{1.25, LegId::LF, "hip_pitch", -2.5000000000000004, true},
           JointLimitEvent{1.2500000000000002, LegId::RR, kReachExcursion, std::nullopt, false},
           NegativeNormalForceEvent{3599.9999999999995, LegId::LR, -1e-12},
-          PlannerEvent{0.30000000000000004, "stop", "the KM of LF (0.024 m) is within \"the\" stopping distance"},
-          PlannerEvent{0.5, "shift", ""},
+          PlannerEvent{0.30000000000000004, PlannerAction::Stop, "the KM of LF (0.024 m) is within \"the\" stopping distance"},
+          PlannerEvent{0.5, PlannerAction::Shift, ""},
+          PlannerEvent{0.625, PlannerAction::SpeedUp, "a rehearsal holds"},
           EndEvent{4.0, false, "stance foot left its reachable area", LegId::RF},
           EndEvent{4.0, false, "the CoM left the support pattern", std::nullopt},
           EndEvent{25.0, true, {}, std::nullopt}};
@@ -352,7 +353,7 @@ TEST_CASE("events.jsonl: the reader names file:line and the field of a malformed
   CHECK_THROWS_WITH(refused(R"({"event":"joint_limit","t":0.5,"leg":"LF","joint":"knee","phase":"air"})"),
                     Catch::Contains("e.jsonl:2: /phase: expected one of swing, stance, found \"air\""));
   CHECK_THROWS_WITH(refused(R"({"event":"planner","t":0.5,"action":"halt","reason":"x"})"),
-                    Catch::Contains("e.jsonl:2: /action: expected one of stop, resume, shift, found \"halt\""));
+                    Catch::Contains("e.jsonl:2: /action: expected one of stop, resume, slow, speed up, shift, found \"halt\""));
   CHECK_THROWS_WITH(refused(R"({"event":"planner","t":0.5,"action":"stop"})"), Catch::Contains("e.jsonl:2: /reason: missing required field"));
   CHECK_THROWS_WITH(refused(R"({"event":"negative_normal_force","t":0.5,"leg":"LF","fz":"-1"})"),
                     Catch::Contains("e.jsonl:2: /fz: expected a number, found string"));

@@ -102,13 +102,13 @@ std::optional<PlannerIntervention> MotionGuard::change_rate(double rate, int lan
   if (rate == 0.0) {
     blocked_ticks_ = shifts_ = 0;
     landings_at_stop_ = landings;
-    return PlannerIntervention{"stop", why.empty() ? reason : why};
+    return PlannerIntervention{PlannerAction::Stop, why.empty() ? reason : why};
   }
   if (was == 0.0) {
     blocked_ticks_ = 0;
-    return PlannerIntervention{"resume", "a leg has landed since the stop, and " + reason};
+    return PlannerIntervention{PlannerAction::Resume, "a leg has landed since the stop, and " + reason};
   }
-  return PlannerIntervention{rate < was ? "slow" : "speed up", reason};
+  return PlannerIntervention{rate < was ? PlannerAction::Slow : PlannerAction::SpeedUp, reason};
 }
 
 std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
@@ -127,7 +127,7 @@ std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
   const Vec2 offset = *target - source_.com_at(s.t);
   const double duration = std::max(kMinShiftDuration, std::sqrt(6.0 * offset.norm() / source_.braking_deceleration()));
   source_.shift_by(offset, duration);
-  return PlannerIntervention{"shift", "the body has stood at rest " + std::to_string(kShiftIdleTicks) +
+  return PlannerIntervention{PlannerAction::Shift, "the body has stood at rest " + std::to_string(kShiftIdleTicks) +
                                           " control ticks unable to resume: it moves " + format_double(offset.norm(), "%.3f") +
                                           " m in " + format_double(duration, "%.2f") + " s, every foot down, so that " +
                                           std::string(leg_name(leg)) + " can lift"};

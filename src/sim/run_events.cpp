@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "crawlsim/sim/run_events.hpp"
 
+#include <algorithm>
+
 #include <initializer_list>
 #include <type_traits>
 
@@ -63,7 +65,7 @@ nlohmann::json to_json(const NegativeNormalForceEvent& e) {
 }
 
 nlohmann::json to_json(const PlannerEvent& e) {
-  return {{"t", e.t}, {"event", "planner"}, {"action", e.action}, {"reason", e.reason}};
+  return {{"t", e.t}, {"event", "planner"}, {"action", std::string(planner_action_name(e.action))}, {"reason", e.reason}};
 }
 
 // ---- the reader: the same fields, through the io layer's checked view ----
@@ -163,8 +165,9 @@ RunEvent read_event(const EventFields& e) {
     return NegativeNormalForceEvent{t, leg, e.number("fz")};
   }
   if (kind == "planner") {
-    const std::string action = choice(e, "action", {"stop", "resume", "shift"});
-    return PlannerEvent{t, action, e.text("reason")};
+    const std::string action = choice(e, "action", {"stop", "resume", "slow", "speed up", "shift"});
+    const auto at = std::find(kPlannerActionNames.begin(), kPlannerActionNames.end(), action);
+    return PlannerEvent{t, static_cast<PlannerAction>(at - kPlannerActionNames.begin()), e.text("reason")};
   }
   e.fail("event", "expected one of decision, lift, touchdown, joint_limit, negative_normal_force, planner, success, failure, found \"" +
                       kind + "\"");

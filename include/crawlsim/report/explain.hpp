@@ -31,7 +31,7 @@ struct ExplainInput {
   GaitParams gait;
   double t = 0.0;
   LegId lt = LegId::LF;
-  std::array<Vec2, kLegCount> feet_W{};
+  PerLeg<Vec2> feet_W;
   std::string source;  ///< where the state came from (for the figure's caption)
   /// The areas are always traced with the exact kernel; with `filtered` the decision is also
   /// taken untraced by the filtered kernel and must agree (an internal error otherwise).
@@ -62,6 +62,8 @@ std::string explain_time_note(const ExplainInput& in);
 ExplainInput explain_input_from_state(const std::string& path, const RobotConfig& robot, const MotionSpec& motion,
                                       const GaitParams& gait);
 /// The N-th (1-based) S1 decision of a `simulate` folder, or the last one at or before `time`.
+/// UsageError for a commanded run's folder (summary.json, read once, says so): explain replays
+/// Fig. 12's motions only.
 ExplainInput explain_input_from_run(const std::string& dir, std::optional<int> decision, std::optional<double> time);
 
 }  // namespace crawlsim

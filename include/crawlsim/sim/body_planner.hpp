@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <optional>
+#include <string_view>
 #include <string>
 
 #include "crawlsim/sim/gait_policy.hpp"
@@ -9,9 +12,14 @@
 
 namespace crawlsim {
 
+/// @brief What a body-motion planner did (events.jsonl's `action`, docs/outputs.md).
+enum class PlannerAction { Stop, Resume, Slow, SpeedUp, Shift };
+inline constexpr std::array<std::string_view, 5> kPlannerActionNames{"stop", "resume", "slow", "speed up", "shift"};
+inline std::string_view planner_action_name(PlannerAction a) { return kPlannerActionNames[static_cast<std::size_t>(a)]; }
+
 /// @brief An intervention of a body-motion planner, recorded as a `planner` event.
 struct PlannerIntervention {
-  std::string action;  ///< "stop", "resume", ...
+  PlannerAction action = PlannerAction::Stop;
   std::string reason;
 };
 

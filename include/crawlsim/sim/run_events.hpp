@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "crawlsim/gait/gait_generator.hpp"
+#include "crawlsim/sim/body_planner.hpp"
 
 namespace crawlsim {
 
@@ -73,7 +74,7 @@ struct NegativeNormalForceEvent {
 /// `action` stop, resume or shift, and why.
 struct PlannerEvent {
   double t = 0.0;
-  std::string action;
+  PlannerAction action = PlannerAction::Stop;
   std::string reason;
 };
 
