@@ -120,9 +120,10 @@ std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
   const std::vector<LegId> legs = legs_by_margin(s);
   std::optional<Vec2> target;
   LegId leg = legs.front();
-  for (double support : {robot_.safety_margin + support_margin_m_ + kGuardMargin, robot_.safety_margin})
-    for (LegId j : legs)
-      if (!target && (target = body_shift_target(robot_, s, b.yaw, j, reach_margin_m_, support))) leg = j;
+  for (double reach : {reach_margin_m_, 0.5 * reach_margin_m_})
+    for (double support : {robot_.safety_margin + support_margin_m_ + kGuardMargin, robot_.safety_margin})
+      for (LegId j : legs)
+        if (!target && (target = body_shift_target(robot_, s, b.yaw, j, reach, support))) leg = j;
   if (!target) return std::nullopt;
   const Vec2 offset = *target - source_.com_at(s.t);
   const double duration = std::max(kMinShiftDuration, std::sqrt(6.0 * offset.norm() / source_.braking_deceleration()));
