@@ -211,7 +211,7 @@ TEST_CASE("the guard slows or stops a commanded body, and resumes only after a l
         CHECK(landed);  // a stop is followed by a landing before the body moves on
         stopped = false;
       } else {
-        CHECK((action == "slow" || action == "speed up"));
+        CHECK((action == "slow" || action == "speed_up"));
         CHECK_FALSE(stopped);  // a stopped body only resumes
       }
     }

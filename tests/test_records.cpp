@@ -353,7 +353,7 @@ TEST_CASE("events.jsonl: the reader names file:line and the field of a malformed
   CHECK_THROWS_WITH(refused(R"({"event":"joint_limit","t":0.5,"leg":"LF","joint":"knee","phase":"air"})"),
                     Catch::Contains("e.jsonl:2: /phase: expected one of swing, stance, found \"air\""));
   CHECK_THROWS_WITH(refused(R"({"event":"planner","t":0.5,"action":"halt","reason":"x"})"),
-                    Catch::Contains("e.jsonl:2: /action: expected one of stop, resume, slow, speed up, shift, found \"halt\""));
+                    Catch::Contains("e.jsonl:2: /action: expected one of stop, resume, slow, speed_up, shift, found \"halt\""));
   CHECK_THROWS_WITH(refused(R"({"event":"planner","t":0.5,"action":"stop"})"), Catch::Contains("e.jsonl:2: /reason: missing required field"));
   CHECK_THROWS_WITH(refused(R"({"event":"negative_normal_force","t":0.5,"leg":"LF","fz":"-1"})"),
                     Catch::Contains("e.jsonl:2: /fz: expected a number, found string"));

@@ -56,7 +56,7 @@ void add_run_options(po::options_description& desc) {
       ("crab-angle", po::value<std::string>(), "crab angle, radians or e.g. 45deg (default 0)")
       ("radius", po::value<double>(), "turn radius [m] (default 2)")
       ("direction", po::value<std::string>(), "left | right (turns; default left)")
-      ("duration", po::value<double>(), "run length [s] (default 25; commanded: the command's end + 2 s)")
+      ("duration", po::value<double>(), "run length [s] (default 25; commanded: the command's end + 2 s, guarded: + max(2 s, half the command's time))")
       ("sample-period", po::value<double>()->default_value(0.01), "timeline sampling [s]")
       ("kernel", po::value<std::string>()->default_value("filtered"), kKernelHelp)
       ("start", po::value<int>(), "start the feet from a sweep's start K (0: the config's stance; see --seed)")
@@ -124,8 +124,10 @@ void apply_envelope(const std::string& path, RunInputs& in) {
   in.envelope_file = path;
 }
 
-/// A commanded run lasts --duration, else until its reference has come to rest plus this [s].
+/// A commanded run lasts --duration, else until its reference has come to rest plus this [s];
+/// with the guard, plus this share of the command's time too (the guard slows the body).
 constexpr double kSettleTime = 2.0;
+constexpr double kGuardSlack = 0.5;
 
 void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
   if (vm.count("planner")) {
@@ -143,7 +145,8 @@ void read_commanded_options(const po::variables_map& vm, RunInputs& in) {
   if (vm.count("envelope")) apply_envelope(vm["envelope"].as<std::string>(), in);
   const auto reference = make_reference(*in.command, in.robot.model.com_B, 0.0);
   const double end = reference->end_time();
-  in.motion.duration = std::isfinite(end) ? std::min(end + kSettleTime, limits::kMaxDuration) : paper::kRunDuration;
+  const double slack = in.guard ? std::max(kSettleTime, kGuardSlack * end) : kSettleTime;
+  in.motion.duration = std::isfinite(end) ? std::min(end + slack, limits::kMaxDuration) : paper::kRunDuration;
   if (vm.count("duration")) {
     positive_option(vm, "duration", in.motion.duration);
     bounded_option(vm, "duration", limits::kMinDuration, limits::kMaxDuration, in.motion.duration);
@@ -189,7 +192,7 @@ RunResult run_inputs(const RunInputs& in) {
   CommandedMotion source(in.robot.model, *reference);
   CommandRecorder recorder(source, in.clamps);
   MotionGuard guard(in.robot.model, source, in.gait, in.options.terrain.get(), transfer_deviation_bound(in.robot.model),
-                    com_deviation_bound(in.robot.model));
+                    com_deviation_bound(in.robot.model), in.motion.duration);
   SimOptions options = in.options;
   if (in.guard) options.planner = &guard;
   options.observers.push_back(&recorder);

@@ -30,7 +30,7 @@ std::optional<ReferenceSample> first_motion(const MotionReference& ref) {
 BodyState prediction_input(BodyState b, const Vec2& heading_W) {
   Vec2 v = planar(b.v_com_W);
   double speed = v.norm();
-  const bool slow = speed < kRestSpeed;
+  const bool slow = speed < kPredictionRestSpeed;
   if (slow) {
     speed = std::max({speed, kCreepSpeed, std::abs(b.yaw_rate) / kMaxPredictedCurvature});
     v = speed * heading_W;
@@ -124,10 +124,11 @@ void CommandedMotion::begin_period() {
     const double now = rate_ * reference_.at(tau_).v_W.norm();
     const double ahead = std::max(reference_.at(tau_ + rate_ * period).v_W.norm(), kCreepSpeed);
     const double dv = braking_deceleration() * period;
-    const double next = rate_target_ > rate_ ? std::clamp((now + dv) / ahead, rate_, rate_target_)
+    const double next = rate_target_ > rate_ ? std::min(rate_target_, rate_ + dv / ahead)
                                              : std::clamp((now - dv) / ahead, rate_target_, rate_);
     rate_dot_ = (next - rate_) / period;
     rate_ = next;
+
   }
   held_ = controller_.command(reference_at(period_start(k_)), period_state_);
   if (held_.force_limited || held_.torque_limited) ++limited_periods_;
@@ -150,7 +151,7 @@ BodyState CommandedMotion::advance_to(double t) {
   }
   now_ = t;
   const BodyState b = state_at(t);
-  if (planar(b.v_com_W).norm() >= kRestSpeed) heading_W_ = planar(b.v_com_W).normalized();
+  if (planar(b.v_com_W).norm() >= kPredictionRestSpeed) heading_W_ = planar(b.v_com_W).normalized();
   predict();
   revise(b, t);
   return b;
@@ -179,6 +180,12 @@ Pose2 CommandedMotion::pose_at(double t) const {
 }
 
 Vec2 CommandedMotion::com_at(double t) const { return planar(state_at(t).com_W); }
+
+bool CommandedMotion::at_end(double t) const {
+  const BodyState b = state_at(t);
+  return reference_clock(t) >= reference_.end_time() && planar(b.v_com_W).norm() < kStoppedSpeed &&
+         (reference_at(t).com_W - planar(b.com_W)).norm() < kRestLead;
+}
 
 Vec2 CommandedMotion::heading_at(double t) const {
   const Vec2 v = planar(state_at(t).v_com_W);
@@ -231,8 +238,6 @@ double transfer_deviation_bound(const RobotModel& robot) {
   const double a = linear_acceleration_bound(robot) + robot.controller.max_yaw_acceleration_rad_s2 * reach;
   return 0.5 * a * t * t;
 }
-
-double longest_transfer_s(const RobotModel& robot) { return longest_transfer(robot).first; }
 
 double com_deviation_bound(const RobotModel& robot) {
   const double t = longest_transfer(robot).first;

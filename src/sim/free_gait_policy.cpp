@@ -13,7 +13,9 @@ FreeGaitPolicy::FreeGaitPolicy(const RobotModel& robot, const MotionSource& moti
       control_period_(params.control_period) {}
 
 FreeGaitPolicy::FreeGaitPolicy(const FreeGaitPolicy& other, const MotionSource& motion)
-    : motion_(motion), generator_(other.generator_), control_period_(other.control_period_) {}
+    : motion_(motion), generator_(other.generator_), control_period_(other.control_period_) {
+  generator_.follow(motion.path_ahead());
+}
 
 std::unique_ptr<GaitPolicy> FreeGaitPolicy::clone_for(const MotionSource& motion) const {
   return std::unique_ptr<GaitPolicy>(new FreeGaitPolicy(*this, motion));

@@ -19,10 +19,10 @@ Vec2 planar(const Eigen::Vector3d& v) { return Vec2(v.x(), v.y()); }
 }  // namespace
 
 MotionGuard::MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain,
-                         double reach_margin_m, double support_margin_m)
+                         double reach_margin_m, double support_margin_m, double run_duration_s)
     : robot_(robot), source_(source), arc_step_(gait.arc_sample_step),
       areas_(std::make_shared<KernelAreas>(robot)), gait_(gait), terrain_(terrain), reach_margin_m_(reach_margin_m),
-      support_margin_m_(support_margin_m) {}
+      support_margin_m_(support_margin_m), run_duration_s_(run_duration_s) {}
 
 MotionGuard::~MotionGuard() = default;
 
@@ -59,7 +59,7 @@ std::vector<LegId> MotionGuard::legs_by_margin(const SimState& s) const {
 }
 
 RehearsalOutcome MotionGuard::rehearse_from(const SimState& s, const GaitPolicy& policy, double rate) const {
-  const RehearsalPlan plan{rate, s.t + kRehearsalHorizon, std::numeric_limits<double>::infinity()};
+  const RehearsalPlan plan{rate, s.t + kRehearsalHorizon, run_duration_s_, std::nullopt};
   return rehearse(robot_, source_, policy, s, gait_, terrain_, plan);
 }
 
@@ -72,11 +72,10 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
   }
   const int landings = lifts_seen_ - (in_air ? 1 : 0);
   const bool may_move = rate_ > 0.0 || (!in_air && landings > landings_at_stop_ && !source_.shifting(s.t));
-  if (s.t >= next_check_ && (may_move || s.t >= verified_until_)) {
+  if (may_move && s.t + kEventTimeSlack >= next_check_) {
     next_check_ = s.t + kReplanPeriod;
     std::string failed;
     for (double rate : kGuardRates) {
-      if (rate > 0.0 && !may_move) continue;
       const RehearsalOutcome r = rehearse_from(s, policy, rate);
       if (r.held) {
         verified_until_ = s.t + kRehearsalHorizon;
@@ -85,9 +84,9 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
       if (failed.empty())
         failed = "rate " + format_double(rate, "%.2f") + ": " + r.failure + " at " + format_double(r.t_end, "%.3f") + " s";
     }
-    if (s.t >= verified_until_) return change_rate(0.0, landings, failed + "; no rate holds, stopping");
+    if (s.t + kEventTimeSlack >= verified_until_) return change_rate(0.0, landings, failed + "; no rate holds, stopping");
   }
-  if (rate_ == 0.0 && !in_air && s.tick_due) return shift(s);
+  if (rate_ == 0.0 && !in_air && s.tick_due) return shift(s, policy);
   return std::nullopt;
 }
 
@@ -102,7 +101,7 @@ std::optional<PlannerIntervention> MotionGuard::change_rate(double rate, int lan
   if (rate == 0.0) {
     blocked_ticks_ = shifts_ = 0;
     landings_at_stop_ = landings;
-    return PlannerIntervention{PlannerAction::Stop, why.empty() ? reason : why};
+    return PlannerIntervention{PlannerAction::Stop, why};
   }
   if (was == 0.0) {
     blocked_ticks_ = 0;
@@ -111,27 +110,34 @@ std::optional<PlannerIntervention> MotionGuard::change_rate(double rate, int lan
   return PlannerIntervention{rate < was ? PlannerAction::Slow : PlannerAction::SpeedUp, reason};
 }
 
-std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s) {
+std::optional<PlannerIntervention> MotionGuard::shift(const SimState& s, const GaitPolicy& policy) {
   const BodyState b = source_.state_at(s.t);
   if (source_.shifting(s.t) || planar(b.v_com_W).norm() >= kStoppedSpeed || shifts_ >= kMaxShiftsPerStop) return std::nullopt;
   if (++blocked_ticks_ < kShiftIdleTicks) return std::nullopt;
   blocked_ticks_ = 0;
-  ++shifts_;
   const std::vector<LegId> legs = legs_by_margin(s);
-  std::optional<Vec2> target;
-  LegId leg = legs.front();
   for (double reach : {reach_margin_m_, 0.5 * reach_margin_m_})
     for (double support : {robot_.safety_margin + support_margin_m_ + kGuardMargin, robot_.safety_margin})
-      for (LegId j : legs)
-        if (!target && (target = body_shift_target(robot_, s, b.yaw, j, reach, support))) leg = j;
+      for (LegId leg : legs)
+        if (auto i = try_shift(s, policy, leg, reach, support)) return i;
+  return std::nullopt;
+}
+
+std::optional<PlannerIntervention> MotionGuard::try_shift(const SimState& s, const GaitPolicy& policy, LegId leg,
+                                                          double reach_m, double support_m) {
+  const auto target = body_shift_target(robot_, s, source_.state_at(s.t).yaw, leg, reach_m, support_m);
   if (!target) return std::nullopt;
   const Vec2 offset = *target - source_.com_at(s.t);
   const double duration = std::max(kMinShiftDuration, std::sqrt(6.0 * offset.norm() / source_.braking_deceleration()));
+  const RehearsalPlan plan{0.0, s.t + duration + kRehearsalHorizon, run_duration_s_, std::make_pair(offset, duration)};
+  if (!rehearse(robot_, source_, policy, s, gait_, terrain_, plan).held) return std::nullopt;
+  ++shifts_;
   source_.shift_by(offset, duration);
   return PlannerIntervention{PlannerAction::Shift, "the body has stood at rest " + std::to_string(kShiftIdleTicks) +
-                                          " control ticks unable to resume: it moves " + format_double(offset.norm(), "%.3f") +
-                                          " m in " + format_double(duration, "%.2f") + " s, every foot down, so that " +
-                                          std::string(leg_name(leg)) + " can lift"};
+                                                       " control ticks unable to resume: it moves " +
+                                                       format_double(offset.norm(), "%.3f") + " m in " +
+                                                       format_double(duration, "%.2f") + " s, every foot down, so that " +
+                                                       std::string(leg_name(leg)) + " can lift (rehearsed)"};
 }
 
 }  // namespace crawlsim

@@ -16,13 +16,14 @@ RehearsalOutcome rehearse(const RobotModel& robot, const CommandedMotion& source
   o.record = false;
   o.actuators = false;
   if (terrain) o.terrain = std::shared_ptr<const Terrain>(terrain, [](const Terrain*) {});
-  Simulator sim(robot, motion, plan.duration, gait, o);
+  Simulator sim(robot, motion, plan.duration_s, gait, o);
   sim.continue_with(std::move(copy));
   SimState s = state;
+  if (plan.shift) motion.shift_by(plan.shift->first, plan.shift->second);
   motion.set_progress_target(plan.rate);
   sim.advance(s);
   while (!s.finished) {
-    if (s.t >= plan.until) return {true, s.t, {}};
+    if (s.t >= plan.until_s) return {true, s.t, {}};
     sim.step(s);
   }
   const RunResult r = sim.take_result();

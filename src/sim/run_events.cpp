@@ -165,8 +165,13 @@ RunEvent read_event(const EventFields& e) {
     return NegativeNormalForceEvent{t, leg, e.number("fz")};
   }
   if (kind == "planner") {
-    const std::string action = choice(e, "action", {"stop", "resume", "slow", "speed up", "shift"});
+    const std::string action = e.text("action");
     const auto at = std::find(kPlannerActionNames.begin(), kPlannerActionNames.end(), action);
+    if (at == kPlannerActionNames.end()) {
+      std::string list;
+      for (std::string_view n : kPlannerActionNames) list += (list.empty() ? "" : ", ") + std::string(n);
+      e.fail("action", "expected one of " + list + ", found \"" + action + "\"");
+    }
     return PlannerEvent{t, static_cast<PlannerAction>(at - kPlannerActionNames.begin()), e.text("reason")};
   }
   e.fail("event", "expected one of decision, lift, touchdown, joint_limit, negative_normal_force, planner, success, failure, found \"" +

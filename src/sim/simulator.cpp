@@ -186,8 +186,8 @@ void Simulator::advance(SimState& s) {
     if (s.finished) return;
   }
   if (lift_leg && s.t < duration_) s.scheduled_lift = lift_leg;
-  if (s.t >= duration_) {
-    succeed(s);
+  if (s.t >= duration_ || (!s.transfer && source_.at_end(s.t))) {
+    succeed(s, std::min(s.t, duration_));
     return;
   }
   s.tick_due = s.t >= tick_instant(s.tick, gait_.control_period);
@@ -250,15 +250,15 @@ void Simulator::fail(SimState& s, double t, Failure f) {
   s.finished = true;
 }
 
-void Simulator::succeed(SimState& s) {
+void Simulator::succeed(SimState& s, double t) {
   Run& r = *run_;
-  sample_until(s, duration_);
+  sample_until(s, t);
   r.out.kernel = r.policy->stats();
   r.out.success = true;
-  r.out.end_time = duration_;
-  r.out.distance = source_.distance_at(duration_);
-  r.out.mean_speed = source_.mean_speed(duration_);
-  emit(EndEvent{duration_, true, {}, std::nullopt});
+  r.out.end_time = t;
+  r.out.distance = source_.distance_at(t);
+  r.out.mean_speed = source_.mean_speed(t);
+  emit(EndEvent{t, true, {}, std::nullopt});
   s.finished = true;
 }
 

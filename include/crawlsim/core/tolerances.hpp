@@ -45,10 +45,16 @@ inline constexpr double kAxisTickSlack = 1e-9;
 /// An event this close after an asked instant [s] is at it (explain --time).
 inline constexpr double kEventTimeSlack = 1e-12;
 
-/// A commanded body slower than this [m/s] is at rest: its heading is the last direction it
-/// moved in, and the gait predicts it creeping on at kCreepSpeed along it.
-inline constexpr double kRestSpeed = 0.01;
-/// The speed [m/s] of the path the gait predicts for a body at rest (its KMs then last
+/// A reference slower than this [m/s] is at rest (its first motion, a heading of its own).
+inline constexpr double kRestSpeed = 1e-6;
+/// A commanded body slower than this [m/s] is predicted straight along the last direction it
+/// moved in faster, at its own speed but at least kCreepSpeed (the direction of a body coming to
+/// rest is noise).
+inline constexpr double kPredictionRestSpeed = 0.01;
+/// A commanded run ends when its command has ended and the body rests within this of the
+/// reference [m] (CommandedMotion::at_end).
+inline constexpr double kRestLead = 1e-3;
+/// The least speed [m/s] of the path the gait predicts for a body at rest (its KMs then last
 /// kilometres of time, and no leg is pressed to lift).
 inline constexpr double kCreepSpeed = 1e-3;
 /// Path curvatures and yaw rates per metre below this [1/m] (a radius of 10⁶ m) are predicted

@@ -98,6 +98,8 @@ class GaitGenerator {
   /// angle, within 1e-9 of a quarter turn, belongs to the sector counter-clockwise of it).
   std::array<LegId, kLegCount> wave_sequence(double s) const;
   std::optional<LegId> priority() const { return priority_; }
+  /// Predicts from `path` from now on (a copy of a generator made for another motion source).
+  void follow(const MotionProfile& path) { motion_ = &path; }
   const KernelStats& stats() const { return stats_; }
   KernelKind kernel() const { return kernel_; }
   /// S0's order: [priority leg], then legs by rising KM; KMs within km_tolerance count as equal

@@ -37,6 +37,9 @@ class CommandedMotion final : public MotionSource {
   /// Increases when the body's velocity departs from the revision's predicted arc by more than
   /// kTwistChange [m/s] or its yaw rate by more than kYawRateChange [rad/s].
   long twist_revision() const override { return revision_; }
+  /// The reference clock past the command's end, the body slower than kStoppedSpeed and within
+  /// kRestLead of the reference.
+  bool at_end(double t) const override;
 
   /// The reference as the controller tracks it at t ∈ [now, horizon]: the commanded one at the
   /// reference clock τ(t), its twist scaled by the progress rate (its acceleration by its square).
@@ -48,7 +51,8 @@ class CommandedMotion final : public MotionSource {
   /// The body-motion planner's command (paper's future work: a limiter): the reference clock
   /// runs at `rate` ∈ [0, 1] of real time — 0 holds the reference where it is and the body comes
   /// to rest there, 1 follows the command. The rate moves towards it from the next controller
-  /// period on, never faster than a deceleration of a_max/2 along the reference allows.
+  /// period on: falling, so that the reference's speed falls at a_b = a_max/2 along its own ramp;
+  /// rising, by a_b·T/|v_command| per period (a_b more than the command's own acceleration).
   void set_progress_target(double rate);
   double progress_rate() const { return rate_; }
   /// A body shift (a discontinuous gait phase): from the next controller period on, the
@@ -107,8 +111,6 @@ class CommandedMotion final : public MotionSource {
 /// vertex from the CoM, v_max 2 m/s. The free gaits plan commanded runs with the areas eroded
 /// by it, so a foothold chosen at the edge of reach is still in reach when the foot lands.
 double transfer_deviation_bound(const RobotModel& robot);
-/// The longest transfer [s]: the largest reachable-area diameter plus 2h, at the foot speed.
-double longest_transfer_s(const RobotModel& robot);
 /// The CoM's part of it, ½·(a_max + c·v_max/m)·T² [m]: the free gaits plan commanded runs with
 /// the safety margin raised by it, so the CoM stays supported while a foot is in the air.
 double com_deviation_bound(const RobotModel& robot);

@@ -52,6 +52,9 @@ class MotionSource {
   /// body's twist departs from the constant twist of the previous revision. 0 for ever for a
   /// motion of constant twist.
   virtual long twist_revision() const { return 0; }
+  /// Whether the motion is over at t (a command at its end, the body at rest on it): the run
+  /// then ends there, as at its duration. Never for Fig. 12's profiles.
+  virtual bool at_end(double /*t*/) const { return false; }
 };
 
 /// @brief The paper's prescribed motions (Sec. 5, Fig. 12) as a motion source: the body

@@ -14,7 +14,9 @@ namespace crawlsim {
 
 /// @brief What a body-motion planner did (events.jsonl's `action`, docs/outputs.md).
 enum class PlannerAction { Stop, Resume, Slow, SpeedUp, Shift };
-inline constexpr std::array<std::string_view, 5> kPlannerActionNames{"stop", "resume", "slow", "speed up", "shift"};
+/// The actions' names in events.jsonl, in the enum's order.
+inline constexpr std::array<std::string_view, 5> kPlannerActionNames{"stop", "resume", "slow", "speed_up", "shift"};
+/// @brief The name of an action in events.jsonl.
 inline std::string_view planner_action_name(PlannerAction a) { return kPlannerActionNames[static_cast<std::size_t>(a)]; }
 
 /// @brief An intervention of a body-motion planner, recorded as a `planner` event.

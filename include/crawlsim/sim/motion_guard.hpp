@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include "crawlsim/gait/gait_params.hpp"
@@ -28,7 +29,8 @@ class MotionGuard final : public BodyPlanner {
   /// `reach_margin_m` and `support_margin_m`: the margins the gait plans with (a body shift keeps
   /// every foot that far inside its area and the CoM that far inside the support triangle).
   MotionGuard(const RobotModel& robot, CommandedMotion& source, const GaitParams& gait, const Terrain* terrain = nullptr,
-              double reach_margin_m = 0.0, double support_margin_m = 0.0);
+              double reach_margin_m = 0.0, double support_margin_m = 0.0,
+              double run_duration_s = std::numeric_limits<double>::infinity());
   ~MotionGuard() override;
   void reset() override;
   std::optional<PlannerIntervention> plan(const SimState& state, const GaitAction& gait,
@@ -44,7 +46,10 @@ class MotionGuard final : public BodyPlanner {
   /// Sets the rate target; the event that says so, when it changed.
   std::optional<PlannerIntervention> change_rate(double rate, int landings, const std::string& why);
   /// A body shift when the stopped body has stood at rest kShiftIdleTicks ticks.
-  std::optional<PlannerIntervention> shift(const SimState& state);
+  std::optional<PlannerIntervention> shift(const SimState& state, const GaitPolicy& policy);
+  /// The shift that frees `leg` with these margins [m], if there is one and its rehearsal holds.
+  std::optional<PlannerIntervention> try_shift(const SimState& state, const GaitPolicy& policy, LegId leg, double reach_m,
+                                               double support_m);
 
   const RobotModel& robot_;
   CommandedMotion& source_;
@@ -53,6 +58,7 @@ class MotionGuard final : public BodyPlanner {
   GaitParams gait_;
   const Terrain* terrain_;
   double reach_margin_m_, support_margin_m_;
+  double run_duration_s_;  ///< rehearsals end there, as the run does [s]
   double rate_ = 1.0;           ///< the reference clock's rate target now
   double next_check_ = 0.0;     ///< the next rehearsal [s]
   double verified_until_ = 0.0;  ///< the last rehearsal that held covers the run until here [s]

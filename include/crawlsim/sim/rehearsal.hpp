@@ -8,7 +8,9 @@
 /// its rehearsal did for as long as the planner does not change course.
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "crawlsim/gait/gait_params.hpp"
 #include "crawlsim/motion/commanded_motion.hpp"
@@ -20,16 +22,18 @@ namespace crawlsim {
 
 class Terrain;
 
-/// @brief What a rehearsal asks: from the state the planner sees now, set the reference
-/// clock's rate target to `rate` and go on until `until`.
+/// @brief What a rehearsal asks: from the state the planner sees now, (shift the body,) set the
+/// reference clock's rate target to `rate` and go on until `until_s`.
 struct RehearsalPlan {
-  double rate = 1.0;      ///< CommandedMotion::set_progress_target
-  double until = 0.0;     ///< [s]
-  double duration = 0.0;  ///< the run's duration [s]: reaching it holds
+  double rate = 1.0;        ///< CommandedMotion::set_progress_target
+  double until_s = 0.0;     ///< [s]
+  double duration_s = 0.0;  ///< the run's duration [s]: reaching it (or the command's end) holds
+  /// A body shift to rehearse first (CommandedMotion::shift_by): offset [m] and duration [s].
+  std::optional<std::pair<Vec2, double>> shift;
 };
 
-/// @brief How a rehearsal ended: held (`until` or the run's end reached, every check of the
-/// stability monitor passed) or not, when, and why not.
+/// @brief How a rehearsal ended: held (`until_s`, the run's duration or the command's end
+/// reached, every check of the stability monitor passed) or not, when, and why not.
 struct RehearsalOutcome {
   bool held = false;
   double t_end = 0.0;   ///< [s]

@@ -136,7 +136,7 @@ class Simulator {
   void land(SimState& s);
   void sample_until(const SimState& s, double t_end);
   void fail(SimState& s, double t, Failure f);
-  void succeed(SimState& s);
+  void succeed(SimState& s, double t);
   void emit(const RunEvent& e);
   PerLeg<FootInput> foot_inputs(const SimState& s, double t) const;
 
