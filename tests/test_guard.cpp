@@ -96,6 +96,7 @@ TEST_CASE("a body the guard stops decelerates within the bound and comes to rest
       const BodyState b = m.state_at(m.horizon());
       CHECK(Vec2(b.v_com_W.x(), b.v_com_W.y()).norm() < kStoppedSpeed);
       CHECK(peak_a <= robot.controller.max_acceleration_mps2 * (1.0 + 1e-12));  // the force limit
+      CHECK(m.limited_periods() == 0);  // braking at a_b = a_max/2 never needs the limit: fed forward
     }
   }
 }

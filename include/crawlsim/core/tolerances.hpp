@@ -70,8 +70,8 @@ inline constexpr double kHorizonSlack = 1e-9;
 inline constexpr double kTwistChange = 0.01;
 inline constexpr double kYawRateChange = 0.01;
 
-/// Room [m] the commanded runs' guard keeps between the body's stopping distance and the
-/// nearest margin (sim/motion_guard.hpp).
+/// Room [m] a guard's body shift keeps beyond the safety and CoM margins between the CoM and the
+/// support triangle's edges (sim/motion_guard.hpp).
 inline constexpr double kGuardMargin = 0.01;
 /// A commanded run's reference clock this close below the run's end [s] kept pace with it (the
 /// planner never held it; the clock is a sum of controller periods, rounded): run.svg's title.

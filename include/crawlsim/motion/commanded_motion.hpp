@@ -108,11 +108,12 @@ class CommandedMotion final : public MotionSource {
 /// How far [m] a foot of `robot` can be from where a constant-twist prediction puts it at the
 /// end of the longest transfer T (the largest area diameter plus 2h, at the foot speed), when
 /// the body accelerates at its bound: ½·(a_max + c·v_max/m + α_max·r)·T², r the farthest area
-/// vertex from the CoM, v_max 2 m/s. The free gaits plan commanded runs with the areas eroded
-/// by it, so a foothold chosen at the edge of reach is still in reach when the foot lands.
+/// vertex from the CoM, v_max 2 m/s. The guard's body shifts keep every foot this far inside
+/// its area (SimOptions::gait_reach_margin can make a gait plan with it too).
 double transfer_deviation_bound(const RobotModel& robot);
-/// The CoM's part of it, ½·(a_max + c·v_max/m)·T² [m]: the free gaits plan commanded runs with
-/// the safety margin raised by it, so the CoM stays supported while a foot is in the air.
+/// The CoM's part of it, ½·(a_max + c·v_max/m)·T² [m]: the guard's body shifts keep the CoM
+/// this far inside the support triangle (SimOptions::gait_support_margin can raise a gait's
+/// safety margin by it).
 double com_deviation_bound(const RobotModel& robot);
 
 }  // namespace crawlsim

@@ -43,9 +43,10 @@ struct SimOptions {
   /// A body-motion planner acting after the gait in every step (caller-owned), or none.
   BodyPlanner* planner = nullptr;
   /// The gait plans with every reachable area eroded by this [m] (robot/eroded_reach.hpp;
-  /// commanded motions: transfer_deviation_bound); the checks use the true areas.
+  /// e.g. transfer_deviation_bound; the command line's guarded runs plan with the true areas);
+  /// the checks use the true areas.
   double gait_reach_margin = 0.0;
-  /// ... and with the robot's safety margin raised by this [m] (commanded motions: com_deviation_bound).
+  /// ... and with the robot's safety margin raised by this [m] (e.g. com_deviation_bound).
   double gait_support_margin = 0.0;
 };
 
