@@ -198,4 +198,11 @@ TEST_CASE("a robot's moving mass and controller are read with their defaults whe
   CHECK(set.controller.max_acceleration_mps2 == 0.4);
   CHECK(set.controller.period_s == 0.02);
   CHECK(set.controller.damping_ratio == 1.0);
+  // A loop sampled too slowly for its stiffness or its damping is refused, naming the field.
+  doc["controller"] = {{"natural_frequency", 100.0}, {"period", 0.006}};
+  CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("r.json: /controller/period: natural_frequency × period"));
+  doc["controller"] = {{"natural_frequency", 100.0}, {"period", 0.005}, {"damping_ratio", 10.0}};  // ωT = 0.5, 2ζωT = 10
+  CHECK_THROWS_WITH(parse_robot(doc, "r.json"), Catch::Contains("r.json: /controller/damping_ratio: 2 × damping_ratio"));
+  doc["controller"] = {{"natural_frequency", 100.0}, {"period", 0.005}, {"damping_ratio", 1.0}};  // 2ζωT = 1: the limit
+  CHECK(parse_robot(doc, "r.json").model.controller.damping_ratio == 1.0);
 }

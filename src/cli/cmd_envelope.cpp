@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -13,15 +14,17 @@ namespace crawlsim::cli {
 
 namespace {
 
-/// --out must not be one of the sweep files the envelope is read from.
+/// --out must be a .json file, and not an existing file of the sweep or reproduce folder DIR.
 void refuse_overwriting_sweeps(const std::string& dir, const std::string& out) {
   namespace fs = std::filesystem;
+  if (fs::path(out).extension() != ".json") throw UsageError("--out must name a .json file (the envelope): " + out);
   std::error_code ec;
-  for (const char* sub : {"", "/crab", "/turn", "/crab-turn"}) {
-    const std::string csv = dir + sub + "/max_velocity.csv";
-    if (fs::exists(out, ec) && fs::exists(csv, ec) && fs::equivalent(out, csv, ec))
-      throw UsageError("--out " + out + " is the sweep file " + csv + " the envelope is read from: give another file");
-  }
+  if (!fs::exists(out, ec)) return;
+  const fs::path file = fs::weakly_canonical(out, ec), root = fs::weakly_canonical(dir, ec);
+  const auto [end, _] = std::mismatch(root.begin(), root.end(), file.begin(), file.end());
+  if (end == root.end())
+    throw UsageError("--out " + out + " is a file of the folder " + dir +
+                     " the envelope is read from: give a file outside it, or a new one");
 }
 
 }  // namespace

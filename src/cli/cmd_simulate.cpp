@@ -6,6 +6,7 @@
 #include "crawlsim/io/atomic_file.hpp"
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/core/format.hpp"
+#include "crawlsim/core/tolerances.hpp"
 #include "crawlsim/report/run_drawing.hpp"
 #include "crawlsim/io/run_writer.hpp"
 #include "run_options.hpp"
@@ -78,10 +79,15 @@ int cmd_simulate(const std::vector<std::string>& args) {
   ensure_directory(out);
   write_files_atomic(files);
   if (!vm.count("svg")) remove_run_drawings(out);
-  if (!r.command.is_null() && !r.command.value("reached_end", false))
-    std::cerr << "crawlsim: warning: the command did not reach its end: the planner held the body (reference clock at "
-              << format_double(r.command.value("reference_clock_s", 0.0), "%.2f") << " s of the run's "
-              << format_double(r.end_time, "%.2f") << " s; summary.json#/command)\n";
+  if (!r.command.is_null() && !r.command.value("reached_end", false)) {
+    const double clock = r.command.value("reference_clock_s", 0.0);
+    const std::string why = !r.success ? "the run failed"
+                            : clock + kReferenceClockSlack < r.end_time ? "the planner held the body"
+                                                                        : "the run's duration ended first";
+    std::cerr << "crawlsim: warning: the command did not reach its end: " << why << " (reference clock at "
+              << format_double(clock, "%.2f") << " s of the run's " << format_double(r.end_time, "%.2f")
+              << " s; summary.json#/command)\n";
+  }
   if (!vm.count("quiet")) {
     std::cout << (r.success ? "success" : "failure") << ": " << motion_label(in) << ", " << r.transfers << " transfers, " << r.end_time << " s";
     if (!r.command.is_null() && !r.command.value("reached_end", false))

@@ -8,6 +8,7 @@ namespace crawlsim {
 namespace {
 /// ω·T above which the zero-order-held impedance loop is refused (it is stable to ω·T ≈ 1).
 constexpr double kMaxControllerStep = 0.5;
+constexpr double kMaxDampingStep = 1.0;
 }  // namespace
 
 void read_moving_mass(const JsonNode& root, RobotModel& r) {
@@ -32,6 +33,10 @@ void read_moving_mass(const JsonNode& root, RobotModel& r) {
       throw ConfigError(c.file(), c.pointer() + (c.has("period") ? "/period" : "/natural_frequency"),
                         "natural_frequency × period must be at most 0.5: the force is held for one period, and a "
                         "stiffer loop sampled this slowly oscillates or diverges");
+    if (2.0 * p.damping_ratio * p.natural_frequency_rad_s * p.period_s > kMaxDampingStep)
+      throw ConfigError(c.file(), c.pointer() + (c.has("damping_ratio") ? "/damping_ratio" : "/period"),
+                        "2 × damping_ratio × natural_frequency × period must be at most 1: the damper's force is held "
+                        "for one period, and a stronger one sampled this slowly overshoots the velocity it damps");
   }
   if (!(r.moving_mass_yaw_inertia() > 0.0))
     throw ConfigError(root.file(), root.pointer() + "/moving_mass/yaw_inertia",

@@ -38,6 +38,11 @@ PY
 cp "$tmp/rep/crab/max_velocity.csv" "$tmp/before.csv"
 "$bin" envelope "$tmp/rep" --out "$tmp/rep/crab/max_velocity.csv" >/dev/null 2>&1 && fail "envelope --out over a sweep file"
 cmp -s "$tmp/before.csv" "$tmp/rep/crab/max_velocity.csv" || fail "envelope --out overwrote a sweep file"
+cp "$tmp/rep/crab/sweep.json" "$tmp/before.json"
+"$bin" envelope "$tmp/rep" --out "$tmp/rep/crab/sweep.json" >/dev/null 2>&1 && fail "envelope --out over the sweep's sweep.json"
+cmp -s "$tmp/before.json" "$tmp/rep/crab/sweep.json" || fail "envelope --out overwrote sweep.json"
+"$bin" envelope "$tmp/rep" --out "$tmp/e.txt" >/dev/null 2>&1 && fail "envelope --out to a file that is not .json"
+[ -e "$tmp/e.txt" ] && fail "envelope --out e.txt was written"
 cat > "$tmp/slow.json" <<'JSON'
 {"$schema": "configs/schema/envelope.schema.json", "source": "by hand", "quantile": 0.25,
  "tables": [{"gait": "wave", "crab_angles_deg": [0, 180], "curvatures_per_m": [-1, 1], "speeds_mps": [[0.15, 0.15], [0.15, 0.15]]}]}
