@@ -18,8 +18,10 @@ void check(const crawlsim::EnvelopeTable& t) {
     for (double k : {0.0, -1e-300, 1e-9, 0.5, -3.0, 1e3, -1e6}) {
       const double v = t.speed_at(a, k);
       if (!std::isfinite(v) || v < 0.0 || v > 10.0) std::abort();
-      const BodyTwist out = clamp_twist(BodyTwist{Vec2(std::cos(a), std::sin(a)) * 2.0, 2.0 * k}, t);
-      if (out.v_B.norm() > v) std::abort();
+      const BodyTwist in{Vec2(std::cos(a), std::sin(a)) * 2.0, 2.0 * k};
+      const BodyTwist out = clamp_twist(in, t);
+      // The limit at the twist's own crab angle and curvature (a and k only up to rounding).
+      if (out.v_B.norm() > t.speed_at(std::atan2(in.v_B.y(), in.v_B.x()), in.omega / in.v_B.norm())) std::abort();
       if (!std::isfinite(t.min_speed_between(a, -a, k))) std::abort();
     }
   const CommandSpec stream = parse_command_stream("t,vx,vy,omega\n0,0.6,0.3,0.1\n1,-1,0,-2\n2,0,0,0\n", "s.csv");

@@ -224,3 +224,17 @@ TEST_CASE("bad envelope files are refused with the file and JSON pointer", "[env
   CHECK_THROWS_AS(build_envelope(kFixture + "/absent", EnvelopeBuildParams{}), ConfigError);
   CHECK_THROWS_WITH(build_envelope(kFixture + "/..", EnvelopeBuildParams{}), Catch::Contains("max_velocity.csv: no such file"));
 }
+
+TEST_CASE("the fuzzer's envelope: a clamped twist stays within the envelope at its own crab angle and curvature",
+          "[envelope]") {
+  const std::string file = std::string(CRAWLSIM_SOURCE_DIR) + "/tests/data/fuzz-seeds/envelope-crash-limiter.json";
+  const VelocityEnvelope env = parse_envelope(load_json_file(file, 1 << 20), file);
+  for (const EnvelopeTable& t : env.tables)
+    for (double a : {0.0, 1e-12, -1e-12, 2 * kPi, -2 * kPi, 1.0, 4.0, 1e6})
+      for (double k : {0.0, -1e-300, 1e-9, 0.5, -3.0, 1e3, -1e6}) {
+        const BodyTwist in{Vec2(std::cos(a), std::sin(a)) * 2.0, 2.0 * k};
+        const BodyTwist out = clamp_twist(in, t);
+        INFO("crab angle " << a << " rad, curvature " << k << " 1/m");
+        CHECK(out.v_B.norm() <= t.speed_at(std::atan2(in.v_B.y(), in.v_B.x()), in.omega / in.v_B.norm()));
+      }
+}
