@@ -66,6 +66,8 @@ add_library(crawlsim_core STATIC
   src/robot/reachable_area.cpp
   src/robot/leg_kinematics.cpp
   src/robot/three_dof_leg.cpp
+  src/robot/joint_chain.cpp
+  src/robot/chain_reach.cpp
   src/robot/robot_model.cpp
   src/robot/eroded_reach.cpp
   src/robot/crawl_sequence.cpp

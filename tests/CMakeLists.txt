@@ -17,6 +17,7 @@ add_executable(crawlsim_tests
   test_moving_mass.cpp
   test_guard.cpp
   test_leg_kinematics.cpp
+  test_joint_chain.cpp
   test_records.cpp
   test_commands.cpp
   test_envelope.cpp
@@ -24,6 +25,7 @@ add_executable(crawlsim_tests
   test_run_drawing.cpp
   sim_fixture.hpp
   timeline_table.hpp
+  chain_fixture.hpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
 catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
