@@ -31,6 +31,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+# URDF import (Debian liburdfdom-dev; its config pulls urdfdom_headers and console_bridge).
+find_package(urdfdom REQUIRED)
 # report.html: GitHub-flavoured Markdown (tables) rendered by Debian's cmark-gfm.
 pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
 find_library(CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
@@ -68,6 +70,7 @@ add_library(crawlsim_core STATIC
   src/robot/three_dof_leg.cpp
   src/robot/joint_chain.cpp
   src/robot/chain_reach.cpp
+  src/robot/area_check.cpp
   src/robot/robot_model.cpp
   src/robot/eroded_reach.cpp
   src/robot/crawl_sequence.cpp
@@ -113,6 +116,10 @@ add_library(crawlsim_core STATIC
   src/core/errors.cpp
   src/io/json_reader.cpp
   src/io/robot_config.cpp
+  src/io/chain_config.cpp
+  src/io/urdf_structure.cpp
+  src/io/urdf_inertia.cpp
+  src/io/urdf_import.cpp
   src/io/moving_mass_config.cpp
   src/io/motion_config.cpp
   src/io/command_config.cpp
@@ -162,7 +169,7 @@ add_library(crawlsim_core STATIC
 )
 target_include_directories(crawlsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crawlsim_core PUBLIC crawlsim_geometry Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                    PRIVATE PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS})
+                                    PRIVATE PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS} urdfdom::urdfdom_model)
 target_compile_options(crawlsim_core PRIVATE -Wall -Wextra)
 
 add_executable(crawlsim
@@ -181,6 +188,8 @@ add_executable(crawlsim
   src/cli/cmd_explain.cpp
   src/cli/run_options.cpp
   src/cli/cmd_actuators.cpp
+  src/cli/cmd_robot.cpp
+  src/cli/robot_summary.cpp
 )
 target_link_libraries(crawlsim PRIVATE crawlsim_core Boost::program_options)
 target_compile_options(crawlsim PRIVATE -Wall -Wextra)

@@ -76,5 +76,6 @@ int cmd_draw(const std::vector<std::string>& args);
 int cmd_actuators(const std::vector<std::string>& args);
 int cmd_commands(const std::vector<std::string>& args);
 int cmd_envelope(const std::vector<std::string>& args);
+int cmd_robot(const std::vector<std::string>& args);
 
 }  // namespace crawlsim::cli

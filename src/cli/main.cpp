@@ -31,7 +31,8 @@ void print_usage() {
                "  actuators  one run's actuator requirements: leg forces, joint torques, speeds, power\n"
                "  terrain    write a terrain of random forbidden cells (for --terrain)\n"
                "  commands   write a seeded joystick-like command stream (CSV), or check a commanded motion file\n"
-               "  envelope   the highest safe speed per crab angle and curvature from sweeps (simulate --envelope)\n\n"
+               "  envelope   the highest safe speed per crab angle and curvature from sweeps (simulate --envelope)\n"
+               "  robot      import a robot from URDF (--from-urdf), or check a robot config's areas (--check)\n\n"
                "options: --help, --version\n"
             << crawlsim::cli::kExitCodesHelp;
 }
@@ -63,6 +64,7 @@ int run_command(const std::string& command, const std::vector<std::string>& args
   if (command == "terrain") return cli::cmd_terrain(args);
   if (command == "commands") return cli::cmd_commands(args);
   if (command == "envelope") return cli::cmd_envelope(args);
+  if (command == "robot") return cli::cmd_robot(args);
   std::cerr << "crawlsim: unknown command '" << command << "' (see crawlsim --help)\n";
   return cli::kExitBadInput;
 }

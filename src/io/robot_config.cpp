@@ -12,9 +12,11 @@
 #include "crawlsim/geometry/support_pattern.hpp"
 #include "crawlsim/core/errors.hpp"
 #include "crawlsim/core/per_leg.hpp"
+#include "crawlsim/io/chain_config.hpp"
 #include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "crawlsim/motion/motion_profile.hpp"
+#include "crawlsim/robot/joint_chain.hpp"
 #include "crawlsim/robot/three_dof_leg.hpp"
 
 namespace crawlsim {
@@ -106,8 +108,8 @@ void read_body(const JsonNode& root, RobotModel& r) {
   double height = 0.0;
   int n = 0;
   for (const LegModel& l : r.legs)
-    if (l.three_dof) {
-      height += l.three_dof->height;
+    if (l.three_dof || l.chain_base_height) {
+      height += l.three_dof ? l.three_dof->height : *l.chain_base_height;
       ++n;
     }
   if (n > 0) r.body.com_height_m = height / n;
@@ -119,11 +121,29 @@ void read_body(const JsonNode& root, RobotModel& r) {
   if (body.has("com_height")) r.body.com_height_m = length_or(body, "com_height", std::nullopt, NumberRule::Positive);
   else if (r.body.mass_kg && n == 0)
     throw ConfigError(body.file(), body.pointer() + "/com_height",
-                      "missing: with body.mass and no three-dof leg the CoM height above the ground must be given");
+                      "missing: with body.mass and no leg kinematics the CoM height above the ground must be given");
+}
+
+void read_kinematics(const JsonNode& leg, LegModel& m) {
+  const JsonNode k = leg.at("kinematics");
+  if (m.three_dof) k.fail("a leg of reachable_area type \"three-dof\" has its kinematics already");
+  const ChainConfig c = read_chain_config(k);
+  const auto chain = std::make_shared<const JointChainLeg>(c.chain);
+  if ((chain->pivot_B() - m.pivot_B).norm() > kPivotMatchTolerance)
+    leg.at("pivot").fail("must be the chain's joint-1 origin (x, y) = (" + format_double(chain->pivot_B().x(), "%.9g") + ", " +
+                         format_double(chain->pivot_B().y(), "%.9g") + ")");
+  const std::vector<Vec2>& v = m.area.vertices_B();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!chain->inverse(chain->ground_foot_L(v[i], c.chain.base_height)))
+      leg.at("reachable_area").fail("vertex (" + format_double(v[i].x(), "%.6g") + ", " + format_double(v[i].y(), "%.6g") +
+                                    ") is out of the leg's reach within its joint limits at base_height " +
+                                    format_double(c.chain.base_height, "%.6g") + " m");
+  m.kinematics = chain;
+  m.chain_base_height = c.chain.base_height;
 }
 
 LegModel read_leg(const JsonNode& leg) {
-  leg.allow_only({"name", "pivot", "reachable_area"});
+  leg.allow_only({"name", "pivot", "reachable_area", "kinematics"});
   LegModel m;
   const JsonNode name = leg.at("name");
   const auto id = parse_leg(name.as_string());
@@ -142,6 +162,7 @@ LegModel read_leg(const JsonNode& leg) {
     pts = read_three_dof(area, m.pivot_B, m.three_dof);
   }
   m.area = ReachableArea(pts);
+  if (leg.has("kinematics")) read_kinematics(leg, m);
   return m;
 }
 
@@ -204,8 +225,9 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   const JsonNode root(doc, file, "");
   root.require_object();
   root.allow_only({"$schema", "name", "description", "legs", "body", "transfer", "safety_margin", "initial_stance",
-                   "moving_mass", "controller"});
+                   "moving_mass", "controller", "imported_from"});
   if (root.has("$schema")) root.string("$schema");
+  if (root.has("imported_from")) root.at("imported_from").require_object();
   if (root.has("description")) root.string("description");
   RobotConfig cfg;
   cfg.source = doc;

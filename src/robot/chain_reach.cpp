@@ -77,6 +77,7 @@ struct Reacher {
   const std::vector<double>& heights;
   std::vector<JointVector> warm;
   bool full = true;  ///< false: Newton from the warm start only (a miss shrinks an inner set, safely)
+  bool quick = false;  ///< the 8-seed search instead of the 27-seed one
   bool operator()(const Vec2& p) {
     if ((p - leg.pivot_B()).norm() > leg.reach_bound()) return false;
     warm.resize(heights.size(), JointVector());
@@ -84,7 +85,7 @@ struct Reacher {
       const Eigen::Vector3d target = leg.ground_foot_L(p, heights[k]);
       std::optional<JointVector> q;
       if (warm[k].size() == 3) q = leg.inverse_from(target, warm[k]);
-      if (!q && (full || warm[k].size() != 3)) q = leg.inverse(target);
+      if (!q && (full || warm[k].size() != 3)) q = quick ? leg.inverse_quick(target) : leg.inverse(target);
       if (!q) return false;
       warm[k] = *q;
     }
@@ -95,7 +96,7 @@ struct Reacher {
 std::optional<Vec2> deepest_reachable(const JointChainLeg& leg, const std::vector<double>& heights) {
   const int n = 31;
   const double r = leg.reach_bound();
-  Reacher reach{leg, heights, {}};
+  Reacher reach{leg, heights, {}, true, true};
   std::vector<Vec2> in, out;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {

@@ -70,6 +70,18 @@ ChainPose pose(const JointChainParams& p, const std::array<Eigen::Matrix3d, 3>& 
 }
 }  // namespace
 
+std::array<Eigen::Isometry3d, 3> JointChainLeg::joint_frames_B(const JointVector& q) const {
+  std::array<Eigen::Isometry3d, 3> out;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (std::size_t k = 0; k < 3; ++k) {
+    t.translate(p_.joints[k].origin_xyz);
+    t.rotate(origin_R_[k]);
+    t.rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(k)], p_.joints[k].axis));
+    out[k] = t;
+  }
+  return out;
+}
+
 Eigen::Vector3d JointChainLeg::forward(const JointVector& q) const { return pose(p_, origin_R_, q).foot; }
 
 FootJacobian JointChainLeg::jacobian(const JointVector& q) const {
@@ -145,6 +157,15 @@ std::vector<JointVector> JointChainLeg::solutions(const Eigen::Vector3d& foot_L,
     return std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(), b.data() + b.size());
   });
   return found;
+}
+
+std::optional<JointVector> JointChainLeg::inverse_quick(const Eigen::Vector3d& foot_L) const {
+  for (int corner = 0; corner < 8; ++corner) {
+    JointVector seed(3);
+    for (int k = 0; k < 3; ++k) seed[k] = limits(k).x() + (limits(k).y() - limits(k).x()) * ((corner >> k) & 1 ? 0.75 : 0.25);
+    if (auto q = inverse_from(foot_L, seed)) return q;
+  }
+  return std::nullopt;
 }
 
 std::vector<JointVector> JointChainLeg::inverse_all(const Eigen::Vector3d& foot_L) const { return solutions(foot_L, true); }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "crawlsim/core/leg_id.hpp"
 #include "crawlsim/robot/leg_kinematics.hpp"
@@ -71,6 +72,9 @@ class JointChainLeg final : public LegKinematics {
   std::optional<JointVector> inverse(const Eigen::Vector3d& foot_L) const override;
   /// `inverse`, else the solution with the least limit excess; nothing out of reach.
   std::optional<JointVector> inverse_ignoring_limits(const Eigen::Vector3d& foot_L) const override;
+  /// Some branch inside the limits from the 8 seeds lo + (hi − lo)·{1/4, 3/4} (it may miss one
+  /// the 27 seeds find: for searches where a miss only shrinks an inner approximation).
+  std::optional<JointVector> inverse_quick(const Eigen::Vector3d& foot_L) const;
   /// Every branch reaching `foot_L` inside the limits, sorted lexicographically.
   std::vector<JointVector> inverse_all(const Eigen::Vector3d& foot_L) const;
   /// Newton from `seed` alone: a solution (any limits, angles wrapped to within π of the limits'
@@ -81,6 +85,8 @@ class JointChainLeg final : public LegKinematics {
   /// The foot in L for a ground point `foot_B` (x–y in B [m]) with the base `base_height_m` above
   /// the ground.
   Eigen::Vector3d ground_foot_L(const Vec2& foot_B, double base_height_m) const;
+  /// Each joint's frame (its child link's frame) at angles q, in B [m] (pivot included).
+  std::array<Eigen::Isometry3d, 3> joint_frames_B(const JointVector& q) const;
   /// Pivot (joint 1's origin) in B [m].
   Vec2 pivot_B() const { return p_.joints[0].origin_xyz.head<2>(); }
   /// Sum of the link lengths from the pivot to the foot [m]: no foot lies farther from the pivot.

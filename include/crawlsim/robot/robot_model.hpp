@@ -44,6 +44,8 @@ struct LegModel {
   /// A joint model given as such (any LegKinematics); when empty, `joint_model` is the
   /// ThreeDofLeg of `three_dof`.
   std::shared_ptr<const LegKinematics> kinematics;
+  /// The base's height above the ground [m] a `kinematics` chain was given for.
+  std::optional<double> chain_base_height;
 
   /// The leg's joint model, if it has one: `kinematics`, else the 3-DOF leg of `three_dof`.
   std::shared_ptr<const LegKinematics> joint_model() const;
