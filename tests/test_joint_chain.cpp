@@ -74,6 +74,7 @@ TEST_CASE("inverse kinematics of random configurations inside the limits meet th
         CHECK_FALSE(leg.outside_limits(s)[0]);
       }
       const auto chosen = leg.inverse(foot);
+      INFO("q " << q.transpose());
       REQUIRE(chosen);
       CHECK((leg.forward(*chosen) - foot).norm() < 1e-9);
       for (const JointVector& s : all) found_own_branch += (s - q).cwiseAbs().maxCoeff() < 1e-6;

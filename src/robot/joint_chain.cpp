@@ -43,12 +43,32 @@ JointVector wrapped_towards_limits(JointVector q, const JointChainLeg& leg) {
 
 }  // namespace
 
+namespace {
+struct Fig2bReading {
+  ThreeDofLegParams params;
+  Eigen::Vector3d sign, offset;
+};
+std::optional<Fig2bReading> read_fig2b(const JointChainParams& chain, const JointChainLeg& leg);
+}  // namespace
+
 JointChainLeg::JointChainLeg(const JointChainParams& params) : p_(params) {
   for (std::size_t k = 0; k < 3; ++k) {
     names_.push_back(p_.joints[k].name);
     p_.joints[k].axis.normalize();
     origin_R_[k] = rpy_matrix(p_.joints[k].origin_rpy);
   }
+  if (const auto r = read_fig2b(p_, *this)) fig2b_ = Fig2bMap{r->params, r->sign, r->offset};
+}
+
+std::optional<JointVector> JointChainLeg::fig2b_inverse(const Eigen::Vector3d& foot_L, bool inside_only) const {
+  const ThreeDofLeg leg(fig2b_->params);
+  const double m = fig2b_->params.mount_yaw, cm = std::cos(m), sm = std::sin(m);
+  const Eigen::Vector3d in_leg(cm * foot_L.x() + sm * foot_L.y(), -sm * foot_L.x() + cm * foot_L.y(), foot_L.z());
+  const auto q = inside_only ? leg.inverse(in_leg) : leg.inverse_ignoring_limits(in_leg);
+  if (!q) return std::nullopt;
+  JointVector out(3);
+  for (int k = 0; k < 3; ++k) out[k] = ((*q)[k] - fig2b_->offset[k]) * fig2b_->sign[k];
+  return out;
 }
 
 Eigen::Vector2d JointChainLeg::limits(int joint) const { return p_.joints[static_cast<std::size_t>(joint)].limits; }
@@ -171,6 +191,11 @@ std::optional<JointVector> JointChainLeg::inverse_quick(const Eigen::Vector3d& f
 std::vector<JointVector> JointChainLeg::inverse_all(const Eigen::Vector3d& foot_L) const { return solutions(foot_L, true); }
 
 std::optional<JointVector> JointChainLeg::inverse(const Eigen::Vector3d& foot_L) const {
+  if (fig2b_)
+    if (auto q = fig2b_inverse(foot_L, true)) return q;
+  JointVector mid(3);
+  for (int k = 0; k < 3; ++k) mid[k] = 0.5 * (limits(k).x() + limits(k).y());
+  if (auto q = inverse_from(foot_L, mid)) return q;
   const std::vector<JointVector> all = inverse_all(foot_L);
   if (all.empty()) return std::nullopt;
   const auto distance = [&](const JointVector& q) {
@@ -187,6 +212,8 @@ std::optional<JointVector> JointChainLeg::inverse(const Eigen::Vector3d& foot_L)
 
 std::optional<JointVector> JointChainLeg::inverse_ignoring_limits(const Eigen::Vector3d& foot_L) const {
   if (auto q = inverse(foot_L)) return q;
+  if (fig2b_)
+    if (auto q = fig2b_inverse(foot_L, false)) return q;
   const std::vector<JointVector> all = solutions(foot_L, false);
   if (all.empty()) return std::nullopt;
   return *std::min_element(all.begin(), all.end(), [&](const JointVector& a, const JointVector& b) {
@@ -196,6 +223,12 @@ std::optional<JointVector> JointChainLeg::inverse_ignoring_limits(const Eigen::V
 
 std::optional<ThreeDofLegParams> as_three_dof(const JointChainParams& chain) {
   const JointChainLeg leg(chain);
+  if (const auto r = read_fig2b(chain, leg)) return r->params;
+  return std::nullopt;
+}
+
+namespace {
+std::optional<Fig2bReading> read_fig2b(const JointChainParams& chain, const JointChainLeg& leg) {
   const double tol = kChainLayoutTolerance;
   const ChainPose c = pose(chain, {Eigen::Matrix3d(rpy_matrix(chain.joints[0].origin_rpy)),
                                    rpy_matrix(chain.joints[1].origin_rpy), rpy_matrix(chain.joints[2].origin_rpy)},
@@ -241,7 +274,8 @@ std::optional<ThreeDofLegParams> as_three_dof(const JointChainParams& chain) {
     const Eigen::Vector3d b(cm * b_L.x() - sm * b_L.y(), sm * b_L.x() + cm * b_L.y(), b_L.z());
     if ((a - b).norm() > 1e-9) return std::nullopt;
   }
-  return p;
+  return Fig2bReading{p, Eigen::Vector3d(s1, s2, s3), Eigen::Vector3d(0.0, o2, o3)};
 }
+}  // namespace
 
 }  // namespace crawlsim

@@ -17,7 +17,8 @@ struct ChainAreaParams {
   double ray_step_m = 0.002;       ///< march along each ray from the centre [m]
   int rays = 180;                  ///< rays of the star-shaped boundary
   double check_step_m = 0.004;     ///< spacing of the dense check, inside and along the edges [m]
-  int max_vertices = 48;           ///< the area's polygon is simplified to at most this many vertices
+  /// The polygon is simplified to at most this many vertices (the gait's cost grows with them).
+  int max_vertices = 16;
   std::optional<Eigen::Vector2d> height_range;  ///< every height in [lo, hi] (else base_height)
   int range_heights = 5;           ///< heights sampled evenly over height_range
 };

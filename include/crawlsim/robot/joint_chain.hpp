@@ -67,8 +67,11 @@ class JointChainLeg final : public LegKinematics {
 
   Eigen::Vector3d forward(const JointVector& q) const override;
   FootJacobian jacobian(const JointVector& q) const override;
-  /// Of all branches inside the limits, the one nearest the limits' middles (each joint's
-  /// distance over its range, Euclidean); nothing when no branch is inside.
+  /// A branch inside the limits, nothing when none is: for the Fig. 2b layout (as_three_dof) the
+  /// three-dof leg's closed form, mapped, when it gives one (it misses feet behind the yaw axis);
+  /// otherwise Newton from the limits' middles when that lands
+  /// inside the limits, else of all branches the one nearest the middles (each joint's distance
+  /// over its range, Euclidean). Deterministic: a function of foot_L alone.
   std::optional<JointVector> inverse(const Eigen::Vector3d& foot_L) const override;
   /// `inverse`, else the solution with the least limit excess; nothing out of reach.
   std::optional<JointVector> inverse_ignoring_limits(const Eigen::Vector3d& foot_L) const override;
@@ -96,6 +99,13 @@ class JointChainLeg final : public LegKinematics {
 
  private:
   std::vector<JointVector> solutions(const Eigen::Vector3d& foot_L, bool inside_only) const;
+  /// The Fig. 2b reading (q_fig = sign·q + offset per joint) when the chain is that layout.
+  struct Fig2bMap {
+    ThreeDofLegParams params;
+    Eigen::Vector3d sign, offset;
+  };
+  std::optional<Fig2bMap> fig2b_;
+  std::optional<JointVector> fig2b_inverse(const Eigen::Vector3d& foot_L, bool inside_only) const;
   JointChainParams p_;
   std::vector<std::string> names_;
   std::array<Eigen::Matrix3d, 3> origin_R_;
