@@ -4,7 +4,7 @@
 # missing ones with apt-get; otherwise it prints the exact apt line and exits 1.
 set -euo pipefail
 packages=(cmake make g++ libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-program-options-dev
-          nlohmann-json3-dev libcmark-gfm-dev libcmark-gfm-extensions-dev catch2 parallel libxml2-utils clang-14 libclang-rt-14-dev procps pkg-config)
+          nlohmann-json3-dev liburdfdom-dev libcmark-gfm-dev libcmark-gfm-extensions-dev catch2 parallel libxml2-utils clang-14 libclang-rt-14-dev procps pkg-config)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -18,6 +18,7 @@ add_executable(crawlsim_tests
   test_guard.cpp
   test_leg_kinematics.cpp
   test_joint_chain.cpp
+  test_urdf_import.cpp
   test_records.cpp
   test_commands.cpp
   test_envelope.cpp
