@@ -166,17 +166,3 @@ TEST_CASE("an area derived over a height range is reachable at heights between t
   CHECK(ReachableArea(range.vertices_B).area() < ReachableArea(single.vertices_B).area());
   require_reachable_everywhere(JointChainLeg(chain), range.vertices_B, {0.36, 0.37, 0.385, 0.40, 0.41, 0.42}, 1000);
 }
-#include <chrono>
-#include <iostream>
-TEST_CASE("dbg", "[.dbg]") {
-  for (auto c : {test::fig2b_chain(), test::mammal_chain(), test::skewed_chain()}) {
-    auto t0 = std::chrono::steady_clock::now();
-    ChainArea a = derive_chain_area(c, {});
-    auto t1 = std::chrono::steady_clock::now();
-    std::cout << "verts " << a.vertices_B.size() << " checked " << a.checked_points << " cuts " << a.cuts << " centre " << a.centre_B.transpose()
-              << " area " << (a.vertices_B.size() >= 3 ? ReachableArea(a.vertices_B).area() : 0) << " t " << std::chrono::duration<double>(t1 - t0).count() << "\n";
-    JointChainLeg leg(c);
-    int n=0; for (int i=0;i<41;++i) for (int j=0;j<41;++j){ Vec2 p = leg.pivot_B()+Vec2(-0.7+1.4*i/40,-0.7+1.4*j/40); n+= chain_reaches(leg,p,{c.base_height});}
-    std::cout << "reachable grid " << n << " t " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() << "\n";
-  }
-}

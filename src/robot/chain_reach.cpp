@@ -56,17 +56,31 @@ double depth(const Polygon& poly, const Vec2& p) {
   return d;
 }
 
-Polygon simplified(Polygon poly, std::size_t max_vertices) {
+/// Orders candidates by a score quantised to `quantum` (larger first), then by the smaller |angle|
+/// of the point seen from c, then the larger angle: a robot's left and right legs, mirror images,
+/// then choose mirror-image points although their scores differ in the last bits.
+struct Pick {
+  double quantum;
+  Vec2 c;
+  std::optional<Vec2> point;
+  double score = 0.0, abs_angle = 0.0, angle = 0.0;
+  void offer(double value, const Vec2& p, const Vec2& at) {
+    const double q = std::round(value / quantum);
+    const double a = std::atan2(p.y() - c.y(), p.x() - c.x());
+    if (!point || q > score || (q == score && (std::abs(a) < abs_angle || (std::abs(a) == abs_angle && a > angle))))
+      point = at, score = q, abs_angle = std::abs(a), angle = a;
+  }
+};
+
+Polygon simplified(Polygon poly, const Vec2& c, std::size_t max_vertices) {
   while (poly.size() > std::max<std::size_t>(3, max_vertices)) {
-    std::size_t best = 0;
-    double least = std::numeric_limits<double>::infinity();
+    Pick pick{1e-12, c, {}};
     for (std::size_t i = 0; i < poly.size(); ++i) {
       const Vec2& a = poly[(i + poly.size() - 1) % poly.size()];
       const Vec2& b = poly[(i + 1) % poly.size()];
-      const double loss = 0.5 * cross(poly[i] - a, b - a);
-      if (loss < least) least = loss, best = i;
+      pick.offer(-0.5 * cross(poly[i] - a, b - a), poly[i], Vec2(static_cast<double>(i), 0.0));
     }
-    poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(best));
+    poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(pick.point->x()));
   }
   return poly;
 }
@@ -103,14 +117,26 @@ std::optional<Vec2> deepest_reachable(const JointChainLeg& leg, const std::vecto
       const Vec2 p = leg.pivot_B() + Vec2(-r + 2.0 * r * i / (n - 1), -r + 2.0 * r * j / (n - 1));
       (reach(p) ? in : out).push_back(p);
     }
-  std::optional<Vec2> best;
+  std::vector<double> depth2;
   double best_d = -1.0;
   for (const Vec2& p : in) {
     double d = std::numeric_limits<double>::infinity();
     for (const Vec2& o : out) d = std::min(d, (o - p).squaredNorm());
-    if (d > best_d) best_d = d, best = p;
+    depth2.push_back(d);
+    best_d = std::max(best_d, d);
   }
-  return best;
+  if (in.empty()) return std::nullopt;
+  Vec2 mean(0.0, 0.0);
+  int ties = 0;
+  std::optional<Vec2> first;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    if (depth2[i] >= best_d * (1.0 - 1e-9)) {
+      mean += in[i], ++ties;
+      if (!first) first = in[i];
+    }
+  mean /= ties;
+  if (reach(mean)) return mean;
+  return first;
 }
 
 /// The star-shaped inner set around c: in sector k (between rays k and k + 1) the chord at the
@@ -175,17 +201,16 @@ Polygon convex_inside(const Star& star) {
   const Vec2& c = star.c;
   Polygon k = convex_hull(s);
   for (std::size_t it = 0; it < 8 * s.size() && k.size() >= 3; ++it) {
-    double worst = 1e-12;
-    std::optional<Vec2> cut;
+    Pick pick{1e-9, c, {}};
     for (const Vec2& v : s)
-      if (const double d = depth(k, v); d > worst) worst = d, cut = v;
+      if (const double d = depth(k, v); d > 1e-12) pick.offer(d, v, v);
     for (const Vec2& w : k) {
       const double r = star.radius_towards(w);
       const Vec2 u = (w - c).normalized();
-      if (const double d = (w - c).norm() - r; d > worst) worst = d, cut = c + u * (r - kCutInset);
+      if (const double d = (w - c).norm() - r; d > 1e-12) pick.offer(d, w, c + u * (r - kCutInset));
     }
-    if (!cut) return k;
-    k = clipped(k, *cut, (*cut - c).normalized());
+    if (!pick.point) return k;
+    k = clipped(k, *pick.point, (*pick.point - c).normalized());
   }
   return {};
 }
@@ -251,7 +276,8 @@ ChainArea derive_chain_area(const JointChainParams& chain, const ChainAreaParams
   const auto c = deepest_reachable(leg, heights);
   if (!c) return out;
   out.centre_B = *c;
-  Polygon k = simplified(convex_inside(star(leg, heights, *c, params)), static_cast<std::size_t>(params.max_vertices));
+  const Star st = star(leg, heights, *c, params);
+  Polygon k = simplified(convex_inside(st), *c, static_cast<std::size_t>(params.max_vertices));
   for (int round = 0; round <= kChainAreaCutRounds && k.size() >= 3; ++round) {
     const AreaCheck check = check_chain_area(leg, k, heights, params.check_step_m);
     if (!check.unreachable_B) {

@@ -58,6 +58,13 @@ run sweep-starts 0 sweep --motion crab --angles 0:90deg:45deg --speeds 0.2:0.8:0
 run sweep-perturb 0 sweep --motion crab --angles 45deg --speeds 0.3 --duration 3 --gait wave --starts 4 --perturb 0.001 -q --out sweeps/perturb
 run sweep-terrain 0 sweep --motion crab --angles 0:90deg:90deg --speeds 0.1:0.5:0.2 --duration 4 --gait all --terrain-density 0:0.4:0.2 --terrain-seeds 2 --terrain-seed 5 --jobs 2 -q --out sweeps/terrain
 run sweep-3dof 0 sweep --robot "$R/three-dof-leg.json" --motion crab --angles 0 --speeds 0.1:0.3:0.1 --gait wave --duration 3 --jobs 1 -q --out sweeps/3dof
+cp "$src/configs/urdf/mammal.urdf" "$src/configs/urdf/three-dof-leg.urdf" .
+run robot-mammal 0 robot --from-urdf mammal.urdf --height 0.4 --out robots/mammal.json --svg
+run robot-3dof 0 robot --from-urdf three-dof-leg.urdf --height 0.3 --com-offset -0.1,0 --out robots/three-dof.json
+run robot-check 0 robot --check robots/mammal.json
+run sim-mammal 0 simulate --robot robots/mammal.json --speed 0.1 --crab-angle 90deg --duration 6 --out runs/mammal --svg -q
+run act-mammal 0 actuators --robot robots/mammal.json --speed 0.2 --duration 4
+rm -f mammal.urdf three-dof-leg.urdf
 mkdir -p rep && cp -r sweeps/starts rep/crab && cp -r sweeps/turn rep/turn
 run report 0 report rep
 
