@@ -134,7 +134,7 @@ void read_kinematics(const JsonNode& leg, LegModel& m) {
                          format_double(chain->pivot_B().y(), "%.9g") + ")");
   const std::vector<Vec2>& v = m.area.vertices_B();
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (!chain->inverse(chain->ground_foot_L(v[i], c.chain.base_height)))
+    if (!reaches(*chain, chain->ground_foot_L(v[i], c.chain.base_height)))
       leg.at("reachable_area").fail("vertex (" + format_double(v[i].x(), "%.6g") + ", " + format_double(v[i].y(), "%.6g") +
                                     ") is out of the leg's reach within its joint limits at base_height " +
                                     format_double(c.chain.base_height, "%.6g") + " m");

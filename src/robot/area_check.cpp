@@ -43,7 +43,7 @@ RobotCheck check_robot_areas(const RobotModel& robot, double step_m) {
       for (const Vec2& p : grid_points(leg.area, step_m)) {
         ++out.checked[leg.id];
         const Vec2 rel = p - leg.pivot_B;
-        if (!model->inverse(Eigen::Vector3d(cm * rel.x() + sm * rel.y(), -sm * rel.x() + cm * rel.y(), -model->pivot_height()))) {
+        if (!reaches(*model, Eigen::Vector3d(cm * rel.x() + sm * rel.y(), -sm * rel.x() + cm * rel.y(), -model->pivot_height()))) {
           out.unreachable_B[leg.id] = p;
           break;
         }

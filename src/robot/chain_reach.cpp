@@ -100,6 +100,10 @@ struct Reacher {
       std::optional<JointVector> q;
       if (warm[k].size() == 3) q = leg.inverse_from(target, warm[k]);
       if (!q && (full || warm[k].size() != 3)) q = quick ? leg.inverse_quick(target) : leg.inverse(target);
+      if (!q && full && !quick) {
+        const auto near = leg.inverse_ignoring_limits(target);
+        if (near && leg.limit_excess(*near).maxCoeff() <= kJointLimitSlack) q = near;
+      }
       if (!q) return false;
       warm[k] = *q;
     }

@@ -23,4 +23,10 @@ JointVector LegKinematics::limit_excess(const JointVector& q) const {
   return e;
 }
 
+bool reaches(const LegKinematics& leg, const Eigen::Vector3d& foot_L) {
+  if (leg.inverse(foot_L)) return true;
+  const auto q = leg.inverse_ignoring_limits(foot_L);
+  return q && leg.limit_excess(*q).maxCoeff() <= kJointLimitSlack;
+}
+
 }  // namespace crawlsim

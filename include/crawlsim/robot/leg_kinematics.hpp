@@ -47,4 +47,12 @@ class LegKinematics {
   JointVector limit_excess(const JointVector& q) const;
 };
 
+/// A foot position counts as reachable when some joint angles meet it with every joint within
+/// this of its limits [rad]: polygon edges laid on a joint limit (the Fig. 2b area's hip-yaw rays)
+/// are then in reach whatever the rounding of atan2 (about 1e-9 m at the feet).
+inline constexpr double kJointLimitSlack = 1e-9;
+
+/// True when `leg` reaches `foot_L` within its limits up to kJointLimitSlack.
+bool reaches(const LegKinematics& leg, const Eigen::Vector3d& foot_L);
+
 }  // namespace crawlsim
