@@ -117,3 +117,27 @@ TEST_CASE("guarded runs from random stances at 0.5 m/s forward never fall and re
     CHECK(r.distance > 0.5 * 0.5 * 4.0);  // it walked, at more than half the command
   }
 }
+
+TEST_CASE("guarded crab walks that a quarter of the command would deadlock find a rate between and walk to the end",
+          "[guard][sim]") {
+  // Seed 1, 45° at 0.4 m/s (docs/model.md): at a quarter of the command the wave gait of start 11
+  // steps only LF and LR until RF leaves its area, and every stop from that walk lands a foot
+  // outside its area (a fall at 3.31 s with the rates 1, ½, ¼, 0); start 3 stood from 0.125 s on.
+  const CommandSpec command = forward_command(0.4, 45.0, 25.0);
+  for (int k : {3, 11}) {
+    const RobotModel robot = start_k(k);
+    const auto reference = make_reference(command, robot.com_B, 0.0);
+    CommandedMotion source(robot, *reference);
+    const double duration = reference->end_time() + 0.5 * 25.0;
+    MotionGuard guard(robot, source, GaitParams{}, nullptr, transfer_deviation_bound(robot), com_deviation_bound(robot),
+                      duration);
+    SimOptions o;
+    o.planner = &guard;
+    o.record = false;
+    const RunResult r = Simulator(robot, source, duration, GaitParams{}, o).run();
+    INFO("start " << k << ": " << r.failure_reason << " at " << r.end_time);
+    CHECK(r.success);
+    CHECK(r.end_time < duration);        // it ended at the command's end, at rest (MotionSource::at_end)
+    CHECK(r.distance > 0.99 * 0.4 * 25.0);  // the whole command's distance, less its ramps
+  }
+}

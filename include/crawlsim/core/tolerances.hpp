@@ -85,10 +85,12 @@ inline constexpr int kShiftIdleTicks = 60;
 inline constexpr int kMaxShiftsPerStop = 4;
 /// The guard's rehearsals (sim/rehearsal.hpp): every kReplanPeriod [s] it rehearses the next
 /// kRehearsalHorizon [s] at each reference-clock rate of kGuardRates in turn and takes the
-/// first that holds.
+/// first that holds. The rates fall by ¼ of the command down to ½ and by ⅛ below: the gait's
+/// safety is not monotone in speed (a wave gait walking at ¼ of a crab command may deadlock,
+/// stepping two legs only, where ⅜ walks on), so halving alone skips the rates that hold.
 inline constexpr double kRehearsalHorizon = 1.5;
 inline constexpr double kReplanPeriod = 0.125;
-inline constexpr double kGuardRates[] = {1.0, 0.5, 0.25, 0.0};
+inline constexpr double kGuardRates[] = {1.0, 0.75, 0.5, 0.375, 0.25, 0.125, 0.0};
 inline constexpr double kMinShiftDuration = 0.3;
 
 }  // namespace crawlsim

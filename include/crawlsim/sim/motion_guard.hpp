@@ -18,7 +18,7 @@ struct KernelAreas;
 
 /// @brief The run-time guard of a commanded motion (docs/model.md, "Body-motion planner"): a
 /// receding-horizon planner over the reference clock's rate. Every kReplanPeriod it rehearses
-/// (sim/rehearsal.hpp) the next kRehearsalHorizon at each rate of kGuardRates (1, 0.5, 0.25, 0)
+/// (sim/rehearsal.hpp) the next kRehearsalHorizon at each rate of kGuardRates (1, ¾, ½, ⅜, ¼, ⅛, 0)
 /// in turn and sets the first that holds; when none holds, the last plan that did goes on until
 /// its horizon, then the body stops. A stopped body resumes only once a leg has landed since the
 /// stop; it shifts (sim/body_shift.hpp; up to kMaxShiftsPerStop per stop) when it has stood at
