@@ -74,17 +74,19 @@ std::optional<PlannerIntervention> MotionGuard::plan(const SimState& s, const Ga
   const bool may_move = rate_ > 0.0 || (!in_air && landings > landings_at_stop_ && !source_.shifting(s.t));
   if (may_move && s.t + kEventTimeSlack >= next_check_) {
     next_check_ = s.t + kReplanPeriod;
-    std::string failed;
+    std::string failed, stop_fails;
     for (double rate : kGuardRates) {
       const RehearsalOutcome r = rehearse_from(s, policy, rate);
       if (r.held) {
         verified_until_ = s.t + kRehearsalHorizon;
         return change_rate(rate, landings, failed);
       }
-      if (failed.empty())
-        failed = "rate " + format_double(rate, "%.2f") + ": " + r.failure + " at " + format_double(r.t_end, "%.3f") + " s";
+      const std::string why = r.failure + " at " + format_double(r.t_end, "%.3f") + " s";
+      if (failed.empty()) failed = "rate " + format_double(rate, "%.2f") + ": " + why;
+      if (rate == 0.0) stop_fails = " (the stop fails too: " + why + ")";
     }
-    if (s.t + kEventTimeSlack >= verified_until_) return change_rate(0.0, landings, failed + "; no rate holds, stopping");
+    if (s.t + kEventTimeSlack >= verified_until_)
+      return change_rate(0.0, landings, failed + "; no rate holds, stopping" + stop_fails);
   }
   if (rate_ == 0.0 && !in_air && s.tick_due) return shift(s, policy);
   return std::nullopt;
