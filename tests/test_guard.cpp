@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "crawlsim/experiment/start_stance.hpp"
 #include "crawlsim/io/command_config.hpp"
@@ -118,26 +122,61 @@ TEST_CASE("guarded runs from random stances at 0.5 m/s forward never fall and re
   }
 }
 
+namespace {
+
+/// Start k of seed 1, guarded, 45° at 0.4 m/s for 25 s from rest (docs/model.md), as the CLI runs
+/// it: the run and its duration [s].
+std::pair<RunResult, double> guarded_crab_run(int k, RunObserver* observer = nullptr) {
+  const RobotModel robot = start_k(k);
+  const auto reference = make_reference(forward_command(0.4, 45.0, 25.0), robot.com_B, 0.0);
+  CommandedMotion source(robot, *reference);
+  const double duration = reference->end_time() + 0.5 * 25.0;
+  MotionGuard guard(robot, source, GaitParams{}, nullptr, transfer_deviation_bound(robot), com_deviation_bound(robot),
+                    duration);
+  SimOptions o;
+  o.planner = &guard;
+  o.record = false;
+  if (observer) o.observers.push_back(observer);
+  return {Simulator(robot, source, duration, GaitParams{}, o).run(), duration};
+}
+
+struct PlannerEvents final : RunObserver {
+  void on_event(const RunEvent& e) override {
+    if (const auto* p = std::get_if<PlannerEvent>(&e)) events.push_back(*p);
+  }
+  std::vector<PlannerEvent> events;
+};
+
+}  // namespace
+
 TEST_CASE("guarded crab walks that a quarter of the command would deadlock find a rate between and walk to the end",
           "[guard][sim]") {
   // Seed 1, 45° at 0.4 m/s (docs/model.md): at a quarter of the command the wave gait of start 11
   // steps only LF and LR until RF leaves its area, and every stop from that walk lands a foot
   // outside its area (a fall at 3.31 s with the rates 1, ½, ¼, 0); start 3 stood from 0.125 s on.
-  const CommandSpec command = forward_command(0.4, 45.0, 25.0);
   for (int k : {3, 11}) {
-    const RobotModel robot = start_k(k);
-    const auto reference = make_reference(command, robot.com_B, 0.0);
-    CommandedMotion source(robot, *reference);
-    const double duration = reference->end_time() + 0.5 * 25.0;
-    MotionGuard guard(robot, source, GaitParams{}, nullptr, transfer_deviation_bound(robot), com_deviation_bound(robot),
-                      duration);
-    SimOptions o;
-    o.planner = &guard;
-    o.record = false;
-    const RunResult r = Simulator(robot, source, duration, GaitParams{}, o).run();
+    const auto [r, duration] = guarded_crab_run(k);
     INFO("start " << k << ": " << r.failure_reason << " at " << r.end_time);
     CHECK(r.success);
-    CHECK(r.end_time < duration);        // it ended at the command's end, at rest (MotionSource::at_end)
+    CHECK(r.end_time < duration);           // it ended at the command's end, at rest (MotionSource::at_end)
     CHECK(r.distance > 0.99 * 0.4 * 25.0);  // the whole command's distance, less its ramps
   }
+}
+
+TEST_CASE("a guard's stop is rehearsed with its resumption: a stop the body resumes from in time holds",
+          "[guard][sim]") {
+  // Start 11 (45°, 0.4 m/s) stops at 4.375 s: 1.5 s at rest would land a foot outside its area at
+  // 4.617 s, but at the first landing (4.507 s) a walk at the full rate holds, and the guard takes
+  // it. Rehearsed as a stop alone, no rate held there and the stop was made unverified.
+  PlannerEvents seen;
+  const RunResult r = guarded_crab_run(11, &seen).first;
+  REQUIRE(r.success);
+  int stops = 0;
+  for (const PlannerEvent& e : seen.events) {
+    if (e.action != PlannerAction::Stop) continue;
+    ++stops;
+    INFO("stop at " << e.t << ": " << e.reason);
+    CHECK(e.reason.find("no rate holds") == std::string::npos);
+  }
+  CHECK(stops > 0);
 }

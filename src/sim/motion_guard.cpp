@@ -59,7 +59,7 @@ std::vector<LegId> MotionGuard::legs_by_margin(const SimState& s) const {
 }
 
 RehearsalOutcome MotionGuard::rehearse_from(const SimState& s, const GaitPolicy& policy, double rate) const {
-  const RehearsalPlan plan{rate, s.t + kRehearsalHorizon, run_duration_s_, std::nullopt};
+  const RehearsalPlan plan{rate, s.t + kRehearsalHorizon, run_duration_s_, std::nullopt, rate == 0.0};
   return rehearse(robot_, source_, policy, s, gait_, terrain_, plan);
 }
 
@@ -131,7 +131,7 @@ std::optional<PlannerIntervention> MotionGuard::try_shift(const SimState& s, con
   if (!target) return std::nullopt;
   const Vec2 offset = *target - source_.com_at(s.t);
   const double duration = std::max(kMinShiftDuration, std::sqrt(6.0 * offset.norm() / source_.braking_deceleration()));
-  const RehearsalPlan plan{0.0, s.t + duration + kRehearsalHorizon, run_duration_s_, std::make_pair(offset, duration)};
+  const RehearsalPlan plan{0.0, s.t + duration + kRehearsalHorizon, run_duration_s_, std::make_pair(offset, duration), false};
   if (!rehearse(robot_, source_, policy, s, gait_, terrain_, plan).held) return std::nullopt;
   ++shifts_;
   source_.shift_by(offset, duration);

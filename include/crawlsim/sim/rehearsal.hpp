@@ -30,6 +30,13 @@ struct RehearsalPlan {
   double duration_s = 0.0;  ///< the run's duration [s]: reaching it (or the command's end) holds
   /// A body shift to rehearse first (CommandedMotion::shift_by): offset [m] and duration [s].
   std::optional<std::pair<Vec2, double>> shift;
+  /// A stop (rate 0) rehearsed with the guard's resumption (sim/motion_guard.hpp): at the first
+  /// check (every kReplanPeriod from the start) at which a leg has landed since the start, none
+  /// is in the air and no shift moves the body, the rates of kGuardRates above 0 are rehearsed
+  /// for kRehearsalHorizon in turn; the plan holds there when one does (the run's guard will
+  /// then resume with the same rehearsals). Not after the body has stood kShiftIdleTicks - 1
+  /// control ticks at rest (the guard may shift it next): then the plan goes on to `until_s`.
+  bool resume = false;
 };
 
 /// @brief How a rehearsal ended: held (`until_s`, the run's duration or the command's end
