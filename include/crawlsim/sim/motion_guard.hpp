@@ -20,9 +20,10 @@ struct KernelAreas;
 /// receding-horizon planner over the reference clock's rate. Every kReplanPeriod it rehearses
 /// (sim/rehearsal.hpp) the next kRehearsalHorizon at each rate of kGuardRates (1, ¾, ½, ⅜, ¼, ⅛, 0)
 /// in turn and sets the first that holds; when none holds, the last plan that did goes on until
-/// its horizon, then the body stops. A stopped body resumes only once a leg has landed since the
-/// stop; it shifts (sim/body_shift.hpp; up to kMaxShiftsPerStop per stop) when it has stood at
-/// rest kShiftIdleTicks control ticks without resuming. Every change is a planner event.
+/// its horizon, then the body stops. Rate 0 is rehearsed with the resumption that may follow it
+/// (RehearsalPlan::resume). A stopped body resumes only once a leg has landed since the stop; it
+/// shifts (sim/body_shift.hpp; up to kMaxShiftsPerStop per stop) when it has stood at rest
+/// kShiftIdleTicks control ticks without resuming. Every change is a planner event.
 class MotionGuard final : public BodyPlanner {
  public:
   /// The robot and the source (and the terrain, when given) must outlive the guard.
