@@ -64,6 +64,11 @@ run robot-3dof 0 robot --from-urdf three-dof-leg.urdf --height 0.3 --com-offset 
 run robot-check 0 robot --check robots/mammal.json
 run sim-mammal 0 simulate --robot robots/mammal.json --speed 0.1 --crab-angle 90deg --duration 6 --out runs/mammal --svg -q
 run act-mammal 0 actuators --robot robots/mammal.json --speed 0.2 --duration 4
+run explain-mammal 0 explain --run runs/mammal --decision 2 --out ex/mammal
+run terrain-mammal 0 terrain --robot robots/mammal.json --density 0.1 --seed 3 --out terrains/mammal.json
+run sim-mammal-terrain 0 simulate --robot robots/mammal.json --terrain terrains/mammal.json --speed 0.1 --duration 6 --out runs/mammal-terrain -q
+run sweep-mammal 0 sweep --robot robots/mammal.json --motion crab --angles 0:90deg:90deg --speeds 0.2:0.6:0.2 --gait wave --duration 3 --jobs 2 -q --out sweeps/mammal
+run reproduce-mammal 0 reproduce --robot robots/mammal.json --speeds 0.2:0.4:0.2 --angles 0:90deg:90deg --radii 1:2:1 --duration 3 --jobs 2 -q --out reproduce-mammal
 rm -f mammal.urdf three-dof-leg.urdf
 mkdir -p rep && cp -r sweeps/starts rep/crab && cp -r sweeps/turn rep/turn
 run report 0 report rep
