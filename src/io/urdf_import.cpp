@@ -2,6 +2,7 @@
 #include "crawlsim/io/urdf_import.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "crawlsim/core/errors.hpp"
@@ -59,6 +60,17 @@ Vec2 stance_com(const UrdfStructure& s, const PerLeg<std::size_t>& index, const 
 }
 
 nlohmann::json vec2_json(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+
+/// The URDF joint or link behind a JSON pointer of the imported document: a chain joint's
+/// source, a leg's foot link, else the base link.
+std::string urdf_element(const nlohmann::json& doc, const std::string& pointer, const std::string& base_link) {
+  unsigned leg = 0, joint = 0;
+  const bool in_leg = std::sscanf(pointer.c_str(), "/legs/%u", &leg) == 1 && leg < doc["legs"].size();
+  if (in_leg && std::sscanf(pointer.c_str(), "/legs/%*u/kinematics/joints/%u", &joint) == 1 && joint < 3)
+    return "joint " + doc["legs"][leg]["kinematics"]["joints"][joint].value("source", std::string());
+  if (in_leg) return "link " + doc["imported_from"]["feet"].value(doc["legs"][leg]["name"].get<std::string>(), std::string());
+  return "link " + base_link;
+}
 
 }  // namespace
 
@@ -140,7 +152,7 @@ UrdfImport import_urdf_text(const std::string& xml, const std::string& file, con
   try {
     parse_robot(doc, file);
   } catch (const ConfigError& e) {
-    throw ConfigError(file, "", "the imported robot is not usable: " + e.pointer() + ": " + e.problem());
+    throw ConfigError(file, urdf_element(doc, e.pointer(), s.base_link), "the imported robot is not usable: " + e.pointer() + ": " + e.problem());
   }
   out.robot = doc;
   return out;

@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "crawlsim/core/errors.hpp"
+#include "crawlsim/core/format.hpp"
 #include "crawlsim/io/limits.hpp"
 #include "urdf_inertia.hpp"
 
@@ -24,9 +25,17 @@ class CapturedLog : public console_bridge::OutputHandler {
   CapturedLog() { console_bridge::useOutputHandler(this); }
   ~CapturedLog() override { console_bridge::restorePreviousOutputHandler(); }
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR || ++count > kKept) return;
+    if (!errors.empty()) errors += "; ";
+    errors += text.size() > 2 * limits::kMaxNameLength ? text.substr(0, 2 * limits::kMaxNameLength) + "..." : text;
   }
-  std::string first_error;
+  /// urdfdom's first errors, joined: the first says what is wrong, the next ones where
+  /// ("Malformed parent origin element for joint [LF_hip]").
+  std::string errors;
+
+ private:
+  static constexpr int kKept = 3;
+  int count = 0;
 };
 
 Eigen::Isometry3d pose_of(const urdf::Pose& p) {
@@ -53,6 +62,45 @@ struct Walk {
   const std::string& file;
   [[noreturn]] void fail(const std::string& where, const std::string& what) const { throw ConfigError(file, where, what); }
 };
+
+bool bounded(const urdf::Vector3& v, double bound) {
+  return std::abs(v.x) <= bound && std::abs(v.y) <= bound && std::abs(v.z) <= bound;
+}
+
+/// Every number of the model inside the bounds of docs/configs.md ("Bounds"), so that every
+/// derived one stays finite: origins within ±kMaxLength, finite axes and limits, masses
+/// 0 … kMaxBodyMass, inertia entries within ±kMaxInertia.
+void check_numbers(const Walk& w) {
+  const std::string length = " within ±" + format_double(limits::kMaxLength, "%g") + " m";
+  for (const auto& [name, j] : w.model.joints_) {
+    const urdf::Pose& o = j->parent_to_joint_origin_transform;
+    if (!bounded(o.position, limits::kMaxLength)) w.fail("joint " + name, "its origin xyz must be finite," + length);
+    if (!std::isfinite(o.rotation.x + o.rotation.y + o.rotation.z + o.rotation.w)) w.fail("joint " + name, "its origin rpy must be finite");
+    if (!bounded(j->axis, 1e3)) w.fail("joint " + name, "its axis must be finite, within ±1000");
+    if (j->limits && !(std::isfinite(j->limits->lower) && std::isfinite(j->limits->upper)))
+      w.fail("joint " + name, "its limits must be finite");
+  }
+  for (const auto& [name, l] : w.model.links_) {
+    if (!l->inertial) continue;
+    const urdf::Inertial& in = *l->inertial;
+    const std::string where = "link " + name;
+    if (!(in.mass >= 0.0 && in.mass <= limits::kMaxBodyMass))
+      w.fail(where, "its mass must be " + limits::range_text(0.0, limits::kMaxBodyMass) + " kg");
+    for (const double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+      if (!(std::abs(v) <= limits::kMaxInertia))
+        w.fail(where, "its inertia entries must be " + limits::range_text(-limits::kMaxInertia, limits::kMaxInertia) + " kg m^2");
+    if (!bounded(in.origin.position, limits::kMaxLength)) w.fail(where, "its inertial origin must be finite," + length);
+  }
+}
+
+/// More than `limit` occurrences of `tag` in `xml` (an upper bound of its elements, counted
+/// before parsing: urdfdom's tree of a deeper chain is built and destroyed recursively).
+void check_count(const std::string& xml, const std::string& file, const std::string& tag, const char* what) {
+  std::size_t n = 0;
+  for (std::size_t at = xml.find(tag); at != std::string::npos; at = xml.find(tag, at + tag.size())) ++n;
+  if (n > limits::kMaxUrdfElements)
+    throw ConfigError(file, "", "holds " + std::to_string(n) + " " + what + ", more than " + std::to_string(limits::kMaxUrdfElements));
+}
 
 /// The links fixed to the root, with their poses in B.
 std::map<std::string, Eigen::Isometry3d> base_group(const urdf::ModelInterface& model) {
@@ -128,6 +176,8 @@ UrdfLeg read_leg(const Walk& w, const std::map<std::string, Eigen::Isometry3d>& 
     const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
     if (!(axis.norm() > 1e-9) || !axis.allFinite()) w.fail(where, "has a zero axis");
     acc = acc * pose_of(j->parent_to_joint_origin_transform);
+    if (!(acc.translation().cwiseAbs().maxCoeff() <= limits::kMaxLength))
+      w.fail(where, "lies more than " + format_double(limits::kMaxLength, "%g") + " m from its parent revolute joint or the base");
     ChainJoint& cj = leg.chain.chain.joints[static_cast<std::size_t>(k)];
     cj.name = j->name;
     leg.chain.sources[static_cast<std::size_t>(k)] = j->name;
@@ -143,7 +193,8 @@ UrdfLeg read_leg(const Walk& w, const std::map<std::string, Eigen::Isometry3d>& 
     w.fail("link " + foot, "is reached through " + std::to_string(k) + " revolute joint" + (k == 1 ? "" : "s") +
                                " from the base: a leg has exactly three");
   leg.chain.chain.foot = acc.translation();
-  if (!leg.chain.chain.foot.allFinite()) w.fail("link " + foot, "has a non-finite position");
+  if (!(leg.chain.chain.foot.cwiseAbs().maxCoeff() <= limits::kMaxLength))
+    w.fail("link " + foot, "lies more than " + format_double(limits::kMaxLength, "%g") + " m from the leg's last joint");
   return leg;
 }
 
@@ -180,15 +231,18 @@ std::vector<std::string> find_feet(const Walk& w, const std::map<std::string, Ei
 
 UrdfStructure read_urdf_structure(const std::string& xml, const std::string& file,
                                   const std::optional<std::vector<std::string>>& feet_option) {
+  check_count(xml, file, "<link", "links");
+  check_count(xml, file, "<joint", "joints");
   urdf::ModelInterfaceSharedPtr model;
   std::string error;
   {
     CapturedLog log;
     model = urdf::parseURDF(xml);
-    error = log.first_error;
+    error = log.errors;
   }
   if (!model || !model->getRoot()) throw ConfigError(file, "", "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
   const Walk w{*model, file};
+  check_numbers(w);
   const auto group = base_group(*model);
   const std::vector<std::string> feet = find_feet(w, group, feet_option);
   UrdfStructure out;

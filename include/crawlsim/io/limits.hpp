@@ -47,6 +47,7 @@ inline constexpr double kMinBodyMass = 1e-6;        ///< body.mass, --mass [kg]
 inline constexpr double kMaxBodyMass = 1e6;         ///< [kg]
 inline constexpr double kMaxInertia = 1e6;          ///< |an inertia tensor entry| [kg·m²]
 inline constexpr std::size_t kMaxNameLength = 256;  ///< a joint or link name [characters]
+inline constexpr std::size_t kMaxUrdfElements = 10000;  ///< <link>, and <joint>, elements of a URDF (each; counted before parsing)
 inline constexpr double kMinComHeight = 1e-6;       ///< --com-height [m]
 inline constexpr int kMaxJointNames = 64;            ///< joint names of a robot's legs together (a checkpoint's torques)
 inline constexpr double kMinArcStep = 1e-3;          ///< arc_sample_step [m]

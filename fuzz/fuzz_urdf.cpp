@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// The URDF importer's contract (crawlsim robot --from-urdf FILE --height 0.4): any bytes either
+// are refused with a ConfigError (or IoError, UsageError), or give a robot config that, written
+// as text and read back, parse_robot accepts and whose areas' points are all reachable (the
+// check of crawlsim robot --check). Anything else aborts, so libFuzzer records the input.
+#include <cstdio>
+#include <cstdlib>
+
+#include "crawlsim/io/json_reader.hpp"
+#include "crawlsim/io/robot_config.hpp"
+#include "crawlsim/io/urdf_import.hpp"
+#include "crawlsim/robot/area_check.hpp"
+#include "fuzz_common.hpp"
+
+namespace {
+
+[[noreturn]] void broken(const char* what) {
+  std::fprintf(stderr, "fuzz_urdf: the import broke its contract: %s\n", what);
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return crawlsim::fuzz::run_one(data, size, [](const std::string& text) {
+    crawlsim::UrdfImportOptions options;
+    options.height_m = 0.4;
+    const crawlsim::UrdfImport imported = crawlsim::import_urdf_text(text, "fuzz.urdf", options);
+    // Accepted: from here on every exception is a broken contract, not a refusal.
+    try {
+      const crawlsim::RobotConfig robot =
+          crawlsim::parse_robot(crawlsim::parse_json_text(imported.robot.dump(2) + "\n", "robot.json"), "robot.json");
+      if (!crawlsim::check_robot_areas(robot.model).all_reachable) broken("a point of an area is out of its leg's reach");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fuzz_urdf: %s\n", e.what());
+      broken("the written robot does not load");
+    }
+  });
+}
