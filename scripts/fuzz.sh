@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-45}
 bin=build/sanitize/fuzz
-targets=${FUZZ_TARGETS:-fuzz_robot fuzz_motion fuzz_gait fuzz_sweep_spec fuzz_csv fuzz_events fuzz_terrain fuzz_commands fuzz_envelope}
+targets=${FUZZ_TARGETS:-fuzz_robot fuzz_motion fuzz_gait fuzz_sweep_spec fuzz_csv fuzz_events fuzz_terrain fuzz_commands fuzz_envelope fuzz_urdf}
 crashes=build/sanitize/fuzz-crashes
 mkdir -p "$crashes"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
@@ -25,6 +25,7 @@ seeds() {  # seeds TARGET DIR: the seed corpus of one target (file names prefixe
     fuzz_terrain) files=(configs/terrains/*.json tests/data/fuzz-seeds/terrain-cells.json tests/data/bad/terrain/*.json) ;;
     fuzz_commands) files=(configs/motions/mission.json configs/motions/*.csv tests/data/bad/commands/*.json tests/data/bad/commands/*.csv) ;;
     fuzz_envelope) files=(tests/data/fuzz-seeds/envelope*.json tests/data/bad/envelope/*.json) ;;
+    fuzz_urdf) files=(configs/urdf/*.urdf tests/data/urdf/bad/*.urdf tests/data/fuzz-seeds/*.urdf) ;;
     fuzz_events) files=(tests/data/fuzz-seeds/events.jsonl tests/data/bad/events/*.jsonl) ;;
   esac
   for f in "${files[@]}"; do cp "$f" "$2/$(basename "$(dirname "$f")")-$(basename "$f")"; done

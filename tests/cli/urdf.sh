@@ -48,6 +48,7 @@ refused "--feet: expected four foot link names A,B,C,D, got 3" "" --from-urdf "$
 refused "--feet: link 'imu' is fixed to the base, not a foot" "$mammal" --from-urdf "$mammal" --height 0.4 --feet LF_foot,RF_foot,imu,LR_foot --out OUT
 refused "--feet: link 'LF_foot' named twice" "" --from-urdf "$mammal" --height 0.4 --feet LF_foot,RF_foot,LF_foot,LR_foot --out OUT
 refused "link LF_thigh_link: is reached through 2 revolute joints" "$mammal" --from-urdf "$mammal" --height 0.4 --feet LF_thigh_link,RF_foot,RR_foot,LR_foot --out OUT
+refused "joint LF_hip_abduct: lies on the way to two feet" "$mammal" --from-urdf "$mammal" --height 0.4 --feet LF_foot,LF_calf,RR_foot,LR_foot --out OUT
 refused "--height H is required" "" --from-urdf "$mammal" --out OUT
 refused "--height must be between" "" --from-urdf "$mammal" --height nan --out OUT
 refused "--height must be between" "" --from-urdf "$mammal" --height 1e300 --out OUT

@@ -49,6 +49,7 @@ cd "$(dirname "$0")"
 { head_ "two legs"; leg LF 0.3 0.1; leg RF 0.3 -0.1; tail_; } > two-legs.urdf
 { head_ "six legs"; leg LF 0.3 0.1; leg LM 0 0.1; leg RM 0 -0.1; three; tail_; } > six-legs.urdf
 { head_ "RF's hip moved to the left front: two hips in the LF quadrant"; leg LF 0.3 0.1; leg RF 0.25 0.12; leg RR -0.3 -0.1; leg LR -0.3 0.1; tail_; } > two-hips-one-quadrant.urdf
+{ head_ "LF's hip at x = -0.1, on the hips' centre line x = -0.1"; leg LF -0.1 0.1; three; tail_; } > hip-on-centre-line.urdf
 { head_ "LF's hip at x = 1e300"; leg LF 1e300 0.1; three; tail_; } > huge-offset.urdf
 { head_ "LF's hip at x = nan"; leg LF nan 0.1; three; tail_; } > nan-origin.urdf
 { head_ "the trunk's mass is 1e30 kg" 1e30; leg LF 0.3 0.1; three; tail_; } > huge-mass.urdf
