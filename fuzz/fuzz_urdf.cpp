@@ -14,6 +14,8 @@
 
 namespace {
 
+constexpr double kGridStep = 0.02;  ///< [m]
+
 [[noreturn]] void broken(const char* what) {
   std::fprintf(stderr, "fuzz_urdf: the import broke its contract: %s\n", what);
   std::abort();
@@ -30,7 +32,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       const crawlsim::RobotConfig robot =
           crawlsim::parse_robot(crawlsim::parse_json_text(imported.robot.dump(2) + "\n", "robot.json"), "robot.json");
-      if (!crawlsim::check_robot_areas(robot.model).all_reachable) broken("a point of an area is out of its leg's reach");
+      // parse_robot has checked every vertex (read_kinematics); the grid inside, coarser than
+      // robot --check's 4 mm so that an accepted input costs seconds, not minutes, under ASan.
+      if (!crawlsim::check_robot_areas(robot.model, kGridStep).all_reachable) broken("a point of an area is out of its leg's reach");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "fuzz_urdf: %s\n", e.what());
       broken("the written robot does not load");

@@ -43,6 +43,9 @@ done
 # options
 refused "cannot reach the ground inside its joint limits at base height 2 m" "$mammal" --from-urdf "$mammal" --height 2 --out OUT
 refused "link LF_foot" "$mammal" --from-urdf "$mammal" --height 2 --out OUT
+refused "link LF_foot: leg LF cannot reach the ground inside its joint limits at base height 0.4 m (over the whole --height-range)" "$mammal" \
+  --from-urdf "$mammal" --height 0.4 --height-range 0.3:2 --out OUT
+refused "--height-range: must contain --height" "" --from-urdf "$mammal" --height 0.4 --height-range 0.5:0.6 --out OUT
 refused "--feet: no link named 'nope' in the URDF" "$mammal" --from-urdf "$mammal" --height 0.4 --feet LF_foot,RF_foot,nope,LR_foot --out OUT
 refused "--feet: expected four foot link names A,B,C,D, got 3" "" --from-urdf "$mammal" --height 0.4 --feet LF_foot,RF_foot,RR_foot --out OUT
 refused "--feet: link 'imu' is fixed to the base, not a foot" "$mammal" --from-urdf "$mammal" --height 0.4 --feet LF_foot,RF_foot,imu,LR_foot --out OUT
