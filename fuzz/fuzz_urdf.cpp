@@ -27,6 +27,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return crawlsim::fuzz::run_one(data, size, [](const std::string& text) {
     crawlsim::UrdfImportOptions options;
     options.height_m = 0.4;
+    // the derivation's own sampling coarser than the CLI's (a 0.5-s import takes a minute under
+    // ASan): the same code paths, a fifth of the rays and ray steps, a 2-cm dense check
+    options.area.ray_step_m = 0.01;
+    options.area.rays = 36;
+    options.area.check_step_m = kGridStep;
     const crawlsim::UrdfImport imported = crawlsim::import_urdf_text(text, "fuzz.urdf", options);
     // Accepted: from here on every exception is a broken contract, not a refusal.
     try {

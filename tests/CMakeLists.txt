@@ -23,6 +23,7 @@ add_executable(crawlsim_tests
   test_envelope.cpp
   test_joint_columns.cpp
   test_run_drawing.cpp
+  test_urdf_import.cpp
   sim_fixture.hpp
   timeline_table.hpp
   chain_fixture.hpp
