@@ -35,7 +35,9 @@ for t in $targets; do
   corpus=$work/$t; mkdir -p "$corpus"
   seeds "$t" "$corpus"
   log=$work/$t.log
-  if TMPDIR=$work ASAN_OPTIONS=detect_leaks=1 "$bin/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  per_input=10  # s; an accepted URDF is imported (areas derived, then checked): 40 s and more under ASan
+  [ "$t" = fuzz_urdf ] && per_input=300
+  if TMPDIR=$work ASAN_OPTIONS=detect_leaks=1 "$bin/$t" -max_total_time="$seconds" -timeout="$per_input" -rss_limit_mb=4096 \
        -max_len=65536 -artifact_prefix="$crashes/$t-" "$corpus" >"$log" 2>&1; then
     echo "$t: $(grep -o 'Done [0-9]* runs' "$log" | tail -1 | grep -o '[0-9]*') executions in ${seconds} s, no crash"
   else

@@ -39,8 +39,9 @@ if(CRAWLSIM_SANITIZE)
 endif()
 add_test(NAME cli.hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR} ${CRAWLSIM_HOSTILE_FLAGS})
 add_test(NAME cli.urdf COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/urdf.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
-# The sanitizer run (ctest --preset sanitize) covers the unit tests and the hostile-input corpora.
-set_tests_properties(cli.bad_inputs cli.hostile cli.urdf PROPERTIES LABELS sanitize)
+# The sanitizer run (ctest --preset sanitize) covers the unit tests and the hostile-input corpus;
+# not cli.urdf: an import under ASan takes a minute (its corpus runs there as unit tests [urdf]).
+set_tests_properties(cli.bad_inputs cli.hostile PROPERTIES LABELS sanitize)
 add_test(NAME cli.basics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweeps.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report.sh $<TARGET_FILE:crawlsim>)
