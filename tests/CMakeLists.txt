@@ -24,6 +24,7 @@ add_executable(crawlsim_tests
   test_envelope.cpp
   test_joint_columns.cpp
   test_run_drawing.cpp
+  test_urdf_refusals.cpp
   sim_fixture.hpp
   timeline_table.hpp
   chain_fixture.hpp
@@ -38,7 +39,9 @@ if(CRAWLSIM_SANITIZE)
   set(CRAWLSIM_HOSTILE_FLAGS --no-memory-limit)
 endif()
 add_test(NAME cli.hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR} ${CRAWLSIM_HOSTILE_FLAGS})
-# The sanitizer run (ctest --preset sanitize) covers the unit tests and the hostile-input corpus.
+add_test(NAME cli.urdf COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/urdf.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
+# The sanitizer run (ctest --preset sanitize) covers the unit tests and the hostile-input corpus;
+# not cli.urdf: an import under ASan takes a minute (its corpus runs there as unit tests [urdf]).
 set_tests_properties(cli.bad_inputs cli.hostile PROPERTIES LABELS sanitize)
 add_test(NAME cli.basics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.sweeps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweeps.sh $<TARGET_FILE:crawlsim> ${PROJECT_SOURCE_DIR})
