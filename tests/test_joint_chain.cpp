@@ -71,7 +71,7 @@ TEST_CASE("inverse kinematics of random configurations inside the limits meet th
       REQUIRE_FALSE(all.empty());
       for (const JointVector& s : all) {
         CHECK((leg.forward(s) - foot).norm() < 1e-9);
-        CHECK_FALSE(leg.outside_limits(s)[0]);
+        for (bool out : leg.outside_limits(s)) CHECK_FALSE(out);
       }
       const auto chosen = leg.inverse(foot);
       INFO("q " << q.transpose());
@@ -165,4 +165,43 @@ TEST_CASE("an area derived over a height range is reachable at heights between t
   CHECK_FALSE(range.from_fig2b);
   CHECK(ReachableArea(range.vertices_B).area() < ReachableArea(single.vertices_B).area());
   require_reachable_everywhere(JointChainLeg(chain), range.vertices_B, {0.36, 0.37, 0.385, 0.40, 0.41, 0.42}, 1000);
+}
+
+namespace {
+/// The mammal chain's mirror image in B's x–z plane (a right leg of a left one).
+JointChainParams mirrored(JointChainParams c) {
+  for (ChainJoint& j : c.joints) {
+    j.origin_xyz.y() = -j.origin_xyz.y();
+    j.axis = Eigen::Vector3d(-j.axis.x(), j.axis.y(), -j.axis.z());  // M·R(a, q)·M = R(−M·a, q) for M = diag(1, −1, 1)
+  }
+  c.foot.y() = -c.foot.y();
+  return c;
+}
+}  // namespace
+
+TEST_CASE("a leg's mirror image gets the mirror image of its area", "[chain][area]") {
+  JointChainParams left = test::mammal_chain();
+  left.joints[0].limits = {-0.2, 0.6};
+  const ChainArea a = derive_chain_area(left, {});
+  const ChainArea b = derive_chain_area(mirrored(left), {});
+  REQUIRE(a.vertices_B.size() == b.vertices_B.size());
+  std::vector<Vec2> want;
+  for (const Vec2& v : a.vertices_B) want.emplace_back(v.x(), -v.y());
+  for (const Vec2& v : b.vertices_B) {
+    const double nearest = std::min_element(want.begin(), want.end(), [&](const Vec2& p, const Vec2& q) {
+                             return (p - v).norm() < (q - v).norm();
+                           })->operator-(v).norm();
+    CHECK(nearest < 1e-9);
+  }
+}
+
+TEST_CASE("an area derived from kinematics scales with the leg: twice the lengths, four times the area", "[chain][area]") {
+  JointChainParams big = test::mammal_chain();
+  for (ChainJoint& j : big.joints) j.origin_xyz *= 2.0;
+  big.foot *= 2.0;
+  big.base_height *= 2.0;
+  const double small_area = ReachableArea(derive_chain_area(test::mammal_chain(), {}).vertices_B).area();
+  const ChainArea a = derive_chain_area(big, {});
+  REQUIRE(a.vertices_B.size() >= 3);
+  CHECK(ReachableArea(a.vertices_B).area() == Approx(4.0 * small_area).epsilon(1e-6));
 }

@@ -127,7 +127,7 @@ int cmd_robot(const std::vector<std::string>& args) {
     print_help("crawlsim robot --from-urdf FILE.urdf --height H [--feet A,B,C,D] [--height-range LO:HI] --out robot.json [--svg]\n"
                "       crawlsim robot --check robot.json [--svg]",
                desc,
-               "  crawlsim robot --from-urdf tests/data/urdf/mammal.urdf --height 0.4 --out robots/mammal.json --svg\n"
+               "  crawlsim robot --from-urdf configs/urdf/mammal.urdf --height 0.4 --out robots/mammal.json --svg\n"
                "  crawlsim robot --check robots/mammal.json\n"
                "  crawlsim simulate --robot robots/mammal.json --speed 0.1 --out runs/mammal\n"
                "The import writes one polygon area per leg derived from its kinematics (docs/model.md), the legs'\n"

@@ -22,11 +22,14 @@ bool separator(char c) { return c == '_' || c == '-' || c == '.' || c == '/'; }
 PerLeg<std::size_t> leg_ids(const UrdfStructure& s, const std::string& file) {
   Vec2 mean(0.0, 0.0);
   for (const UrdfLeg& l : s.legs) mean += l.chain.chain.joints[0].origin_xyz.head<2>() / 4.0;
+  double spread = 0.0;
+  for (const UrdfLeg& l : s.legs) spread = std::max(spread, (l.chain.chain.joints[0].origin_xyz.head<2>() - mean).cwiseAbs().maxCoeff());
+  const double tie = kHipSideTolerance * spread;
   PerLeg<std::size_t> index;
   PerLeg<bool> seen;
   for (std::size_t i = 0; i < s.legs.size(); ++i) {
     const Vec2 hip = s.legs[i].chain.chain.joints[0].origin_xyz.head<2>();
-    if (hip.x() == mean.x() || hip.y() == mean.y())
+    if (!(std::abs(hip.x() - mean.x()) > tie) || !(std::abs(hip.y() - mean.y()) > tie))
       throw ConfigError(file, "joint " + s.legs[i].chain.chain.joints[0].name,
                         "its hip lies on a centre line of the four hips: cannot tell front from rear or left from right");
     const LegId id = hip.x() > mean.x() ? (hip.y() > mean.y() ? LegId::LF : LegId::RF) : (hip.y() > mean.y() ? LegId::LR : LegId::RR);
@@ -39,14 +42,16 @@ PerLeg<std::size_t> leg_ids(const UrdfStructure& s, const std::string& file) {
   return index;
 }
 
-Vec2 stance_com(const UrdfStructure& s, const PerLeg<std::size_t>& index, const PerLeg<ChainArea>& areas, double height,
+Vec2 stance_com(const std::string& file, const UrdfStructure& s, const PerLeg<std::size_t>& index, const PerLeg<ChainArea>& areas, double height,
                 double& mass, double& com_z) {
   mass = s.body.mass_kg;
   Eigen::Vector3d moment = s.body.mass_kg * s.body.com;
   for (LegId id : kAllLegs) {
     const JointChainLeg leg(s.legs[index[id]].chain.chain);
     const auto q = leg.inverse(leg.ground_foot_L(ReachableArea(areas[id].vertices_B).centroid_B(), height));
-    if (!q) continue;
+    if (!q)
+      throw ConfigError(file, "link " + s.legs[index[id]].foot_link,
+                        "leg " + std::string(leg_name(id)) + "'s area centre is out of reach: its masses cannot be placed");
     const auto frames = leg.joint_frames_B(*q);
     for (std::size_t k = 0; k < 3; ++k)
       if (const auto& link = leg.params().joints[k].link) {
@@ -122,8 +127,8 @@ UrdfImport import_urdf_text(const std::string& xml, const std::string& file, con
     out.foot_links[id] = leg.foot_link;
     if (out.areas[id].vertices_B.size() < 3)
       throw ConfigError(file, "link " + leg.foot_link,
-                        "leg " + std::string(leg_name(id)) + " cannot reach the ground inside its joint limits at base height " +
-                            format_double(opt.height_m, "%g") + " m" + (opt.height_range_m ? " (over the whole --height-range)" : ""));
+                        "leg " + std::string(leg_name(id)) + " has no reachable area at base height " + format_double(opt.height_m, "%g") +
+                            " m" + (opt.height_range_m ? " over the whole --height-range" : "") + ": " + out.areas[id].failure);
     nlohmann::json vertices = nlohmann::json::array();
     for (const Vec2& v : out.areas[id].vertices_B) vertices.push_back(vec2_json(v));
     legs.push_back({{"name", std::string(leg_name(id))},
@@ -133,7 +138,7 @@ UrdfImport import_urdf_text(const std::string& xml, const std::string& file, con
     feet[std::string(leg_name(id))] = leg.foot_link;
   }
   double mass = 0.0, com_z = 0.0;
-  const Vec2 com = stance_com(s, index, out.areas, opt.height_m, mass, com_z);
+  const Vec2 com = stance_com(file, s, index, out.areas, opt.height_m, mass, com_z);
   nlohmann::json source{{"urdf", std::filesystem::path(file).filename().string()}, {"robot", s.robot_name},
                         {"base_link", s.base_link}, {"height", opt.height_m}, {"feet", feet}, {"crawlsim", version()}};
   if (opt.height_range_m) source["height_range"] = {opt.height_range_m->x(), opt.height_range_m->y()};

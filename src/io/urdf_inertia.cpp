@@ -55,7 +55,7 @@ std::pair<int, Eigen::Isometry3d> place(const urdf::ModelInterface& model, const
 
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  if (std::abs(r(2, 0)) < 1.0 - 1e-12) return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
+  if (r(2, 1) != 0.0 || r(2, 2) != 0.0) return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0)));
   return Eigen::Vector3d(0.0, pitch, std::atan2(-r(0, 1), r(1, 1)));
 }
 

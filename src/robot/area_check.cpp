@@ -35,7 +35,7 @@ RobotCheck check_robot_areas(const RobotModel& robot, double step_m) {
     if (!model) continue;
     out.has_kinematics[leg.id] = true;
     if (const auto* chain = dynamic_cast<const JointChainLeg*>(model.get())) {
-      const AreaCheck c = check_chain_area(*chain, leg.area.vertices_B(), {chain->params().base_height}, step_m);
+      const AreaCheck c = check_chain_area(*chain, leg.area.vertices_B(), {chain->params().base_height}, step_m, leg.area.centroid_B());
       out.checked[leg.id] = c.checked;
       out.unreachable_B[leg.id] = c.unreachable_B;
     } else {

@@ -14,6 +14,10 @@ namespace {
 
 using Polygon = std::vector<Vec2>;
 
+/// Choices between candidates compare lengths in this unit of the leg's reach (areas: its square).
+constexpr double kLengthQuantum = 1e-9;
+constexpr double kAreaQuantum = 1e-12;
+
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// Keeps the part of the convex ccw polygon where (x − p)·n ≤ 0.
@@ -72,9 +76,9 @@ struct Pick {
   }
 };
 
-Polygon simplified(Polygon poly, const Vec2& c, std::size_t max_vertices) {
+Polygon simplified(Polygon poly, const Vec2& c, double reach, std::size_t max_vertices) {
   while (poly.size() > std::max<std::size_t>(3, max_vertices)) {
-    Pick pick{1e-12, c, {}};
+    Pick pick{kAreaQuantum * reach * reach, c, {}};
     for (std::size_t i = 0; i < poly.size(); ++i) {
       const Vec2& a = poly[(i + poly.size() - 1) % poly.size()];
       const Vec2& b = poly[(i + 1) % poly.size()];
@@ -169,6 +173,7 @@ struct Star {
 };
 
 Star star(const JointChainLeg& leg, const std::vector<double>& heights, const Vec2& c, const ChainAreaParams& params) {
+  const double step = params.ray_step * leg.reach_bound();
   std::vector<double> radii;
   for (int k = 0; k < params.rays; ++k) {
     const double a = 2.0 * kPi * k / params.rays;
@@ -176,15 +181,15 @@ Star star(const JointChainLeg& leg, const std::vector<double>& heights, const Ve
     Reacher reach{leg, heights, {}, false};
     double t = 0.0;
     const auto next = [&] {
-      const Vec2 p = c + u * (t + params.ray_step_m);
+      const Vec2 p = c + u * (t + step);
       if (reach(p)) return true;
       reach.full = true;
       const bool ok = reach(p);
       reach.full = false;
       return ok;
     };
-    while (t < 2.0 * leg.reach_bound() && next()) t += params.ray_step_m;
-    double hi = t + params.ray_step_m;
+    while (t < 2.0 * leg.reach_bound() && next()) t += step;
+    double hi = t + step;
     for (int b = 0; b < 12; ++b) {
       const double mid = 0.5 * (t + hi);
       (reach(c + u * mid) ? t : hi) = mid;
@@ -196,25 +201,38 @@ Star star(const JointChainLeg& leg, const std::vector<double>& heights, const Ve
   return out;
 }
 
-constexpr double kCutInset = 1e-9;
-
-/// The star's convex hull, cut at the star vertex deepest inside it, or short of a hull vertex
-/// outside the star, by the line normal to the ray from c, until neither is left.
-Polygon convex_inside(const Star& star) {
+/// The star's convex hull, cut by the line of one star chord at a time (the one a hull vertex
+/// crosses, or whose end lies inside the hull, farthest), until no hull vertex lies outside the
+/// star and no star vertex inside the hull: then the hull lies in the star. Each chord cuts once.
+Polygon convex_inside(const Star& star, double reach) {
   const Polygon s = star.polygon();
   const Vec2& c = star.c;
+  const double half = 0.5 * star.sector(), tol = kLengthQuantum * reach;
+  const auto mid = [&](std::size_t j) {
+    const double a = star.sector() * (static_cast<double>(j) + 0.5);
+    return Vec2(std::cos(a), std::sin(a));
+  };
+  const auto beyond = [&](const Vec2& w, std::size_t j) { return (w - c).dot(mid(j)) - star.m[j] * std::cos(half); };
+  std::vector<bool> used(star.m.size(), false);
   Polygon k = convex_hull(s);
-  for (std::size_t it = 0; it < 8 * s.size() && k.size() >= 3; ++it) {
-    Pick pick{1e-9, c, {}};
-    for (const Vec2& v : s)
-      if (const double d = depth(k, v); d > 1e-12) pick.offer(d, v, v);
+  for (std::size_t it = 0; it <= star.m.size() && k.size() >= 3; ++it) {
+    Pick pick{tol, c, {}};
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (const double d = depth(k, s[i]); d > tol && !used[i / 2]) pick.offer(d, s[i], Vec2(static_cast<double>(i / 2), 0.0));
     for (const Vec2& w : k) {
-      const double r = star.radius_towards(w);
-      const Vec2 u = (w - c).normalized();
-      if (const double d = (w - c).norm() - r; d > 1e-12) pick.offer(d, w, c + u * (r - kCutInset));
+      double phi = std::atan2(w.y() - c.y(), w.x() - c.x());
+      if (phi < 0.0) phi += 2.0 * kPi;
+      const double f = phi / star.sector();
+      const auto n = static_cast<long>(star.m.size());
+      for (long j : {static_cast<long>(std::floor(f - 1e-9)), static_cast<long>(std::floor(f + 1e-9))}) {
+        const auto sector = static_cast<std::size_t>(((j % n) + n) % n);
+        if (const double d = beyond(w, sector); d > tol && !used[sector]) pick.offer(d, w, Vec2(static_cast<double>(sector), 0.0));
+      }
     }
     if (!pick.point) return k;
-    k = clipped(k, *pick.point, (*pick.point - c).normalized());
+    const auto j = static_cast<std::size_t>(pick.point->x());
+    used[j] = true;
+    k = clipped(k, c + mid(j) * (star.m[j] * std::cos(half)), mid(j));
   }
   return {};
 }
@@ -236,7 +254,7 @@ std::vector<double> area_heights(const JointChainParams& chain, const ChainAreaP
 }
 
 AreaCheck check_chain_area(const JointChainLeg& leg, const std::vector<Vec2>& vertices_B, const std::vector<double>& heights,
-                           double step_m) {
+                           double step_m, const Vec2& anchor_B) {
   AreaCheck out;
   Reacher reach{leg, heights, {}};
   const auto test = [&](const Vec2& p) {
@@ -254,9 +272,13 @@ AreaCheck check_chain_area(const JointChainLeg& leg, const std::vector<Vec2>& ve
   }
   double x0 = vertices_B[0].x(), x1 = x0, y0 = vertices_B[0].y(), y1 = y0;
   for (const Vec2& v : vertices_B) x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
-  for (double x = x0 + 0.5 * step_m; x < x1; x += step_m)
-    for (double y = y0 + 0.5 * step_m; y < y1; y += step_m)
-      if (depth(vertices_B, Vec2(x, y)) >= 0.0 && !test(Vec2(x, y))) return out;
+  const long i0 = static_cast<long>(std::ceil((x0 - anchor_B.x()) / step_m)), i1 = static_cast<long>(std::floor((x1 - anchor_B.x()) / step_m));
+  const long j0 = static_cast<long>(std::ceil((y0 - anchor_B.y()) / step_m)), j1 = static_cast<long>(std::floor((y1 - anchor_B.y()) / step_m));
+  for (long i = i0; i <= i1; ++i)
+    for (long j = j0; j <= j1; ++j) {
+      const Vec2 p = anchor_B + Vec2(static_cast<double>(i) * step_m, static_cast<double>(j) * step_m);
+      if (depth(vertices_B, p) >= 0.0 && !test(p)) return out;
+    }
   return out;
 }
 
@@ -268,7 +290,8 @@ ChainArea derive_chain_area(const JointChainParams& chain, const ChainAreaParams
     if (const auto fig2b = as_three_dof(chain)) {
       Polygon poly = ThreeDofLeg(*fig2b).inner_polygon_relative_B();
       for (Vec2& v : poly) v += leg.pivot_B();
-      const AreaCheck check = poly.size() >= 3 ? check_chain_area(leg, poly, heights, params.check_step_m) : AreaCheck{};
+      const double step = params.check_step * leg.reach_bound();
+      const AreaCheck check = poly.size() >= 3 ? check_chain_area(leg, poly, heights, step, leg.pivot_B()) : AreaCheck{};
       if (poly.size() >= 3 && !check.unreachable_B) {
         out.vertices_B = ReachableArea(poly).vertices_B();
         out.centre_B = ReachableArea(poly).centroid_B();
@@ -278,12 +301,21 @@ ChainArea derive_chain_area(const JointChainParams& chain, const ChainAreaParams
       }
     }
   const auto c = deepest_reachable(leg, heights);
-  if (!c) return out;
+  if (!c) {
+    out.failure = "no ground point is in reach inside the joint limits";
+    return out;
+  }
   out.centre_B = *c;
-  const Star st = star(leg, heights, *c, params);
-  Polygon k = simplified(convex_inside(st), *c, static_cast<std::size_t>(params.max_vertices));
+  const double reach = leg.reach_bound(), step = params.check_step * reach;
+  const auto max_vertices = static_cast<std::size_t>(params.max_vertices);
+  Polygon k = convex_inside(star(leg, heights, *c, params), reach);
+  if (k.size() < 3) {
+    out.failure = "the convex cuts of the leg's star-shaped reach did not converge";
+    return out;
+  }
+  k = simplified(k, *c, reach, max_vertices);
   for (int round = 0; round <= kChainAreaCutRounds && k.size() >= 3; ++round) {
-    const AreaCheck check = check_chain_area(leg, k, heights, params.check_step_m);
+    const AreaCheck check = check_chain_area(leg, k, heights, step, *c);
     if (!check.unreachable_B) {
       out.vertices_B = k;
       out.checked_points = check.checked;
@@ -291,11 +323,13 @@ ChainArea derive_chain_area(const JointChainParams& chain, const ChainAreaParams
     }
     for (const Vec2& u : check.all_unreachable_B) {
       const Vec2 n = (u - *c).normalized();
-      k = clipped(k, u - n * params.check_step_m, n);
+      k = clipped(k, u - n * step, n);
       if (k.size() < 3) break;
     }
+    k = simplified(k, *c, reach, max_vertices);
     ++out.cuts;
   }
+  out.failure = "points of the derived polygon stayed out of reach after " + std::to_string(kChainAreaCutRounds) + " rounds of cuts";
   return out;
 }
 

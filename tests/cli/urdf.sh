@@ -41,9 +41,9 @@ done
 "$bad/generate.sh" --good "$tmp/in/good.urdf"
 "$bin" robot --from-urdf "$tmp/in/good.urdf" --height 0.4 --out "$tmp/good.json" >/dev/null 2>&1 || fail "the corpus' template does not import"
 # options
-refused "cannot reach the ground inside its joint limits at base height 2 m" "$mammal" --from-urdf "$mammal" --height 2 --out OUT
+refused "has no reachable area at base height 2 m: no ground point is in reach inside the joint limits" "$mammal" --from-urdf "$mammal" --height 2 --out OUT
 refused "link LF_foot" "$mammal" --from-urdf "$mammal" --height 2 --out OUT
-refused "link LF_foot: leg LF cannot reach the ground inside its joint limits at base height 0.4 m (over the whole --height-range)" "$mammal" \
+refused "link LF_foot: leg LF has no reachable area at base height 0.4 m over the whole --height-range" "$mammal" \
   --from-urdf "$mammal" --height 0.4 --height-range 0.3:2 --out OUT
 refused "--height-range: must contain --height" "" --from-urdf "$mammal" --height 0.4 --height-range 0.5:0.6 --out OUT
 refused "--feet: no link named 'nope' in the URDF" "$mammal" --from-urdf "$mammal" --height 0.4 --feet LF_foot,RF_foot,nope,LR_foot --out OUT

@@ -33,6 +33,10 @@ struct UrdfImport {
   std::vector<std::string> ignored_links;
 };
 
+/// A hip closer than this fraction of the hips' spread to their mean x (or y) is on a centre line:
+/// refused, so that a nudge cannot turn a front leg into a rear one.
+inline constexpr double kHipSideTolerance = 1e-6;
+
 /// Reads `path` and imports it; ConfigError naming the file and the joint, link or option at
 /// fault (the legs: three revolute joints each, four of them, one per hip quadrant; the height:
 /// every leg reaches the ground inside its limits).
