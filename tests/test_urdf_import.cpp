@@ -3,6 +3,7 @@
 // imports to three-dof-leg.json's areas and walks; a mammal-style quadruped imports and walks.
 #include <catch2/catch.hpp>
 
+#include "crawlsim/io/json_reader.hpp"
 #include "crawlsim/io/robot_config.hpp"
 #include "crawlsim/io/urdf_import.hpp"
 #include "crawlsim/robot/joint_chain.hpp"
@@ -95,4 +96,23 @@ TEST_CASE("the legs' joints share the common suffix of their URDF names", "[urdf
   // "lhaa"/"rhaa" share "haa" but not after a separator: no role name, numbered joints
   CHECK(role_names(Names{{"lhaa", "lhfe", "lkfe"}, {"rhaa", "rhfe", "rkfe"}}) == std::array<std::string, 3>{"joint1", "joint2", "joint3"});
   CHECK(role_names(Names{{"a", "b", "c"}, {"a", "b", "c"}}) == std::array<std::string, 3>{"a", "b", "c"});
+}
+
+TEST_CASE("a massless world root joined to the base by a floating or fixed joint is not the base", "[urdf]") {
+  const std::string mammal = read_input_file(kUrdfDir + "mammal.urdf");
+  UrdfImportOptions o;
+  o.height_m = 0.4;
+  const nlohmann::json plain = import_urdf_text(mammal, "mammal.urdf", o).robot;
+  for (const char* type : {"floating", "fixed"}) {
+    INFO(type);
+    std::string xml = mammal;
+    const std::string robot = "<robot name=\"mammal\">";
+    xml.replace(xml.find(robot), robot.size(),
+                robot + "<link name=\"world\"/><joint name=\"w\" type=\"" + type +
+                    "\"><parent link=\"world\"/><child link=\"trunk\"/><origin xyz=\"0 0 0.5\" rpy=\"0 0 0.3\"/></joint>");
+    const nlohmann::json r = import_urdf_text(xml, "mammal.urdf", o).robot;
+    CHECK(r["imported_from"]["base_link"] == "trunk");
+    CHECK(r["legs"] == plain["legs"]);
+    CHECK(r["body"] == plain["body"]);
+  }
 }

@@ -27,12 +27,6 @@ LinkInertial combined(const std::vector<Piece>& pieces) {
   return out;
 }
 
-Eigen::Isometry3d origin_of(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return t;
-}
 
 std::pair<int, Eigen::Isometry3d> place(const urdf::ModelInterface& model, const urdf::Link& link,
                                         std::map<std::string, std::pair<int, Eigen::Isometry3d>>& segment_of) {
@@ -52,6 +46,13 @@ std::pair<int, Eigen::Isometry3d> place(const urdf::ModelInterface& model, const
 }
 
 }  // namespace
+
+Eigen::Isometry3d origin_of(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return t;
+}
 
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));

@@ -13,6 +13,9 @@
 
 namespace crawlsim {
 
+/// A URDF pose (position, quaternion) as a transform.
+Eigen::Isometry3d origin_of(const urdf::Pose& p);
+
 /// URDF roll–pitch–yaw (R = Rz(yaw)·Ry(pitch)·Rx(roll)) of a rotation [rad].
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r);
 

@@ -38,12 +38,6 @@ class CapturedLog : public console_bridge::OutputHandler {
   int count = 0;
 };
 
-Eigen::Isometry3d pose_of(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return t;
-}
 
 const char* type_name(int type) {
   switch (type) {
@@ -103,16 +97,27 @@ void check_count(const std::string& xml, const std::string& file, const std::str
 }
 
 /// The links fixed to the root, with their poses in B.
-std::map<std::string, Eigen::Isometry3d> base_group(const urdf::ModelInterface& model) {
-  std::map<std::string, Eigen::Isometry3d> group{{model.getRoot()->name, Eigen::Isometry3d::Identity()}};
-  std::vector<urdf::LinkConstSharedPtr> todo{model.getRoot()};
+/// The base link: the root, or its only child when the root is a massless `world` placeholder
+/// joined to it by a fixed or floating joint.
+urdf::LinkConstSharedPtr base_link(const urdf::ModelInterface& model) {
+  const auto root = model.getRoot();
+  if (root->inertial || root->child_joints.size() != 1) return root;
+  const auto& j = root->child_joints.front();
+  if (j->type != urdf::Joint::FIXED && j->type != urdf::Joint::FLOATING) return root;
+  const auto child = model.getLink(j->child_link_name);
+  return child ? child : root;
+}
+
+std::map<std::string, Eigen::Isometry3d> base_group(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& base) {
+  std::map<std::string, Eigen::Isometry3d> group{{base->name, Eigen::Isometry3d::Identity()}};
+  std::vector<urdf::LinkConstSharedPtr> todo{base};
   while (!todo.empty()) {
     const auto link = todo.back();
     todo.pop_back();
     for (const auto& j : link->child_joints)
       if (j->type == urdf::Joint::FIXED)
         if (const auto child = model.getLink(j->child_link_name)) {
-          group[child->name] = group[link->name] * pose_of(j->parent_to_joint_origin_transform);
+          group[child->name] = group[link->name] * origin_of(j->parent_to_joint_origin_transform);
           todo.push_back(child);
         }
   }
@@ -160,7 +165,7 @@ UrdfLeg read_leg(const Walk& w, const std::map<std::string, Eigen::Isometry3d>& 
   for (const auto& j : path) {
     const std::string where = "joint " + j->name;
     if (j->type == urdf::Joint::FIXED) {
-      acc = acc * pose_of(j->parent_to_joint_origin_transform);
+      acc = acc * origin_of(j->parent_to_joint_origin_transform);
       segment_of[j->child_link_name] = {k == 0 ? -1 : 3 * leg_index + k - 1, acc};
       continue;
     }
@@ -175,7 +180,7 @@ UrdfLeg read_leg(const Walk& w, const std::map<std::string, Eigen::Isometry3d>& 
     if (!(lo < hi)) w.fail(where, "lower limit must be smaller than the upper one");
     const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
     if (!(axis.norm() > 1e-9) || !axis.allFinite()) w.fail(where, "has a zero axis");
-    acc = acc * pose_of(j->parent_to_joint_origin_transform);
+    acc = acc * origin_of(j->parent_to_joint_origin_transform);
     if (!(acc.translation().cwiseAbs().maxCoeff() <= limits::kMaxLength))
       w.fail(where, "lies more than " + format_double(limits::kMaxLength, "%g") + " m from its parent revolute joint or the base");
     ChainJoint& cj = leg.chain.chain.joints[static_cast<std::size_t>(k)];
@@ -198,7 +203,7 @@ UrdfLeg read_leg(const Walk& w, const std::map<std::string, Eigen::Isometry3d>& 
   return leg;
 }
 
-std::vector<std::string> find_feet(const Walk& w, const std::map<std::string, Eigen::Isometry3d>& group,
+std::vector<std::string> find_feet(const Walk& w, const std::string& base_name, const std::map<std::string, Eigen::Isometry3d>& group,
                                    const std::optional<std::vector<std::string>>& named) {
   if (named) {
     for (const std::string& f : *named) {
@@ -221,7 +226,7 @@ std::vector<std::string> find_feet(const Walk& w, const std::map<std::string, Ei
   if (feet.size() != 4) {
     std::string list;
     for (const std::string& c : chains) list += (list.empty() ? "" : ", ") + c;
-    w.fail("link " + w.model.getRoot()->name, "found " + std::to_string(feet.size()) + " legs (chains from the base" +
+    w.fail("link " + base_name, "found " + std::to_string(feet.size()) + " legs (chains from the base" +
                                                   (list.empty() ? std::string() : " through " + list) + "), expected 4");
   }
   return feet;
@@ -243,11 +248,12 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& fil
   if (!model || !model->getRoot()) throw ConfigError(file, "", "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
   const Walk w{*model, file};
   check_numbers(w);
-  const auto group = base_group(*model);
-  const std::vector<std::string> feet = find_feet(w, group, feet_option);
+  const auto base = base_link(*model);
+  const auto group = base_group(*model, base);
+  const std::vector<std::string> feet = find_feet(w, base->name, group, feet_option);
   UrdfStructure out;
   out.robot_name = model->getName();
-  out.base_link = model->getRoot()->name;
+  out.base_link = base->name;
   std::map<std::string, std::pair<int, Eigen::Isometry3d>> segment_of;
   for (const auto& [name, pose] : group) segment_of[name] = {-1, pose};
   std::set<std::string> on_chain;
