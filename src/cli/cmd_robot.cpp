@@ -55,6 +55,28 @@ std::string svg_beside(const std::string& json_path) {
                                                                                    : json_path + ".svg";
 }
 
+/// What a careful user should hear about an imported robot: swings checked at one height only,
+/// areas of different legs overlapping (their feet could collide), a negative gap d.
+std::vector<std::string> import_warnings(const RobotModel& r, const UrdfImportOptions& opt) {
+  std::vector<std::string> out;
+  if (!opt.height_range_m && r.transfer.clearance > 0.0)
+    out.push_back("the areas hold at the base height only; a swing lifts the foot by the clearance (" +
+                  format_double(r.transfer.clearance, "%g") + " m) and may leave the joint limits: --height-range " +
+                  format_double(std::max(1e-3, opt.height_m - r.transfer.clearance), "%g") + ":" + format_double(opt.height_m, "%g") +
+                  " keeps every swing in reach");
+  for (std::size_t i = 0; i < r.legs.size(); ++i)
+    for (std::size_t j = i + 1; j < r.legs.size(); ++j) {
+      bool overlap = false;
+      for (const Vec2& v : r.legs[i].area.vertices_B()) overlap = overlap || r.legs[j].area.inner_distance_B(v) > 0.0;
+      for (const Vec2& v : r.legs[j].area.vertices_B()) overlap = overlap || r.legs[i].area.inner_distance_B(v) > 0.0;
+      if (overlap)
+        out.push_back("the areas of " + std::string(leg_name(r.legs[i].id)) + " and " + std::string(leg_name(r.legs[j].id)) +
+                      " overlap: crawlsim does not model leg collisions (narrow the joint limits in the URDF)");
+    }
+  if (r.gap_d() < 0.0) out.push_back("front and rear areas overlap along x (gap d < 0): eq. (4)'s V_max does not apply");
+  return out;
+}
+
 UrdfImportOptions import_options(const po::variables_map& vm) {
   UrdfImportOptions o;
   if (!vm.count("height")) throw UsageError("crawlsim robot --from-urdf: --height H is required (the base link's origin above the ground [m])");
@@ -82,6 +104,9 @@ int from_urdf(const po::variables_map& vm) {
     throw UsageError("--out must name the robot file (robot.json), not a folder: " + out);
   const UrdfImportOptions opt = import_options(vm);
   const std::string urdf = vm["from-urdf"].as<std::string>();
+  std::error_code ec;
+  if (std::filesystem::exists(out) && std::filesystem::equivalent(out, urdf, ec))
+    throw UsageError("--out " + out + " is the URDF being imported: name another file");
   std::cerr << "crawlsim robot: importing " << urdf << " ...\n";
   const UrdfImport imp = import_urdf_file(urdf, opt);
   const RobotConfig robot = parse_robot(imp.robot, out);
@@ -90,6 +115,7 @@ int from_urdf(const po::variables_map& vm) {
   if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty()) ensure_directory(parent.string());
   write_files_atomic(files);
   std::cout << robot_summary_text(robot, &imp);
+  for (const std::string& w : import_warnings(robot.model, opt)) std::cerr << "crawlsim: warning: " << w << "\n";
   std::cout << "wrote " << out << (vm.count("svg") ? " and " + svg_beside(out) : std::string()) << "\n";
   return kExitOk;
 }
@@ -124,7 +150,8 @@ int cmd_robot(const std::vector<std::string>& args) {
       ("svg", "also draw the robot's top view (robot.svg beside the .json)");
   const auto vm = parse_options("robot", desc, args);
   if (vm.count("help")) {
-    print_help("crawlsim robot --from-urdf FILE.urdf --height H [--feet A,B,C,D] [--height-range LO:HI] --out robot.json [--svg]\n"
+    print_help("crawlsim robot --from-urdf FILE.urdf --height H [--feet A,B,C,D] [--height-range LO:HI] [--com-offset X,Y]\n"
+               "                      [--foot-speed V] [--clearance C] --out robot.json [--svg]\n"
                "       crawlsim robot --check robot.json [--svg]",
                desc,
                "  crawlsim robot --from-urdf configs/urdf/mammal.urdf --height 0.4 --out robots/mammal.json --svg\n"

@@ -27,6 +27,7 @@ LinkInertial read_link(const JsonNode& n) {
     double v[6];
     for (std::size_t i = 0; i < 6; ++i) v[i] = in.at(i).as_number_in(-limits::kMaxInertia, limits::kMaxInertia);
     l.inertia << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+    if (!(v[0] >= 0.0 && v[3] >= 0.0 && v[5] >= 0.0)) in.fail("the moments of inertia ixx, iyy, izz must not be negative");
   }
   return l;
 }
@@ -51,7 +52,8 @@ ChainJoint read_joint(const JsonNode& n, std::string& source) {
   return j;
 }
 
-nlohmann::json vec_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+/// Written without negative zeros (−0.0 + 0.0 is +0.0).
+nlohmann::json vec_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x() + 0.0, v.y() + 0.0, v.z() + 0.0}); }
 
 }  // namespace
 

@@ -219,6 +219,37 @@ void read_initial_stance(const JsonNode& root, RobotModel& r) {
   }
 }
 
+std::size_t leg_index_in(const JsonNode& root, LegId id) {
+  const JsonNode legs = root.at("legs");
+  for (std::size_t i = 0; i < legs.array_size(); ++i)
+    if (legs.at(i).at("name").as_string() == leg_name(id)) return i;
+  return 0;
+}
+
+/// Legs with a `kinematics` chain: the initial foot in reach, the k-th joints named alike.
+void check_chain_legs(const JsonNode& root, const RobotModel& r) {
+  const LegModel* named = nullptr;
+  for (std::size_t i = 0; i < r.legs.size(); ++i) {
+    const LegModel& m = r.legs[i];
+    const auto* chain = dynamic_cast<const JointChainLeg*>(m.kinematics.get());
+    if (!chain) continue;
+    const JsonNode leg = root.at("legs").at(leg_index_in(root, m.id));
+    if (!reaches(*chain, chain->ground_foot_L(m.initial_foot_B, chain->params().base_height)))
+      leg.at("kinematics").fail("the initial foot (" + format_double(m.initial_foot_B.x(), "%.6g") + ", " +
+                                format_double(m.initial_foot_B.y(), "%.6g") + ") is out of the leg's reach within its joint limits");
+    if (!named) {
+      named = &m;
+      continue;
+    }
+    const auto& a = named->kinematics->joint_names();
+    const auto& b = chain->joint_names();
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+      if (a[k] != b[k])
+        leg.at("kinematics").at("joints").at(k).at("name").fail("\"" + b[k] + "\": the legs' joint " + std::to_string(k + 1) +
+                                                                 " must share one name (" + std::string(leg_name(named->id)) + " calls it \"" + a[k] + "\")");
+  }
+}
+
 }  // namespace
 
 RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
@@ -265,6 +296,7 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
     throw ConfigError(file, where,
                       "initial CoM is outside the support pattern of the initial feet (eroded by the safety margin)");
   }
+  check_chain_legs(root, r);
   if (r.start_com_offset_motion && !(r.turned_support_slack(feet) >= 0.0))
     throw ConfigError(file, "/initial_stance/com_offset",
                       "turned with the direction of motion, this offset puts the initial CoM outside the support pattern of the "
@@ -272,7 +304,13 @@ RobotConfig parse_robot(const nlohmann::json& doc, const std::string& file) {
   return cfg;
 }
 
-RobotConfig load_robot_file(const std::string& path) { return parse_robot(load_json_file(path, kMaxConfigBytes), path); }
+RobotConfig load_robot_file(const std::string& path) {
+  const std::string text = read_input_file(path, kMaxConfigBytes);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '<')
+    throw ConfigError(path, "", "is XML, not a robot config (a URDF? import it with crawlsim robot --from-urdf " + path + " --height H --out robot.json)");
+  return parse_robot(parse_json_text(text, path), path);
+}
 
 RobotConfig default_robot() {
   return parse_robot(parse_json_text(embedded_default_robot_json(), "<embedded dresscher2014>"),

@@ -64,7 +64,7 @@ Vec2 stance_com(const std::string& file, const UrdfStructure& s, const PerLeg<st
   return com.head<2>();
 }
 
-nlohmann::json vec2_json(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+nlohmann::json vec2_json(const Vec2& v) { return nlohmann::json::array({v.x() + 0.0, v.y() + 0.0}); }
 
 /// The URDF joint or link behind a JSON pointer of the imported document: a chain joint's
 /// source, a leg's foot link, else the base link.
@@ -157,7 +157,9 @@ UrdfImport import_urdf_text(const std::string& xml, const std::string& file, con
   try {
     parse_robot(doc, file);
   } catch (const ConfigError& e) {
-    throw ConfigError(file, urdf_element(doc, e.pointer(), s.base_link), "the imported robot is not usable: " + e.pointer() + ": " + e.problem());
+    const bool stance = e.pointer().rfind("/initial_stance", 0) == 0;
+    throw ConfigError(file, stance ? std::string("--com-offset") : urdf_element(doc, e.pointer(), s.base_link),
+                      std::string("the imported robot is not usable: ") + (stance ? "its initial stance: " : e.pointer() + ": ") + e.problem());
   }
   out.robot = doc;
   return out;

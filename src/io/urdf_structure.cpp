@@ -83,6 +83,7 @@ void check_numbers(const Walk& w) {
     for (const double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
       if (!(std::abs(v) <= limits::kMaxInertia))
         w.fail(where, "its inertia entries must be " + limits::range_text(-limits::kMaxInertia, limits::kMaxInertia) + " kg m^2");
+    if (!(in.ixx >= 0.0 && in.iyy >= 0.0 && in.izz >= 0.0)) w.fail(where, "its moments of inertia ixx, iyy, izz must not be negative");
     if (!bounded(in.origin.position, limits::kMaxLength)) w.fail(where, "its inertial origin must be finite," + length);
   }
 }
@@ -227,7 +228,7 @@ std::vector<std::string> find_feet(const Walk& w, const std::string& base_name, 
     std::string list;
     for (const std::string& c : chains) list += (list.empty() ? "" : ", ") + c;
     w.fail("link " + base_name, "found " + std::to_string(feet.size()) + " legs (chains from the base" +
-                                                  (list.empty() ? std::string() : " through " + list) + "), expected 4");
+                                                  (list.empty() ? std::string() : " through " + list) + "), expected 4" + (feet.size() > 4 ? std::string(": name the four feet with --feet") : std::string()));
   }
   return feet;
 }
