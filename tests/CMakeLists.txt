@@ -30,7 +30,13 @@ add_executable(crawlsim_tests
   chain_fixture.hpp
 )
 target_link_libraries(crawlsim_tests PRIVATE crawlsim_core Catch2::Catch2)
-catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
+# Test cases tagged [heavy] derive reachable areas from kinematics: about a minute per robot under
+# the sanitizers (Eigen at -O1 with ASan), so the sanitizer build leaves them to the release suite.
+if(CRAWLSIM_SANITIZE)
+  catch_discover_tests(crawlsim_tests TEST_SPEC "~[heavy]" PROPERTIES LABELS sanitize)
+else()
+  catch_discover_tests(crawlsim_tests PROPERTIES LABELS sanitize)
+endif()
 target_compile_definitions(crawlsim_tests PRIVATE CRAWLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME cli.bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh $<TARGET_FILE:crawlsim> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)

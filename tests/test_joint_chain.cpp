@@ -111,7 +111,7 @@ TEST_CASE("a point out of every branch's reach has no inverse", "[chain]") {
   CHECK(leg.limit_excess(*q).maxCoeff() > 0.0);
 }
 
-TEST_CASE("the Fig. 2b chain's area is the three-dof leg's polygon", "[chain][area]") {
+TEST_CASE("the Fig. 2b chain's area is the three-dof leg's polygon", "[chain][area][heavy]") {
   const ChainArea a = derive_chain_area(test::fig2b_chain(), {});
   REQUIRE(a.from_fig2b);
   ThreeDofLegParams p;
@@ -145,7 +145,7 @@ void require_reachable_everywhere(const JointChainLeg& leg, const std::vector<Ve
 }
 }  // namespace
 
-TEST_CASE("an area derived from kinematics is reachable at every point an independent sampling tries", "[chain][area]") {
+TEST_CASE("an area derived from kinematics is reachable at every point an independent sampling tries", "[chain][area][heavy]") {
   for (const auto& [name, params] : layouts()) {
     INFO(name);
     const ChainArea a = derive_chain_area(params, {});
@@ -155,7 +155,7 @@ TEST_CASE("an area derived from kinematics is reachable at every point an indepe
   }
 }
 
-TEST_CASE("an area derived over a height range is reachable at heights between the sampled ones", "[chain][area]") {
+TEST_CASE("an area derived over a height range is reachable at heights between the sampled ones", "[chain][area][heavy]") {
   ChainAreaParams settings;
   settings.height_range = Eigen::Vector2d(0.36, 0.42);
   const JointChainParams chain = test::mammal_chain();
@@ -179,7 +179,7 @@ JointChainParams mirrored(JointChainParams c) {
 }
 }  // namespace
 
-TEST_CASE("a leg's mirror image gets the mirror image of its area", "[chain][area]") {
+TEST_CASE("a leg's mirror image gets the mirror image of its area", "[chain][area][heavy]") {
   JointChainParams left = test::mammal_chain();
   left.joints[0].limits = {-0.2, 0.6};
   const ChainArea a = derive_chain_area(left, {});
@@ -195,7 +195,7 @@ TEST_CASE("a leg's mirror image gets the mirror image of its area", "[chain][are
   }
 }
 
-TEST_CASE("an area derived from kinematics scales with the leg: twice the lengths, four times the area", "[chain][area]") {
+TEST_CASE("an area derived from kinematics scales with the leg: twice the lengths, four times the area", "[chain][area][heavy]") {
   JointChainParams big = test::mammal_chain();
   for (ChainJoint& j : big.joints) j.origin_xyz *= 2.0;
   big.foot *= 2.0;

@@ -27,7 +27,7 @@ double vmax_of(const RobotModel& r) { return compute_vmax(vmax_inputs_from_robot
 
 }  // namespace
 
-TEST_CASE("the three-dof robot's URDF imports to the areas of three-dof-leg.json", "[urdf]") {
+TEST_CASE("the three-dof robot's URDF imports to the areas of three-dof-leg.json", "[urdf][heavy]") {
   const RobotModel urdf = imported("three-dof-leg.urdf", 0.30, Vec2(-0.1, 0.0));
   const RobotModel json = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/three-dof-leg.json").model;
   for (LegId id : kAllLegs) {
@@ -46,7 +46,7 @@ TEST_CASE("the three-dof robot's URDF imports to the areas of three-dof-leg.json
   CHECK(*urdf.body.mass_kg == Approx(10.0 + 4 * (0.2 + 0.5 + 0.4)).epsilon(1e-12));
 }
 
-TEST_CASE("the imported three-dof robot walks forward as fast as three-dof-leg.json, and fails where it fails", "[urdf][slow]") {
+TEST_CASE("the imported three-dof robot walks forward as fast as three-dof-leg.json, and fails where it fails", "[urdf][heavy]") {
   const RobotModel urdf = imported("three-dof-leg.urdf", 0.30, Vec2(-0.1, 0.0));
   const RobotModel json = load_robot_file(std::string(CRAWLSIM_SOURCE_DIR) + "/configs/robots/three-dof-leg.json").model;
   for (double speed : {0.85, 0.9}) {
@@ -60,7 +60,7 @@ TEST_CASE("the imported three-dof robot walks forward as fast as three-dof-leg.j
   }
 }
 
-TEST_CASE("a mammal-style quadruped imports with its rotors folded in and walks forward and sideways", "[urdf][slow]") {
+TEST_CASE("a mammal-style quadruped imports with its rotors folded in and walks forward and sideways", "[urdf][heavy]") {
   const RobotModel m = imported("mammal.urdf", 0.40);
   CHECK(m.joint_names() == std::vector<std::string>{"hip_abduct", "thigh", "knee"});
   // trunk 12 + imu 0.05 + 4 × (hip 0.6 + thigh rotor 0.1 + thigh 1.0 + knee rotor 0.1 + calf 0.3 + foot 0.05) kg
@@ -81,7 +81,7 @@ TEST_CASE("a mammal-style quadruped imports with its rotors folded in and walks 
   }
 }
 
-TEST_CASE("importing the same URDF twice gives the same document", "[urdf]") {
+TEST_CASE("importing the same URDF twice gives the same document", "[urdf][heavy]") {
   UrdfImportOptions o;
   o.height_m = 0.4;
   CHECK(import_urdf_file(kUrdfDir + "mammal.urdf", o).robot.dump() == import_urdf_file(kUrdfDir + "mammal.urdf", o).robot.dump());
@@ -98,7 +98,7 @@ TEST_CASE("the legs' joints share the common suffix of their URDF names", "[urdf
   CHECK(role_names(Names{{"a", "b", "c"}, {"a", "b", "c"}}) == std::array<std::string, 3>{"a", "b", "c"});
 }
 
-TEST_CASE("a massless world root joined to the base by a floating or fixed joint is not the base", "[urdf]") {
+TEST_CASE("a massless world root joined to the base by a floating or fixed joint is not the base", "[urdf][heavy]") {
   const std::string mammal = read_input_file(kUrdfDir + "mammal.urdf");
   UrdfImportOptions o;
   o.height_m = 0.4;

@@ -70,12 +70,12 @@ TEST_CASE("the bad-URDF corpus is refused with a ConfigError naming the file and
   CHECK(n >= 15);
 }
 
-TEST_CASE("the corpus' template imports, and the robot loads", "[urdf]") {
+TEST_CASE("the corpus' template imports, and the robot loads", "[urdf][heavy]") {
   const UrdfImport imp = import_urdf_text(kMinimal, "minimal.urdf", at_height(0.4));
   CHECK(parse_robot(parse_json_text(imp.robot.dump(2), "robot.json"), "robot.json").model.legs.size() == 4);
 }
 
-TEST_CASE("a refusal of the imported document names the URDF link behind its JSON pointer", "[urdf]") {
+TEST_CASE("a refusal of the imported document names the URDF link behind its JSON pointer", "[urdf][heavy]") {
   // four hip links of 9e5 kg each: every mass within bounds, their sum (the body's) is not
   const ConfigError e = refusal(replaced(kMinimal, "<mass value=\"0.6\"/>", "<mass value=\"900000\"/>"));
   CHECK(e.pointer() == "link trunk");
