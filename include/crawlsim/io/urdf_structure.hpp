@@ -19,9 +19,10 @@ struct UrdfLeg {
   ChainConfig chain;  ///< base_height left at its default: the import sets it
 };
 
-/// @brief The structure of a URDF as a crawlsim robot sees it (the base is the root link with
-/// every link fixed to it; B is the root link's frame): the legs, in the URDF's order, and the
-/// body's own mass properties in B (links on no leg's chain folded in).
+/// @brief The structure of a URDF as a crawlsim robot sees it (the base is the base link with
+/// every link fixed to it; B is its frame): the legs, in the order of their feet (`--feet`, else
+/// the base's links and joints by name), and the body's own mass properties in B (links on no
+/// leg's chain folded in).
 struct UrdfStructure {
   std::string robot_name;
   std::string base_link;
