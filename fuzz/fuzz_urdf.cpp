@@ -28,10 +28,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     crawlsim::UrdfImportOptions options;
     options.height_m = 0.4;
     // the derivation's own sampling coarser than the CLI's (a 0.5-s import takes a minute under
-    // ASan): the same code paths, a fifth of the rays and ray steps, a 2-cm dense check
-    options.area.ray_step_m = 0.01;
+    // ASan): the same code paths, a fifth of the rays and ray steps, a dense check of 1/25 of
+    // the leg's reach (2 cm on the mammal)
+    options.area.ray_step = 1.0 / 50.0;
     options.area.rays = 36;
-    options.area.check_step_m = kGridStep;
+    options.area.check_step = 1.0 / 25.0;
     const crawlsim::UrdfImport imported = crawlsim::import_urdf_text(text, "fuzz.urdf", options);
     // Accepted: from here on every exception is a broken contract, not a refusal.
     try {
